@@ -1,0 +1,16 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+mod control;
+mod damper;
+mod error;
+mod plant;
+mod road;
+mod state;
+
+pub use control::{ConstantVoltage, DamperController, NoController, SystemController, VoltageCommand};
+pub use damper::{Damper, DamperEval, DamperKinematics};
+pub use error::{Error, Result, ensure_finite, ensure_non_negative, ensure_positive, ensure_range};
+pub use plant::{Excitation, Observation, Plant};
+pub use road::Road;
+pub use state::StateVector;

@@ -1,0 +1,72 @@
+//! The plant trait and the observation a controller sees.
+
+use crate::{DamperKinematics, Error, StateVector};
+
+/// A prescribed motion at one instant: displacement (m), velocity (m/s), acceleration (m/s²).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Excitation {
+    /// Displacement (m).
+    pub displacement: f64,
+    /// Velocity (m/s).
+    pub velocity: f64,
+    /// Acceleration (m/s²).
+    pub acceleration: f64,
+}
+
+/// What the sensors of a suspension report at one sample: the damper sits between an upper
+/// mass (vehicle body, seat) and a lower one (wheel, seat base).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Observation {
+    /// Time (s).
+    pub time: f64,
+    /// Upper-mass displacement (m) from static equilibrium.
+    pub upper_displacement: f64,
+    /// Upper-mass velocity (m/s).
+    pub upper_velocity: f64,
+    /// Upper-mass acceleration (m/s²).
+    pub upper_acceleration: f64,
+    /// Lower-mass (wheel or seat base) displacement (m).
+    pub lower_displacement: f64,
+    /// Lower-mass velocity (m/s).
+    pub lower_velocity: f64,
+    /// Damper relative displacement (m) and velocity (m/s).
+    pub damper: DamperKinematics,
+    /// Measured damper force (N), positive resisting extension.
+    pub damper_force: f64,
+    /// Damper surface temperature (°C), when a sensor exists; `NaN` otherwise.
+    pub temperature: f64,
+}
+
+/// A mechanical system with one damper between an upper and a lower mass, excited by a
+/// prescribed motion (the road, or a seat's base).
+pub trait Plant {
+    /// The mechanical continuous states.
+    type State: StateVector;
+    /// Number of reported output signals.
+    const OUTPUTS: usize;
+
+    /// Names of the states, in order.
+    fn state_names(&self) -> &'static [&'static str];
+    /// Names of the reported output signals (`OUTPUTS` of them), in order.
+    fn output_names(&self) -> &'static [&'static str];
+
+    /// The damper's relative displacement and velocity.
+    fn damper_kinematics(&self, s: &Self::State, e: &Excitation) -> DamperKinematics;
+
+    /// State derivative for the excitation `e` and damper force `force` (N).
+    fn derivative(&self, s: &Self::State, e: &Excitation, force: f64) -> Self::State;
+
+    /// Static equilibrium under the excitation `e` (at rest) with a damper whose static force
+    /// at relative displacement `x` (m) is `static_force(x)` (N).
+    fn equilibrium(&self, e: &Excitation, static_force: &dyn Fn(f64) -> f64) -> Result<Self::State, Error>;
+
+    /// The sensors' view (the damper force is the true one; sensor models add noise).
+    fn observe(&self, s: &Self::State, e: &Excitation, force: f64, time: f64) -> Observation;
+
+    /// The reported signals, `OUTPUTS` of them, written into `out`.
+    fn outputs(&self, s: &Self::State, e: &Excitation, force: f64, out: &mut [f64]);
+
+    /// A bound on the plant's fastest natural rate (rad/s) with a linear damper of
+    /// coefficient `damping` (N·s/m), for choosing a stable sub-step.
+    fn max_rate(&self, damping: f64) -> f64;
+}

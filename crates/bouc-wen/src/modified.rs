@@ -1,0 +1,226 @@
+//! The modified Bouc-Wen model of Spencer et al. (thesis eqs 4.1–4.7, 6.15–6.19).
+
+use mrdamp_core::{Damper, DamperEval, DamperKinematics, Error, ensure_finite, ensure_positive};
+use serde::{Deserialize, Serialize};
+
+use crate::{VOLTAGE_RANGE, hysteresis_powers, integer_exponent};
+
+/// Parameters of the modified Bouc-Wen model (thesis eqs 4.1–4.7).
+///
+/// ```text
+/// F  = c1·ẏ + k1·(x − x0)                                   (4.1)
+/// ẏ  = (α·z + c0·ẋ + k0·(x − y)) / (c0 + c1)                (4.2)
+/// ż  = −γ|ẋ−ẏ||z|^(n−1)z − β(ẋ−ẏ)|z|^n + A(ẋ−ẏ)             (4.3, δ = A)
+/// α = αa + αb·u,  c1 = c1a + c1b·u,  c0 = c0a + c0b·u         (4.4–4.6)
+/// u̇  = −η(u − v)                                            (4.7)
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModifiedBoucWenParams {
+    /// Viscous damping at large velocities, at 0 V (N·s/m).
+    pub c0a: f64,
+    /// Its voltage coefficient (N·s/(m·V)).
+    pub c0b: f64,
+    /// Stiffness at large velocities (N/m).
+    pub k0: f64,
+    /// Viscous damping at low velocities, at 0 V (N·s/m).
+    pub c1a: f64,
+    /// Its voltage coefficient (N·s/(m·V)).
+    pub c1b: f64,
+    /// Accumulator stiffness (N/m).
+    pub k1: f64,
+    /// Accumulator initial displacement (m); `k1·x0` is the static preload.
+    pub x0: f64,
+    /// Hysteretic scale at 0 V (N/m).
+    pub alpha_a: f64,
+    /// Its voltage coefficient (N/(m·V)).
+    pub alpha_b: f64,
+    /// Hysteresis shape γ (m⁻²).
+    pub gamma: f64,
+    /// Hysteresis shape β (m⁻²).
+    pub beta: f64,
+    /// Hysteresis scale A (δ of eq 4.3), dimensionless.
+    pub a: f64,
+    /// Hysteresis exponent n, dimensionless.
+    pub n: f64,
+    /// Voltage filter rate η (s⁻¹).
+    pub eta: f64,
+}
+
+impl ModifiedBoucWenParams {
+    /// Table 4.1 of the thesis (= Tables 6.3 and 7.1), the Lord damper of ref [50].
+    pub const fn table_4_1() -> Self {
+        Self {
+            c0a: 784.0,
+            c0b: 1803.0,
+            k0: 3610.0,
+            c1a: 14649.0,
+            c1b: 34622.0,
+            k1: 840.0,
+            x0: 0.0245,
+            alpha_a: 12441.0,
+            alpha_b: 38430.0,
+            gamma: 136320.0,
+            beta: 2059020.0,
+            a: 58.0,
+            n: 2.0,
+            eta: 190.0,
+        }
+    }
+
+    /// The parameters as `(name, value)` pairs, in declaration order.
+    pub fn named(&self) -> [(&'static str, f64); 14] {
+        [
+            ("c0a", self.c0a),
+            ("c0b", self.c0b),
+            ("k0", self.k0),
+            ("c1a", self.c1a),
+            ("c1b", self.c1b),
+            ("k1", self.k1),
+            ("x0", self.x0),
+            ("alpha_a", self.alpha_a),
+            ("alpha_b", self.alpha_b),
+            ("gamma", self.gamma),
+            ("beta", self.beta),
+            ("a", self.a),
+            ("n", self.n),
+            ("eta", self.eta),
+        ]
+    }
+
+    /// Checks every parameter's physical sign: damping, stiffness, α, A, n, η positive
+    /// (voltage coefficients, k0, k1, γ ≥ 0), β + γ > 0, x0 finite.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, v) in
+            [("c0a", self.c0a), ("c1a", self.c1a), ("a", self.a), ("n", self.n), ("eta", self.eta)]
+        {
+            ensure_positive(name, v, "see Table 4.1 for units")?;
+        }
+        for (name, v) in [
+            ("c0b", self.c0b),
+            ("c1b", self.c1b),
+            ("k0", self.k0),
+            ("k1", self.k1),
+            ("alpha_a", self.alpha_a),
+            ("alpha_b", self.alpha_b),
+            ("gamma", self.gamma),
+            ("beta", self.beta),
+        ] {
+            mrdamp_core::ensure_non_negative(name, v, "see Table 4.1 for units")?;
+        }
+        ensure_finite("x0", self.x0)?;
+        if self.beta + self.gamma <= 0.0 {
+            return Err(Error::invalid("beta + gamma", self.beta + self.gamma, "must be > 0 (m^-2)"));
+        }
+        Ok(())
+    }
+
+    /// The analytic bound of the hysteretic variable, `(A/(β+γ))^(1/n)` (m): `|z|` never
+    /// leaves it when started inside it.
+    pub fn z_bound(&self) -> f64 {
+        (self.a / (self.beta + self.gamma)).powf(1.0 / self.n)
+    }
+}
+
+/// The modified Bouc-Wen damper; states `[y (m), z (m), u (V)]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModifiedBoucWen {
+    p: ModifiedBoucWenParams,
+    n_int: Option<i32>,
+}
+
+impl ModifiedBoucWen {
+    /// A validated model.
+    pub fn new(p: ModifiedBoucWenParams) -> Result<Self, Error> {
+        p.validate()?;
+        Ok(Self { p, n_int: integer_exponent(p.n) })
+    }
+
+    /// The Table 4.1 model.
+    pub fn table_4_1() -> Self {
+        let p = ModifiedBoucWenParams::table_4_1();
+        Self { p, n_int: integer_exponent(p.n) }
+    }
+
+    /// Its parameters.
+    pub fn params(&self) -> &ModifiedBoucWenParams {
+        &self.p
+    }
+
+    /// The internal velocity ẏ (m/s), eq 4.2, and the voltage-dependent `(α, c0, c1)`.
+    #[inline]
+    fn ydot(&self, s: &[f64; 3], k: DamperKinematics) -> (f64, f64) {
+        let p = &self.p;
+        let (y, z, u) = (s[0], s[1], s[2]);
+        let alpha = p.alpha_a + p.alpha_b * u;
+        let c0 = p.c0a + p.c0b * u;
+        let c1 = p.c1a + p.c1b * u;
+        ((alpha * z + c0 * k.xdot + p.k0 * (k.x - y)) / (c0 + c1), c1)
+    }
+}
+
+impl Damper for ModifiedBoucWen {
+    type State = [f64; 3];
+
+    fn state_names(&self) -> &'static [&'static str] {
+        &["y", "z", "u"]
+    }
+
+    fn rest_state(&self, x: f64, v: f64) -> [f64; 3] {
+        [x, 0.0, v]
+    }
+
+    #[inline]
+    fn evaluate(&self, s: &[f64; 3], k: DamperKinematics, v: f64) -> DamperEval<[f64; 3]> {
+        let p = &self.p;
+        let (ydot, c1) = self.ydot(s, k);
+        let r = k.xdot - ydot;
+        let (zn1z, zn) = hysteresis_powers(s[1], p.n, self.n_int);
+        let zdot = -p.gamma * r.abs() * zn1z - p.beta * r * zn + p.a * r;
+        let udot = -p.eta * (s[2] - v);
+        DamperEval { force: c1 * ydot + p.k1 * (k.x - p.x0), derivative: [ydot, zdot, udot] }
+    }
+
+    fn max_rate(&self, max_speed: f64) -> f64 {
+        let p = &self.p;
+        let zb = self.p.z_bound();
+        let mut rate = p.eta;
+        for u in [VOLTAGE_RANGE.0, VOLTAGE_RANGE.1] {
+            let alpha = p.alpha_a + p.alpha_b * u;
+            let cs = p.c0a + p.c0b * u + p.c1a + p.c1b * u;
+            // Linearisation of eqs 4.2–4.3: ∂ż/∂z through ẏ and through |z|^n, ∂ẏ/∂y.
+            let r = p.a * alpha / cs + (p.beta + p.gamma) * p.n * zb.powf(p.n - 1.0) * max_speed + p.k0 / cs;
+            rate = rate.max(r);
+        }
+        rate
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn preload_is_k1_x0() {
+        let d = ModifiedBoucWen::table_4_1();
+        let f = d.static_force(0.0, 0.0);
+        assert!((f + 840.0 * 0.0245).abs() < 1e-12, "{f}");
+    }
+
+    #[test]
+    fn validation_names_the_field() {
+        let mut p = ModifiedBoucWenParams::table_4_1();
+        p.eta = -1.0;
+        let e = ModifiedBoucWen::new(p).unwrap_err();
+        assert!(e.to_string().starts_with("eta = -1"), "{e}");
+    }
+
+    #[test]
+    fn force_rises_with_voltage_at_speed() {
+        let d = ModifiedBoucWen::table_4_1();
+        let k = DamperKinematics { x: 0.0, xdot: 0.2 };
+        // Saturated z, settled internal state: compare 0 V and 2 V.
+        let f0 = d.force(&[0.0, d.params().z_bound(), 0.0], k, 0.0);
+        let f2 = d.force(&[0.0, d.params().z_bound(), 2.0], k, 2.0);
+        assert!(f2 > 2.0 * f0 && f0 > 0.0, "{f0} {f2}");
+    }
+}

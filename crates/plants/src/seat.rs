@@ -1,0 +1,96 @@
+//! The base-excited single-degree-of-freedom seat of thesis eqs 7.1–7.2.
+
+use mrdamp_core::{DamperKinematics, Error, Excitation, Observation, Plant, ensure_positive};
+use serde::{Deserialize, Serialize};
+
+use crate::solve_scalar;
+
+/// Seat parameters (section 7.2, without the damper).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeatParams {
+    /// Seat-plus-driver mass `m_s` (kg).
+    pub m_s: f64,
+    /// Seat suspension stiffness `k_s` (N/m).
+    pub k_s: f64,
+}
+
+impl SeatParams {
+    /// Section 7.2: m_s 86.4 kg, k_s 7004 N/m (the passive c_s = 830 N·s/m is the damper's).
+    pub const fn section_7_2() -> Self {
+        Self { m_s: 86.4, k_s: 7004.0 }
+    }
+    /// Every parameter finite and positive.
+    pub fn validate(&self) -> Result<(), Error> {
+        ensure_positive("m_s", self.m_s, "kg")?;
+        ensure_positive("k_s", self.k_s, "N/m")
+    }
+}
+
+/// The seat; states `[x_s (m), ẋ_s (m/s)]`; the excitation is the base (vehicle body) motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seat {
+    p: SeatParams,
+}
+
+impl Seat {
+    /// A validated plant.
+    pub fn new(p: SeatParams) -> Result<Self, Error> {
+        p.validate()?;
+        Ok(Self { p })
+    }
+    /// Its parameters.
+    pub fn params(&self) -> &SeatParams {
+        &self.p
+    }
+    #[inline]
+    fn acceleration(&self, s: &[f64; 2], e: &Excitation, f: f64) -> f64 {
+        (-self.p.k_s * (s[0] - e.displacement) - f) / self.p.m_s
+    }
+}
+
+impl Plant for Seat {
+    type State = [f64; 2];
+    const OUTPUTS: usize = 3;
+
+    fn state_names(&self) -> &'static [&'static str] {
+        &["x_s", "xdot_s"]
+    }
+    fn output_names(&self) -> &'static [&'static str] {
+        &["seat_travel", "seat_acceleration", "seat_displacement"]
+    }
+    #[inline]
+    fn damper_kinematics(&self, s: &[f64; 2], e: &Excitation) -> DamperKinematics {
+        DamperKinematics { x: s[0] - e.displacement, xdot: s[1] - e.velocity }
+    }
+    #[inline]
+    fn derivative(&self, s: &[f64; 2], e: &Excitation, f: f64) -> [f64; 2] {
+        [s[1], self.acceleration(s, e, f)]
+    }
+    fn equilibrium(&self, e: &Excitation, static_force: &dyn Fn(f64) -> f64) -> Result<[f64; 2], Error> {
+        let x = solve_scalar(|x| self.p.k_s * x + static_force(x), "seat")?;
+        Ok([e.displacement + x, e.velocity])
+    }
+    fn observe(&self, s: &[f64; 2], e: &Excitation, f: f64, time: f64) -> Observation {
+        Observation {
+            time,
+            upper_displacement: s[0],
+            upper_velocity: s[1],
+            upper_acceleration: self.acceleration(s, e, f),
+            lower_displacement: e.displacement,
+            lower_velocity: e.velocity,
+            damper: self.damper_kinematics(s, e),
+            damper_force: f,
+            temperature: f64::NAN,
+        }
+    }
+    #[inline]
+    fn outputs(&self, s: &[f64; 2], e: &Excitation, f: f64, out: &mut [f64]) {
+        let vals = [s[0] - e.displacement, self.acceleration(s, e, f), s[0]];
+        for (o, v) in out.iter_mut().zip(vals) {
+            *o = v;
+        }
+    }
+    fn max_rate(&self, damping: f64) -> f64 {
+        (self.p.k_s / self.p.m_s).sqrt() + damping / self.p.m_s
+    }
+}

@@ -1,0 +1,97 @@
+//! Engine settings and their validation.
+
+use mrdamp_core::{Error, ensure_positive};
+use serde::{Deserialize, Serialize};
+
+/// The classical RK4 stability limit on the real axis is `h·λ ≈ 2.785`; we keep a margin.
+pub const RK4_STABILITY: f64 = 2.5;
+
+/// Settings of one simulation run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimConfig {
+    /// Controller sample interval Δ (s).
+    pub dt: f64,
+    /// RK4 sub-steps per sample (the integration step is `dt / substeps`).
+    pub substeps: usize,
+    /// Simulated duration (s); samples are taken at `0, dt, …, round(duration/dt)·dt`.
+    pub duration: f64,
+    /// Any state beyond this magnitude (SI units) counts as divergence.
+    pub divergence_limit: f64,
+    /// The relative damper speed (m/s) assumed when bounding the damper's fastest rate for
+    /// the stability check.
+    pub stability_speed: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self { dt: 1e-3, substeps: 10, duration: 5.0, divergence_limit: 1e4, stability_speed: 1.0 }
+    }
+}
+
+impl SimConfig {
+    /// The integration step `dt / substeps` (s).
+    pub fn step(&self) -> f64 {
+        self.dt / self.substeps as f64
+    }
+
+    /// Number of samples after the initial one.
+    pub fn samples(&self) -> usize {
+        (self.duration / self.dt).round() as usize
+    }
+
+    /// Checks the settings on their own: positive `dt` ≤ 0.1 s, `duration` ≥ `dt` and at most
+    /// 10⁷ samples, 1 ≤ `substeps` ≤ 10 000.
+    pub fn validate(&self) -> Result<(), Error> {
+        ensure_positive("dt", self.dt, "s")?;
+        if self.dt > 0.1 {
+            return Err(Error::invalid("dt", self.dt, "must be within (0, 0.1] (s)"));
+        }
+        ensure_positive("duration", self.duration, "s")?;
+        if self.duration < self.dt || self.duration / self.dt > 1e7 {
+            return Err(Error::invalid(
+                "duration",
+                self.duration,
+                format!("must be within [dt, 1e7·dt] = [{}, {}] (s)", self.dt, 1e7 * self.dt),
+            ));
+        }
+        if !(1..=10_000).contains(&self.substeps) {
+            return Err(Error::invalid("substeps", self.substeps, "must be within [1, 10000]"));
+        }
+        ensure_positive("divergence_limit", self.divergence_limit, "SI")?;
+        ensure_positive("stability_speed", self.stability_speed, "m/s")
+    }
+
+    /// Checks that the sub-step is stable for a system whose fastest rate is `rate` (s⁻¹):
+    /// `(dt/substeps)·rate ≤ 2.5`. The error names `substeps` and the smallest valid value.
+    pub fn check_stability(&self, rate: f64) -> Result<(), Error> {
+        if rate.is_finite() && self.step() * rate > RK4_STABILITY {
+            let min = (self.dt * rate / RK4_STABILITY).ceil();
+            return Err(Error::invalid(
+                "substeps",
+                self.substeps,
+                format!(
+                    "the sub-step {:.3e} s is too coarse for stability (fastest rate {rate:.0} 1/s); with dt = {} s use substeps >= {min}",
+                    self.step(),
+                    self.dt
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_bad_values_named() {
+        assert!(SimConfig::default().validate().is_ok());
+        let e = SimConfig { dt: 0.0, ..Default::default() }.validate().unwrap_err();
+        assert!(e.to_string().starts_with("dt = 0"));
+        let e = SimConfig { substeps: 0, ..Default::default() }.validate().unwrap_err();
+        assert!(e.to_string().starts_with("substeps = 0"));
+        let e = SimConfig { substeps: 1, ..Default::default() }.check_stability(20_000.0).unwrap_err();
+        assert!(e.to_string().contains("substeps >= 8"), "{e}");
+    }
+}

@@ -1,0 +1,149 @@
+//! The sample-and-hold closed loop with fixed-step RK4.
+
+use mrdamp_core::{
+    Damper, DamperController, DamperKinematics, Error, Excitation, Observation, Plant, Road, StateVector,
+    SystemController,
+};
+
+use crate::{Record, SimConfig};
+
+/// The parts of one closed-loop run: a plant excited by a road, a damper between its masses,
+/// a system controller asking for a force and a damper controller commanding the voltage.
+#[derive(Clone, Debug)]
+pub struct ClosedLoop<P, D, R, S, C> {
+    /// The mechanical system.
+    pub plant: P,
+    /// The damper model.
+    pub damper: D,
+    /// The excitation (road under the tyre, or the seat's base motion).
+    pub road: R,
+    /// The system controller (desired force).
+    pub system: S,
+    /// The damper controller (voltage).
+    pub controller: C,
+}
+
+/// Extra columns the engine records after the plant's outputs.
+pub const ENGINE_COLUMNS: [&str; 3] = ["voltage", "desired_force", "fail_safe"];
+
+type Full<P, D, S> = (<P as Plant>::State, (<D as Damper>::State, <S as SystemController>::State));
+
+impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> ClosedLoop<P, D, R, S, C> {
+    /// Derivative of the full state at time `t` under the excitation `e` and held voltage `v`.
+    #[inline(always)]
+    fn derivative(&self, y: &Full<P, D, S>, e: &Excitation, t: f64, v: f64) -> Full<P, D, S> {
+        let (ps, (ds, cs)) = y;
+        let k = self.plant.damper_kinematics(ps, e);
+        let de = self.damper.evaluate(ds, k, v);
+        let dp = self.plant.derivative(ps, e, de.force);
+        let dc = if S::State::LEN > 0 {
+            let obs = self.plant.observe(ps, e, de.force, t);
+            self.system.derivative(cs, &obs)
+        } else {
+            S::State::zeros()
+        };
+        (dp, (de.derivative, dc))
+    }
+
+    /// One classical RK4 step of length `h` from `t`.
+    #[inline(always)]
+    fn rk4(&self, y: &Full<P, D, S>, t: f64, h: f64, v: f64) -> Full<P, D, S> {
+        let e0 = self.road.excitation(t);
+        let em = self.road.excitation(t + 0.5 * h);
+        let e1 = self.road.excitation(t + h);
+        let k1 = self.derivative(y, &e0, t, v);
+        let k2 = self.derivative(&y.add_scaled(0.5 * h, &k1), &em, t + 0.5 * h, v);
+        let k3 = self.derivative(&y.add_scaled(0.5 * h, &k2), &em, t + 0.5 * h, v);
+        let k4 = self.derivative(&y.add_scaled(h, &k3), &e1, t + h, v);
+        y.add_scaled(h / 6.0, &k1).add_scaled(h / 3.0, &k2).add_scaled(h / 3.0, &k3).add_scaled(h / 6.0, &k4)
+    }
+
+    fn state_name(&self, i: usize) -> String {
+        let names =
+            self.plant.state_names().iter().chain(self.damper.state_names()).chain(self.system.state_names());
+        names.clone().nth(i).map_or_else(|| format!("state[{i}]"), |n| (*n).to_string())
+    }
+
+    fn check(&self, y: &Full<P, D, S>, t: f64, limit: f64) -> Result<(), Error> {
+        for i in 0..<Full<P, D, S>>::LEN {
+            let v = y.get(i);
+            if !v.is_finite() || v.abs() > limit {
+                return Err(Error::Diverged { time: t, state: self.state_name(i), value: v });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Runs the closed loop over `cfg.duration` and returns every signal at every sample:
+/// the plant's outputs, then `voltage` (V), `desired_force` (N) and `fail_safe` (0 or 1),
+/// then the plant's states by name.
+pub fn simulate<P, D, R, S, C>(lp: &mut ClosedLoop<P, D, R, S, C>, cfg: &SimConfig) -> Result<Record, Error>
+where
+    P: Plant,
+    D: Damper,
+    R: Road,
+    S: SystemController,
+    C: DamperController,
+{
+    cfg.validate()?;
+    let n = cfg.samples();
+    let h = cfg.step();
+    let dt = cfg.dt;
+
+    // Static equilibrium with the damper at rest and its coil unpowered.
+    let e0 = lp.road.excitation(0.0);
+    let damper = &lp.damper;
+    let ps = lp.plant.equilibrium(&e0, &|x| damper.static_force(x, 0.0))?;
+    let k0 = lp.plant.damper_kinematics(&ps, &e0);
+    let ds = lp.damper.rest_state(k0.x, 0.0);
+    let f0 = lp.damper.force(&ds, k0, 0.0);
+    let cs = lp.system.initial_state(&lp.plant.observe(&ps, &e0, f0, 0.0));
+    let mut y: Full<P, D, S> = (ps, (ds, cs));
+    lp.check(&y, 0.0, cfg.divergence_limit)?;
+
+    let plant_states = lp.plant.state_names();
+    let names = lp
+        .plant
+        .output_names()
+        .iter()
+        .chain(ENGINE_COLUMNS.iter())
+        .chain(plant_states.iter())
+        .map(|s| (*s).to_string());
+    let mut rec = Record::with_columns(dt, names, n + 1);
+    let width = 1 + P::OUTPUTS + ENGINE_COLUMNS.len() + P::State::LEN;
+    let mut row = vec![0.0; width];
+
+    let mut v_held = 0.0;
+    for k in 0..=n {
+        let t = k as f64 * dt;
+        let e = lp.road.excitation(t);
+        let kin: DamperKinematics = lp.plant.damper_kinematics(&y.0, &e);
+        let force = lp.damper.force(&y.1.0, kin, v_held);
+        let obs: Observation = lp.plant.observe(&y.0, &e, force, t);
+        let f_d = lp.system.desired_force(&y.1.1, &obs);
+        let cmd = lp.controller.command(f_d, &obs);
+
+        row[0] = t;
+        lp.plant.outputs(&y.0, &e, force, &mut row[1..=P::OUTPUTS]);
+        let base = 1 + P::OUTPUTS;
+        row[base] = cmd.voltage;
+        row[base + 1] = f_d;
+        row[base + 2] = f64::from(u8::from(cmd.fail_safe));
+        for i in 0..P::State::LEN {
+            row[base + 3 + i] = y.0.get(i);
+        }
+        rec.push(&row);
+        if k == n {
+            break;
+        }
+
+        v_held = cmd.voltage;
+        lp.damper.on_sample(&mut y.1.0, kin, v_held);
+        for j in 0..cfg.substeps {
+            y = lp.rk4(&y, t + j as f64 * h, h, v_held);
+        }
+        lp.check(&y, t + dt, cfg.divergence_limit)?;
+    }
+    Ok(rec)
+}

@@ -4,11 +4,13 @@
 mod bingham;
 mod bouc_wen;
 mod modified;
+mod param_file;
 mod viscous;
 
 pub use bingham::{Bingham, BinghamParams};
 pub use bouc_wen::{BoucWen, BoucWenParams};
 pub use modified::{ModifiedBoucWen, ModifiedBoucWenParams};
+pub use param_file::{MODEL_NAMES, ParametricDamper, ParametricModel};
 pub use viscous::LinearViscous;
 
 /// `|z|^(n-1)·z` and `|z|^n`, with a fast path for the integer exponents used in practice.

@@ -1,0 +1,19 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+mod band_limited;
+mod bump;
+mod csv_profile;
+mod prescribed;
+mod random;
+mod sampled;
+mod spec;
+mod uniform;
+
+pub use band_limited::{BandLimitedRoad, BandLimitedRoadConfig};
+pub use bump::{Bump, BumpParams};
+pub use prescribed::PrescribedMotion;
+pub use random::{RandomRoad, RandomRoadConfig};
+pub use sampled::SampledProfile;
+pub use spec::{AnyRoad, RoadSpec};
+pub use uniform::MAX_SAMPLES;

@@ -1,0 +1,161 @@
+//! A serialisable road description and the enum of every road, for the CLI and scenario files.
+
+use crate::{
+    BandLimitedRoad, BandLimitedRoadConfig, Bump, BumpParams, PrescribedMotion, RandomRoad, RandomRoadConfig,
+    SampledProfile,
+};
+use mrdamp_core::{Excitation, Result, Road};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+fn bump_speed() -> f64 {
+    BumpParams::THESIS_SPEED
+}
+fn random_speed() -> f64 {
+    20.0
+}
+fn f_max() -> f64 {
+    3.0
+}
+fn peak() -> f64 {
+    0.02
+}
+
+/// A road as written in a scenario file, tagged by `kind`, e.g.
+/// `{"kind": "bump", "speed": 1.712}`, `{"kind": "random", "seed": 1, "duration": 10}`,
+/// `{"kind": "band-limited", "seed": 1, "duration": 50}`, `{"kind": "csv", "path": "r.csv"}`.
+/// Omitted speeds, `f_max` and `peak` take the thesis values; unknown keys are rejected.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum RoadSpec {
+    /// The thesis bump (eq 6.22) at `speed`.
+    Bump {
+        /// Vehicle speed (m/s); default `V₀` = 0.856 m/s.
+        #[serde(default = "bump_speed")]
+        speed: f64,
+    },
+    /// The thesis random road (eq 6.23) at `speed`, `ρ` = 0.45 1/m, `σ²` = 300e-6 m².
+    Random {
+        /// Experiment seed.
+        seed: u64,
+        /// Vehicle speed (m/s); default 20 m/s.
+        #[serde(default = "random_speed")]
+        speed: f64,
+        /// Record length (s).
+        duration: f64,
+    },
+    /// Band-limited Gaussian noise `[0, f_max]` scaled to `peak` (section 6.5.2).
+    BandLimited {
+        /// Experiment seed.
+        seed: u64,
+        /// Upper band edge (Hz); default 3 Hz.
+        #[serde(default = "f_max")]
+        f_max: f64,
+        /// Largest |displacement| (m); default 0.02 m.
+        #[serde(default = "peak")]
+        peak: f64,
+        /// Record length (s).
+        duration: f64,
+    },
+    /// A `(t, x)` profile read from a CSV file (see [`SampledProfile::from_csv`]).
+    Csv {
+        /// Path of the CSV file.
+        path: PathBuf,
+    },
+}
+
+impl RoadSpec {
+    /// Builds the road, sampling generated roads at `dt` (s).
+    ///
+    /// # Errors
+    /// The errors of the concrete constructors (invalid parameters, unreadable CSV).
+    pub fn build(&self, dt: f64) -> Result<AnyRoad> {
+        Ok(match self {
+            Self::Bump { speed } => AnyRoad::Bump(Bump::thesis(*speed)?),
+            Self::Random { seed, speed, duration } => {
+                let config = RandomRoadConfig { speed: *speed, ..RandomRoadConfig::thesis(*seed, *duration) };
+                AnyRoad::Random(RandomRoad::new(config, dt)?)
+            }
+            Self::BandLimited { seed, f_max, peak, duration } => {
+                let config =
+                    BandLimitedRoadConfig { f_max: *f_max, peak: *peak, duration: *duration, seed: *seed };
+                AnyRoad::BandLimited(BandLimitedRoad::new(config, dt)?)
+            }
+            Self::Csv { path } => AnyRoad::Sampled(SampledProfile::from_csv(path)?),
+        })
+    }
+}
+
+/// Any of the roads of this crate, dispatched by `match` (no `dyn`); for the CLI edge.
+/// Generic code should take the concrete types.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnyRoad {
+    /// See [`Bump`].
+    Bump(Bump),
+    /// See [`RandomRoad`].
+    Random(RandomRoad),
+    /// See [`BandLimitedRoad`].
+    BandLimited(BandLimitedRoad),
+    /// See [`SampledProfile`].
+    Sampled(SampledProfile),
+    /// See [`PrescribedMotion`].
+    Prescribed(PrescribedMotion),
+}
+
+impl Road for AnyRoad {
+    fn excitation(&self, t: f64) -> Excitation {
+        match self {
+            Self::Bump(r) => r.excitation(t),
+            Self::Random(r) => r.excitation(t),
+            Self::BandLimited(r) => r.excitation(t),
+            Self::Sampled(r) => r.excitation(t),
+            Self::Prescribed(r) => r.excitation(t),
+        }
+    }
+
+    fn name(&self) -> &str {
+        match self {
+            Self::Bump(r) => r.name(),
+            Self::Random(r) => r.name(),
+            Self::BandLimited(r) => r.name(),
+            Self::Sampled(r) => r.name(),
+            Self::Prescribed(r) => r.name(),
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_forms_and_defaults() {
+        let s: RoadSpec = serde_json::from_str(r#"{"kind":"bump"}"#).unwrap();
+        assert_eq!(s, RoadSpec::Bump { speed: 0.856 });
+        let s: RoadSpec = serde_json::from_str(r#"{"kind":"random","seed":3,"duration":2}"#).unwrap();
+        assert_eq!(s, RoadSpec::Random { seed: 3, speed: 20.0, duration: 2.0 });
+        let s: RoadSpec = serde_json::from_str(r#"{"kind":"band-limited","seed":3,"duration":5}"#).unwrap();
+        assert_eq!(s, RoadSpec::BandLimited { seed: 3, f_max: 3.0, peak: 0.02, duration: 5.0 });
+        let s = RoadSpec::Csv { path: "a.csv".into() };
+        assert_eq!(serde_json::to_string(&s).unwrap(), r#"{"kind":"csv","path":"a.csv"}"#);
+        assert!(serde_json::from_str::<RoadSpec>(r#"{"kind":"bump","sped":1}"#).is_err());
+        assert!(serde_json::from_str::<RoadSpec>(r#"{"kind":"iso8608"}"#).is_err());
+    }
+
+    #[test]
+    fn builds_each_kind() {
+        let bump = RoadSpec::Bump { speed: 1.712 }.build(1e-3).unwrap();
+        assert_eq!(bump.name(), "bump");
+        assert_eq!(bump, AnyRoad::Bump(Bump::thesis(1.712).unwrap()));
+        let random = RoadSpec::Random { seed: 1, speed: 20.0, duration: 1.0 }.build(1e-3).unwrap();
+        let direct = RandomRoad::new(RandomRoadConfig::thesis(1, 1.0), 1e-3).unwrap();
+        assert_eq!(random.excitation(0.3), direct.excitation(0.3));
+        let bl = RoadSpec::BandLimited { seed: 1, f_max: 3.0, peak: 0.02, duration: 5.0 };
+        assert_eq!(bl.build(1e-3).unwrap().name(), "band-limited");
+        assert!(RoadSpec::Bump { speed: -1.0 }.build(1e-3).is_err());
+        assert!(RoadSpec::Random { seed: 1, speed: 20.0, duration: 1.0 }.build(0.0).is_err());
+        let missing = RoadSpec::Csv { path: "/nonexistent/mrdamp.csv".into() };
+        assert!(matches!(missing.build(1e-3), Err(mrdamp_core::Error::Data { .. })));
+    }
+}

@@ -87,6 +87,7 @@ where
     C: DamperController,
 {
     cfg.validate()?;
+    cfg.check_stability(lp.plant.max_rate(0.0).max(lp.damper.max_rate(cfg.stability_speed)))?;
     let n = cfg.samples();
     let h = cfg.step();
     let dt = cfg.dt;

@@ -1,0 +1,78 @@
+//! `mrdamp damper`: a damper model on an ideal test machine.
+
+use std::io::Write;
+
+use clap::ValueEnum;
+use mrdamp_bouc_wen::MODEL_NAMES;
+use mrdamp_experiments::damper_test::{self, DamperTest, Sine};
+use mrdamp_sim::SimConfig;
+
+use crate::error::CliError;
+use crate::output::print_json;
+
+/// Output format of `damper`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// CSV on stdout: `t,x,xdot,v,force`.
+    Csv,
+    /// One JSON object `{"scenario", "metrics"}`.
+    Json,
+}
+
+/// Arguments of `mrdamp damper`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The model.
+    #[arg(long, value_parser = MODEL_NAMES.to_vec())]
+    pub model: String,
+    /// Displacement amplitude A (m).
+    #[arg(long)]
+    pub amplitude: f64,
+    /// Frequency f (Hz).
+    #[arg(long)]
+    pub frequency: f64,
+    /// Constant command voltage (V), within [0, 10].
+    #[arg(long)]
+    pub voltage: f64,
+    /// Duration (s).
+    #[arg(long, default_value_t = 2.0)]
+    pub duration: f64,
+    /// Sample interval (s).
+    #[arg(long, default_value_t = 1e-3)]
+    pub dt: f64,
+    /// RK4 sub-steps per sample.
+    #[arg(long, default_value_t = 10)]
+    pub substeps: usize,
+    /// Output format.
+    #[arg(long, value_enum)]
+    pub format: Format,
+}
+
+const FLAGS: &[&str] = &["amplitude", "frequency", "voltage", "duration", "dt", "substeps"];
+
+/// Runs `mrdamp damper`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let test = DamperTest {
+        damper: damper_test::preset(&a.model).map_err(|e| CliError::from_core(e, FLAGS))?,
+        motion: Sine { amplitude: a.amplitude, frequency: a.frequency },
+        voltage: a.voltage,
+        sim: SimConfig { dt: a.dt, substeps: a.substeps, duration: a.duration, ..SimConfig::default() },
+    };
+    let result = damper_test::run(&test).map_err(|e| CliError::from_core(e, FLAGS))?;
+    match a.format {
+        Format::Json => {
+            print_json(&serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics }))
+        }
+        Format::Csv => {
+            let r = &result.record;
+            let mut out = std::io::stdout().lock();
+            let cols = ["t", "x", "xdot", "voltage", "force"].map(|c| r.column(c).unwrap_or(&[]));
+            writeln!(out, "t,x,xdot,v,force")?;
+            let rows = cols[0].iter().zip(cols[1]).zip(cols[2]).zip(cols[3]).zip(cols[4]);
+            for ((((t, x), xdot), v), f) in rows {
+                writeln!(out, "{t},{x},{xdot},{v},{f}")?;
+            }
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,30 @@
+//! The subcommands. Each lives in its own module with `Args` and `run`; register new ones
+//! here (a variant and a dispatch arm).
+
+use clap::Subcommand;
+
+use crate::error::CliError;
+
+pub mod damper;
+pub mod reproduce;
+pub mod simulate;
+
+/// The subcommands of `mrdamp`.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Simulate a quarter car or a seat on a road with a suspension.
+    Simulate(simulate::Args),
+    /// Drive a damper model with x = A·sin(2πft) at a constant voltage.
+    Damper(damper::Args),
+    /// Run every thesis study on the built-in defaults, print the tables, write the report.
+    Reproduce(reproduce::Args),
+}
+
+/// Runs a subcommand.
+pub fn dispatch(command: Command) -> Result<(), CliError> {
+    match command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Damper(a) => damper::run(a),
+        Command::Reproduce(a) => reproduce::run(a),
+    }
+}

@@ -1,0 +1,52 @@
+//! Output helpers: atomic files, JSON on stdout.
+
+use std::fs;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+use crate::error::CliError;
+
+/// Writes `path` atomically: the content goes to a temporary file beside it, which is renamed
+/// over `path` only when `write` succeeds; on failure nothing is left behind.
+pub fn write_atomic(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(CliError::usage(
+            "--out",
+            path.display(),
+            format!("directory {} does not exist", dir.display()),
+        ));
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    if name.is_empty() {
+        return Err(CliError::usage("--out", path.display(), "must name a file"));
+    }
+    let tmp: PathBuf = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let mut w = BufWriter::new(fs::File::create(&tmp)?);
+        write(&mut w)?;
+        w.flush()?;
+        w.into_inner().map_err(|e| e.into_error())?.sync_all()
+    })();
+    match result {
+        Ok(()) => fs::rename(&tmp, path)
+            .with_context(|| format!("renaming into {}", path.display()))
+            .map_err(CliError::Other),
+        Err(e) => {
+            let _ = fs::remove_file(&tmp);
+            Err(CliError::Other(anyhow::Error::new(e).context(format!("writing {}", path.display()))))
+        }
+    }
+}
+
+/// Prints a value as pretty JSON on stdout.
+pub fn print_json<T: serde::Serialize>(value: &T) -> Result<(), CliError> {
+    let text = serde_json::to_string_pretty(value).context("serialising JSON")?;
+    println!("{text}");
+    Ok(())
+}

@@ -1,0 +1,8 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+pub mod damper_test;
+pub mod passive;
+pub mod reproduce;
+pub mod scenario;
+pub mod thesis;

@@ -1,0 +1,218 @@
+//! One closed-loop run: a plant on a road with a named suspension, and its metrics.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::str::FromStr;
+
+use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams};
+use mrdamp_core::{ConstantVoltage, Error, NoController, Plant, Road};
+use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
+use mrdamp_road::{PrescribedMotion, RoadSpec};
+use mrdamp_signal::Metrics;
+use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
+use serde::{Deserialize, Serialize};
+
+/// Which plant to simulate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlantKind {
+    /// The quarter car of eqs 6.1–6.3 (Table 6.1).
+    QuarterCar,
+    /// The seat of eqs 7.1–7.2 on the body of a separately solved quarter car.
+    Seat,
+}
+
+impl PlantKind {
+    /// The command-line names.
+    pub const NAMES: &'static [&'static str] = &["quarter-car", "seat"];
+}
+
+impl FromStr for PlantKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        match s {
+            "quarter-car" => Ok(Self::QuarterCar),
+            "seat" => Ok(Self::Seat),
+            _ => Err(Error::invalid("plant", s, format!("must be one of {}", Self::NAMES.join(", ")))),
+        }
+    }
+}
+
+/// A suspension: what produces the damper force and how it is commanded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Suspension {
+    /// Conventional passive: the linear viscous damper (980 N·s/m for the quarter car,
+    /// Table 6.1; 830 N·s/m for the seat, section 7.2).
+    Passive,
+    /// MR passive: the Table 4.1 modified Bouc-Wen damper with its current driver off (0 V).
+    MrPassive,
+}
+
+impl Suspension {
+    /// The command-line names.
+    pub const NAMES: &'static [&'static str] = &["passive", "mr-passive"];
+}
+
+impl fmt::Display for Suspension {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Passive => "passive",
+            Self::MrPassive => "mr-passive",
+        })
+    }
+}
+
+impl FromStr for Suspension {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        match s {
+            "passive" => Ok(Self::Passive),
+            "mr-passive" => Ok(Self::MrPassive),
+            _ => Err(Error::invalid("suspension", s, format!("must be one of {}", Self::NAMES.join(", ")))),
+        }
+    }
+}
+
+/// Everything that defines a run. Serialised as the `scenario` of `mrdamp simulate --format json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Scenario {
+    /// The plant.
+    pub plant: PlantKind,
+    /// The road under the quarter car (for the seat: under the quarter car beneath it).
+    pub road: RoadSpec,
+    /// The plant's own suspension (for the seat: the seat's).
+    pub suspension: Suspension,
+    /// For the seat: the suspension of the quarter car whose body is the seat's base.
+    pub base: Option<Suspension>,
+    /// Engine settings.
+    pub sim: SimConfig,
+    /// Quarter-car parameters (Table 6.1).
+    pub quarter_car: QuarterCarParams,
+    /// Seat parameters (section 7.2), for the seat plant.
+    pub seat: Option<SeatParams>,
+    /// The MR damper's parameters (Table 4.1), when an MR damper is fitted.
+    pub mr_damper: Option<ModifiedBoucWenParams>,
+}
+
+impl Scenario {
+    /// A scenario with the thesis parameters.
+    pub fn new(
+        plant: PlantKind,
+        road: RoadSpec,
+        suspension: Suspension,
+        base: Option<Suspension>,
+        sim: SimConfig,
+    ) -> Self {
+        let base = match plant {
+            PlantKind::QuarterCar => None,
+            PlantKind::Seat => Some(base.unwrap_or(Suspension::Passive)),
+        };
+        let uses_mr = suspension != Suspension::Passive || base.is_some_and(|b| b != Suspension::Passive);
+        Self {
+            plant,
+            road,
+            suspension,
+            base,
+            sim,
+            quarter_car: QuarterCarParams::table_6_1(),
+            seat: (plant == PlantKind::Seat).then(SeatParams::section_7_2),
+            mr_damper: uses_mr.then(ModifiedBoucWenParams::table_4_1),
+        }
+    }
+}
+
+/// The outcome of a run: the scenario, every signal's metrics, and the record itself.
+#[derive(Clone, Debug, Serialize)]
+pub struct ScenarioResult {
+    /// The resolved scenario.
+    pub scenario: Scenario,
+    /// PTP, RMS and max |·| of each reported signal, by name.
+    pub metrics: BTreeMap<String, Metrics>,
+    /// The time series (not serialised; written as CSV by the CLI).
+    #[serde(skip)]
+    pub record: Record,
+    /// The names of the reported signals, in order.
+    #[serde(skip)]
+    pub signals: Vec<String>,
+}
+
+/// Runs a plant on a road with a suspension; `passive` is the conventional damper.
+fn run_plant<P: Plant + Copy, R: Road>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    passive: LinearViscous,
+    mr: &ModifiedBoucWenParams,
+    sim: &SimConfig,
+) -> Result<Record, Error> {
+    match suspension {
+        Suspension::Passive => simulate(
+            &mut ClosedLoop {
+                plant,
+                damper: passive,
+                road,
+                system: NoController,
+                controller: ConstantVoltage(0.0),
+            },
+            sim,
+        ),
+        Suspension::MrPassive => simulate(
+            &mut ClosedLoop {
+                plant,
+                damper: ModifiedBoucWen::new(*mr)?,
+                road,
+                system: NoController,
+                controller: ConstantVoltage(0.0),
+            },
+            sim,
+        ),
+    }
+}
+
+/// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample.
+pub fn body_motion(record: &Record) -> Result<PrescribedMotion, Error> {
+    let col = |name: &str| {
+        record
+            .column(name)
+            .map(<[f64]>::to_vec)
+            .ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
+    };
+    PrescribedMotion::new(record.dt, col("x_b")?, col("xdot_b")?, col("body_acceleration")?)
+}
+
+/// Runs the scenario.
+pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
+    let sim = &scenario.sim;
+    sim.validate()?;
+    let road = scenario.road.build(sim.dt)?;
+    let quarter = QuarterCar::new(scenario.quarter_car)?;
+    let mr = scenario.mr_damper.unwrap_or(ModifiedBoucWenParams::table_4_1());
+    let (record, names) = match scenario.plant {
+        PlantKind::QuarterCar => {
+            let r = run_plant(quarter, road, scenario.suspension, LinearViscous::table_6_1(), &mr, sim)?;
+            (r, quarter.output_names())
+        }
+        PlantKind::Seat => {
+            let base_susp = scenario.base.unwrap_or(Suspension::Passive);
+            let body = run_plant(quarter, road, base_susp, LinearViscous::table_6_1(), &mr, sim)?;
+            let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
+            let base = body_motion(&body)?;
+            let r = run_plant(seat, base, scenario.suspension, LinearViscous::seat_section_7_2(), &mr, sim)?;
+            (r, seat.output_names())
+        }
+    };
+    let mut metrics = BTreeMap::new();
+    for name in names {
+        if let Some(c) = record.column(name) {
+            metrics.insert((*name).to_string(), Metrics::of(c));
+        }
+    }
+    Ok(ScenarioResult {
+        scenario: scenario.clone(),
+        metrics,
+        signals: names.iter().map(|s| (*s).to_string()).collect(),
+        record,
+    })
+}

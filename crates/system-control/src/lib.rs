@@ -1,0 +1,20 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+mod hooks;
+mod sliding;
+
+pub use hooks::{Groundhook, GroundhookParams, Hybrid, HybridParams, Skyhook, SkyhookParams};
+pub use sliding::{SlidingMode, SlidingModeParams};
+
+/// The signum with `sgn(0) = 0`: on the sliding surface (`S = 0`) no switching action.
+#[inline]
+pub(crate) fn sgn0(z: f64) -> f64 {
+    if z > 0.0 {
+        1.0
+    } else if z < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}

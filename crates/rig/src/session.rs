@@ -1,0 +1,228 @@
+//! The online rig: one sample at a time, for controllers and hardware-in-the-loop studies.
+
+use mrdamp_core::{DamperKinematics, Error, Result, StateVector, ensure_finite, ensure_range};
+use mrdamp_signal::{ChaCha8Rng, standard_normal, stream};
+use serde::{Deserialize, Serialize};
+
+use crate::config::VOLTAGE_RANGE;
+use crate::head::HeadSegment;
+use crate::{RigConfig, ThermalDamper};
+
+/// The random-stream name of the load-cell noise.
+pub const LOAD_CELL_STREAM: &str = "rig/load-cell";
+
+/// Any damper state beyond this magnitude (SI units) counts as divergence.
+const DIVERGENCE_LIMIT: f64 = 1e6;
+
+/// What the rig measures (and, for diagnostics, what truly happens) at one sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RigSample {
+    /// Sample index `k` (0 at the start).
+    pub index: u64,
+    /// Time `t_k = k·dt` (s).
+    pub time: f64,
+    /// The commanded displacement the head was sent towards (m).
+    pub x_command: f64,
+    /// Measured (LVDT, quantised) head displacement (m).
+    pub x: f64,
+    /// True head displacement (m).
+    pub x_true: f64,
+    /// True head velocity (m/s); with no actuator lag, the slope of the interval that ended
+    /// at this sample.
+    pub velocity: f64,
+    /// The voltage (V) held over the interval that ended at this sample (at `k = 0`, the
+    /// voltage the coil had settled at).
+    pub voltage: f64,
+    /// Measured (load-cell) force (N), positive resisting extension.
+    pub force: f64,
+    /// The damper model's true force (N).
+    pub true_force: f64,
+    /// Surface temperature (°C).
+    pub temperature: f64,
+}
+
+/// The virtual test rig stepped one sample at a time.
+///
+/// Each [`RigSession::step`]`(x_command, voltage)` runs one sample interval `dt`: the
+/// command ramps linearly from the previous command to `x_command`, the head follows it
+/// through the first-order lag (τ = `actuator_tau`), `voltage` is held, the damper's states
+/// are integrated by RK4 with `substeps` sub-steps, and the sample at the end of the interval
+/// is returned: the head position through the LVDT (quantised), the force through the load
+/// cell (true force + white Gaussian noise of σ = `noise_fraction · full_scale_force`, from
+/// the stream `rig/load-cell` of the config's seed, one draw per sample even when σ = 0).
+/// With the ideal config the head reaches `x_command` exactly at the end of the interval.
+#[derive(Clone, Debug)]
+pub struct RigSession<D: ThermalDamper> {
+    config: RigConfig,
+    base: D,
+    damper: D,
+    state: D::State,
+    rng: ChaCha8Rng,
+    command: f64,
+    head: f64,
+    last: RigSample,
+}
+
+impl<D: ThermalDamper> RigSession<D> {
+    /// A session with the head at rest at `x0` (m) and the coil settled at `v0` (V); `base`
+    /// is the damper at the temperature law's reference temperature, put at the config's
+    /// temperature by [`ThermalDamper::at_temperature`].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for an invalid config, `x0` not finite, `v0` outside
+    /// [0, 5] V, a damper the law cannot scale, or sub-steps too coarse for its fastest rate
+    /// at `max_speed`.
+    pub fn new(config: RigConfig, base: D, x0: f64, v0: f64) -> Result<Self> {
+        config.validate()?;
+        ensure_finite("x0", x0)?;
+        ensure_range("v0", v0, VOLTAGE_RANGE.0, VOLTAGE_RANGE.1, "V")?;
+        let damper = base.at_temperature(&config.temperature_law, config.temperature)?;
+        config.check_stability(damper.max_rate(config.max_speed))?;
+        let state = damper.rest_state(x0, v0);
+        let mut s = Self {
+            config,
+            base,
+            damper,
+            state,
+            rng: stream(config.seed, LOAD_CELL_STREAM),
+            command: x0,
+            head: x0,
+            last: RigSample::default(),
+        };
+        let true_force = s.damper.force(&s.state, DamperKinematics { x: x0, xdot: 0.0 }, v0);
+        s.last = s.measure(0, x0, x0, 0.0, v0, true_force);
+        Ok(s)
+    }
+
+    fn measure(
+        &mut self,
+        index: u64,
+        x_command: f64,
+        x_true: f64,
+        velocity: f64,
+        voltage: f64,
+        f: f64,
+    ) -> RigSample {
+        let noise = standard_normal(&mut self.rng) * self.config.noise_std();
+        let q = self.config.displacement_resolution;
+        let x = if q > 0.0 { (x_true / q).round() * q } else { x_true };
+        RigSample {
+            index,
+            time: index as f64 * self.config.dt,
+            x_command,
+            x,
+            x_true,
+            velocity,
+            voltage,
+            force: f + noise,
+            true_force: f,
+            temperature: self.config.temperature,
+        }
+    }
+
+    /// Runs one sample interval towards `x_command` (m) with `voltage` (V) held, and returns
+    /// the sample at its end.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] when `x_command` is not finite or `voltage` is outside
+    /// [0, 5] V, or the command ramps faster than `max_speed` (the session is unchanged);
+    /// [`Error::Diverged`] when a damper state becomes non-finite or exceeds 10⁶ (the
+    /// session should then be dropped).
+    pub fn step(&mut self, x_command: f64, voltage: f64) -> Result<RigSample> {
+        ensure_finite("x_command", x_command)?;
+        ensure_range("voltage", voltage, VOLTAGE_RANGE.0, VOLTAGE_RANGE.1, "V")?;
+        let dt = self.config.dt;
+        let speed = (x_command - self.command).abs() / dt;
+        if speed > self.config.max_speed * (1.0 + 1e-12) {
+            return Err(Error::invalid(
+                "x_command",
+                x_command,
+                format!(
+                    "moves {:.3e} m from the previous command {} m in one sample ({speed:.3} m/s); \
+                     the actuator follows at most max_speed = {} m/s",
+                    x_command - self.command,
+                    self.command,
+                    self.config.max_speed
+                ),
+            ));
+        }
+        let seg =
+            HeadSegment::new(self.command, x_command, self.head - self.command, dt, self.config.actuator_tau);
+        let (x_start, v_start) = seg.at(0.0);
+        self.damper.on_sample(&mut self.state, DamperKinematics { x: x_start, xdot: v_start }, voltage);
+        let n = self.config.substeps;
+        let h = self.config.step();
+        for j in 0..n {
+            self.state = self.rk4(&seg, j as f64 * h, h, voltage);
+        }
+        let index = self.last.index + 1;
+        let time = index as f64 * dt;
+        self.check(time)?;
+        let (x, xdot) = seg.at(dt);
+        let f = self.damper.force(&self.state, DamperKinematics { x, xdot }, voltage);
+        self.command = x_command;
+        self.head = x;
+        self.last = self.measure(index, x_command, x, xdot, voltage, f);
+        Ok(self.last)
+    }
+
+    #[inline]
+    fn rk4(&self, seg: &HeadSegment, th: f64, h: f64, v: f64) -> D::State {
+        let kin = |th: f64| {
+            let (x, xdot) = seg.at(th);
+            DamperKinematics { x, xdot }
+        };
+        let (k0, km, k1) = (kin(th), kin(th + 0.5 * h), kin(th + h));
+        let y = &self.state;
+        let d1 = self.damper.evaluate(y, k0, v).derivative;
+        let d2 = self.damper.evaluate(&y.add_scaled(0.5 * h, &d1), km, v).derivative;
+        let d3 = self.damper.evaluate(&y.add_scaled(0.5 * h, &d2), km, v).derivative;
+        let d4 = self.damper.evaluate(&y.add_scaled(h, &d3), k1, v).derivative;
+        y.add_scaled(h / 6.0, &d1).add_scaled(h / 3.0, &d2).add_scaled(h / 3.0, &d3).add_scaled(h / 6.0, &d4)
+    }
+
+    fn check(&self, time: f64) -> Result<()> {
+        for i in 0..D::State::LEN {
+            let v = self.state.get(i);
+            if !v.is_finite() || v.abs() > DIVERGENCE_LIMIT {
+                let state =
+                    self.damper.state_names().get(i).map_or_else(|| format!("state[{i}]"), |s| s.to_string());
+                return Err(Error::Diverged { time, state, value: v });
+            }
+        }
+        Ok(())
+    }
+
+    /// Puts the damper at another surface temperature (°C) from the next sample on; its
+    /// internal states carry over.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a temperature outside the rig's range or a damper
+    /// the sub-steps cannot integrate stably at it (the session is unchanged).
+    pub fn set_temperature(&mut self, celsius: f64) -> Result<()> {
+        let config = self.config.at_temperature(celsius);
+        config.validate()?;
+        let damper = self.base.at_temperature(&config.temperature_law, celsius)?;
+        config.check_stability(damper.max_rate(config.max_speed))?;
+        self.config = config;
+        self.damper = damper;
+        Ok(())
+    }
+
+    /// The latest sample (the initial one before any step).
+    pub fn last(&self) -> &RigSample {
+        &self.last
+    }
+    /// The settings (with the current temperature).
+    pub fn config(&self) -> &RigConfig {
+        &self.config
+    }
+    /// The damper at the current temperature.
+    pub fn damper(&self) -> &D {
+        &self.damper
+    }
+    /// The damper's internal states.
+    pub fn state(&self) -> &D::State {
+        &self.state
+    }
+}

@@ -7,6 +7,7 @@ use crate::error::CliError;
 
 pub mod damper;
 pub mod reproduce;
+pub mod rig;
 pub mod simulate;
 
 /// The subcommands of `mrdamp`.
@@ -18,6 +19,8 @@ pub enum Command {
     Damper(damper::Args),
     /// Run every thesis study on the built-in defaults, print the tables, write the report.
     Reproduce(reproduce::Args),
+    /// Generate a test record (Table 5.1 training, Table 5.2 validation) on the virtual rig.
+    Rig(rig::Args),
 }
 
 /// Runs a subcommand.
@@ -26,5 +29,6 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Simulate(a) => simulate::run(a),
         Command::Damper(a) => damper::run(a),
         Command::Reproduce(a) => reproduce::run(a),
+        Command::Rig(a) => rig::run(a),
     }
 }

@@ -1,0 +1,89 @@
+//! `mrdamp rig`: generate a test record on the virtual rig (thesis Tables 5.1, 5.2).
+
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use mrdamp_rig::{Program, Rig, RigConfig, sidecar_path, write_record};
+use mrdamp_signal::{max_abs, rms};
+
+use crate::error::CliError;
+use crate::output::print_json;
+
+/// The records `mrdamp rig` generates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RecordKind {
+    /// Table 5.1: the 50 s training record.
+    Training,
+    /// Table 5.2 set 1: A = 0.008 m, V = 3 V, 2 s.
+    #[value(name = "validation-1")]
+    Validation1,
+    /// Table 5.2 set 2: A = 0.003 m, v = 2 + 2 sin(2π·2t), 2 s.
+    #[value(name = "validation-2")]
+    Validation2,
+    /// Table 5.2 set 3: A = 0.0025 m, v = GWN(0–2 Hz, ±2.5 V) + 2 V, 2 s.
+    #[value(name = "validation-3")]
+    Validation3,
+}
+
+/// Arguments of `mrdamp rig`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Which record.
+    #[arg(long, value_enum)]
+    pub record: RecordKind,
+    /// Damper surface temperature (°C), within [-40, 150]; the temperature law is
+    /// calibrated on 0–60 °C.
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
+    pub temperature: f64,
+    /// Seed of the program's noise signals and of the load-cell noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Switch load-cell noise, displacement quantisation and actuator lag off.
+    #[arg(long)]
+    pub ideal: bool,
+    /// Output CSV (`t,x,v,force,temperature`); the generator settings go to the same path
+    /// with the extension `.json`.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+const FLAGS: &[&str] = &["temperature", "seed", "out"];
+
+/// Runs `mrdamp rig`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let core = |e| CliError::from_core(e, FLAGS);
+    let dir = a.out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(CliError::usage(
+            "--out",
+            a.out.display(),
+            format!("directory {} does not exist", dir.display()),
+        ));
+    }
+    if a.out.file_name().is_none() {
+        return Err(CliError::usage("--out", a.out.display(), "must name a file"));
+    }
+    let base = if a.ideal { RigConfig::ideal() } else { RigConfig::default() };
+    let config = base.at_temperature(a.temperature).with_seed(a.seed);
+    let program = match a.record {
+        RecordKind::Training => Program::table_5_1(a.seed),
+        RecordKind::Validation1 => Program::validation(1, a.seed),
+        RecordKind::Validation2 => Program::validation(2, a.seed),
+        RecordKind::Validation3 => Program::validation(3, a.seed),
+    }
+    .map_err(core)?;
+    let rig = Rig::new(config).map_err(core)?;
+    let record = rig.run(&program).map_err(core)?;
+    write_record(&a.out, &record, &rig.settings(&program)).map_err(core)?;
+    print_json(&serde_json::json!({
+        "record": program.spec().name(),
+        "out": a.out.display().to_string(),
+        "settings": sidecar_path(&a.out).display().to_string(),
+        "samples": record.len(),
+        "temperature": a.temperature,
+        "seed": a.seed,
+        "ideal": a.ideal,
+        "force_rms": rms(&record.force),
+        "force_max_abs": max_abs(&record.force),
+    }))
+}

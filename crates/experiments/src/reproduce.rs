@@ -71,14 +71,23 @@ pub fn markdown_table(rows: &[Comparison]) -> String {
         let p = r.printed.map_or("—".to_string(), |p| format!("{p}"));
         let d = r.relative_difference.map_or("—".to_string(), |d| format!("{:+.2} %", 100.0 * d));
         s.push_str(&format!(
-            "| {} | {} | {} | {p} | {:.4} | {d} |\n",
+            "| {} | {} | {} | {p} | {} | {d} |\n",
             r.system,
             r.signal,
             r.column.as_deref().unwrap_or(""),
-            r.reproduced
+            significant(r.reproduced, 5)
         ));
     }
     s
+}
+
+/// `x` with `digits` significant figures, in plain notation.
+pub fn significant(x: f64, digits: i32) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let decimals = (digits - 1 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
 }
 
 /// Improvement of `system` over `reference` as the thesis computes it: `(ref − sys)/ref`, a fraction.

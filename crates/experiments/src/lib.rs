@@ -4,5 +4,6 @@
 pub mod damper_test;
 pub mod passive;
 pub mod reproduce;
+pub mod rig_figures;
 pub mod scenario;
 pub mod thesis;

@@ -3,11 +3,12 @@
 use std::path::PathBuf;
 
 use clap::ValueEnum;
+use mrdamp_experiments::rig_figures::{RigFiguresConfig, fig_5_4, fig_5_17};
 use mrdamp_rig::{Program, Rig, RigConfig, sidecar_path, write_record};
 use mrdamp_signal::{max_abs, rms};
 
 use crate::error::CliError;
-use crate::output::print_json;
+use crate::output::{print_json, write_atomic};
 
 /// The records `mrdamp rig` generates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -25,12 +26,27 @@ pub enum RecordKind {
     Validation3,
 }
 
+/// The thesis figures `mrdamp rig --figure` draws from rig records.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FigureKind {
+    /// Fig 5.4: time histories of the Table 5.1 training record.
+    #[value(name = "5.4")]
+    Fig54,
+    /// Fig 5.17: validation set 1 at 0, 20, 40, 60 °C (history, zoom, F–x and F–ẋ loops).
+    #[value(name = "5.17")]
+    Fig517,
+}
+
 /// Arguments of `mrdamp rig`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Which record.
+    #[arg(long, value_enum, required_unless_present = "figure", conflicts_with = "figure")]
+    pub record: Option<RecordKind>,
+    /// Draw a thesis figure from rig records instead (SVG to --out; --temperature is
+    /// ignored by 5.17, which uses 0, 20, 40 and 60 °C).
     #[arg(long, value_enum)]
-    pub record: RecordKind,
+    pub figure: Option<FigureKind>,
     /// Damper surface temperature (°C), within [-40, 150]; the temperature law is
     /// calibrated on 0–60 °C.
     #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
@@ -42,7 +58,7 @@ pub struct Args {
     #[arg(long)]
     pub ideal: bool,
     /// Output CSV (`t,x,v,force,temperature`); the generator settings go to the same path
-    /// with the extension `.json`.
+    /// with the extension `.json`. With --figure, the SVG file.
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -65,7 +81,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     let base = if a.ideal { RigConfig::ideal() } else { RigConfig::default() };
     let config = base.at_temperature(a.temperature).with_seed(a.seed);
-    let program = match a.record {
+    let record = match (a.record, a.figure) {
+        (_, Some(figure)) => return draw(figure, config, &a),
+        (Some(r), None) => r,
+        (None, None) => return Err(CliError::usage("--record", "(none)", "give --record or --figure")),
+    };
+    let program = match record {
         RecordKind::Training => Program::table_5_1(a.seed),
         RecordKind::Validation1 => Program::validation(1, a.seed),
         RecordKind::Validation2 => Program::validation(2, a.seed),
@@ -86,4 +107,24 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "force_rms": rms(&record.force),
         "force_max_abs": max_abs(&record.force),
     }))
+}
+
+/// Draws a figure to `--out` and prints its summary as JSON.
+fn draw(figure: FigureKind, rig: RigConfig, a: &Args) -> Result<(), CliError> {
+    let core = |e| CliError::from_core(e, FLAGS);
+    let cfg = RigFiguresConfig { rig, seed: a.seed, ..RigFiguresConfig::default() };
+    let (svg, summary) = match figure {
+        FigureKind::Fig54 => {
+            let f = fig_5_4(&cfg).map_err(core)?;
+            let json = serde_json::json!({ "figure": "5.4", "summary": &f });
+            (f.svg, json)
+        }
+        FigureKind::Fig517 => {
+            let f = fig_5_17(&cfg).map_err(core)?;
+            let json = serde_json::json!({ "figure": "5.17", "rows": &f.rows });
+            (f.svg, json)
+        }
+    };
+    write_atomic(&a.out, |w| w.write_all(svg.as_bytes()))?;
+    print_json(&summary)
 }

@@ -1,0 +1,213 @@
+//! A trained (or initialised) NARX network: structure, normalisation, weights, provenance.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use mrdamp_core::Error;
+use serde::{Deserialize, Serialize};
+
+use crate::mlp::Mlp;
+use crate::narx::{Feedback, NarxSpec, NarxState, Normalisation};
+
+/// Where a network's weights came from: enough to retrain it bit for bit.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    /// The training data, in words (e.g. `rig table_5_1, seed 1, 20 °C`).
+    pub data: String,
+    /// Machine-readable data settings (e.g. the rig's generator settings), if any.
+    #[serde(default)]
+    pub data_settings: serde_json::Value,
+    /// The seed of the weight initialisation and of any training noise.
+    pub seed: u64,
+    /// Total Levenberg–Marquardt iterations over all stages.
+    pub iterations: usize,
+    /// The training stages, in order.
+    #[serde(default)]
+    pub stages: Vec<StageSummary>,
+    /// Named errors (NRMSE fractions unless the name says otherwise), e.g.
+    /// `train_one_step_nrmse`, `train_free_run_nrmse`, `validation_1_free_run_nrmse`.
+    #[serde(default)]
+    pub errors: BTreeMap<String, f64>,
+    /// What wrote the file, e.g. `cargo xtask train-networks`.
+    #[serde(default)]
+    pub generated_by: String,
+}
+
+/// One training stage's settings and outcome.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StageSummary {
+    /// `series-parallel` or `parallel`.
+    pub mode: String,
+    /// Segment length (samples) of a parallel stage; 0 for series-parallel.
+    pub segment: usize,
+    /// Iterations run.
+    pub iterations: usize,
+    /// Why it stopped.
+    pub stop: String,
+    /// Mean squared error (normalised units) on the training part at the end.
+    pub train_mse: f64,
+    /// Best mean squared error (normalised units) on the early-stopping validation part
+    /// (`None` without a split).
+    pub validation_mse: Option<f64>,
+    /// The per-iteration log.
+    #[serde(default)]
+    pub log: Vec<crate::lm::IterationLog>,
+}
+
+/// A NARX network (thesis sections 5.4–5.5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Narx {
+    /// Structure.
+    pub spec: NarxSpec,
+    /// Z-score normalisation of the training set, stored with the weights.
+    pub normalisation: Normalisation,
+    /// The perceptron, in normalised units.
+    pub mlp: Mlp,
+    /// Where it came from.
+    #[serde(default)]
+    pub provenance: Provenance,
+}
+
+impl Narx {
+    /// A network with the given structure and normalisation and all weights zero.
+    ///
+    /// # Errors
+    /// When the spec or the normalisation is invalid.
+    pub fn zeros(spec: NarxSpec, normalisation: Normalisation) -> Result<Self, Error> {
+        spec.validate()?;
+        normalisation.validate()?;
+        let mlp = Mlp::zeros(&spec.layer_sizes())?;
+        Ok(Self { spec, normalisation, mlp, provenance: Provenance::default() })
+    }
+
+    /// Checks the spec, the normalisation and that the weights fit the spec.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.spec.validate()?;
+        self.normalisation.validate()?;
+        self.mlp.validate()?;
+        if self.mlp.sizes != self.spec.layer_sizes() {
+            return Err(Error::invalid(
+                "mlp.sizes",
+                format!("{:?}", self.mlp.sizes),
+                format!("must be {:?} for this spec", self.spec.layer_sizes()),
+            ));
+        }
+        Ok(())
+    }
+
+    /// A fresh run state with zero initial conditions.
+    pub fn state(&self) -> NarxState {
+        NarxState::new(&self.spec, &self.mlp)
+    }
+
+    /// One free-run step, allocation-free (≈ 0.5 µs for the 595-weight network).
+    ///
+    /// `exogenous = [e0_k, x_k]` in physical units: `[v_k (V), x_k (m)]` for a direct network,
+    /// `[F_k (N), x_k (m)]` for an inverse one. The sample enters the tapped delay lines, the
+    /// network evaluates eq 5.3 and returns its prediction of the *next* output `ŷ_{k+1}`
+    /// (`F̂_{k+1}` in N or `v̂_{k+1}` in V), which is also pushed into the output taps — so
+    /// calling `step` repeatedly runs the network in parallel (free-run, RNN) mode. For
+    /// series-parallel (FNN) use call [`Narx::observe`] with the measured `y_{k+1}` before the
+    /// next step.
+    #[inline]
+    pub fn step(&self, state: &mut NarxState, exogenous: [f64; 2]) -> f64 {
+        let n = &self.normalisation;
+        state.push_exogenous(n.to_norm(0, exogenous[0]), n.to_norm(1, exogenous[1]));
+        let y = self.mlp.forward(&state.p, &mut state.scratch);
+        state.push_output(y);
+        n.from_norm(2, y)
+    }
+
+    /// Replaces the newest output tap (the last prediction) by the measured output `y`
+    /// (physical units): the series-parallel feed of an FNN.
+    #[inline]
+    pub fn observe(&self, state: &mut NarxState, y: f64) {
+        state.set_newest_output(self.normalisation.to_norm(2, y));
+    }
+
+    /// Free-run prediction over a record: `out[0]` is the initial condition (the training
+    /// mean), `out[k+1] = step([e0_k, x_k])`. Every network runs on its own output here.
+    ///
+    /// # Errors
+    /// When the slices differ in length.
+    pub fn free_run(&self, e0: &[f64], x: &[f64]) -> Result<Vec<f64>, Error> {
+        check_len(e0.len(), x.len(), x.len())?;
+        let mut st = self.state();
+        let mut out = Vec::with_capacity(e0.len());
+        if !e0.is_empty() {
+            out.push(self.normalisation.mean[2]);
+        }
+        for k in 0..e0.len().saturating_sub(1) {
+            out.push(self.step(&mut st, [e0[k], x[k]]));
+        }
+        Ok(out)
+    }
+
+    /// One-step-ahead prediction (series-parallel): like [`Narx::free_run`] but the output
+    /// taps hold the measured `y` (`y[0..=k]` when predicting `out[k+1]`).
+    ///
+    /// # Errors
+    /// When the slices differ in length.
+    pub fn one_step(&self, e0: &[f64], x: &[f64], y: &[f64]) -> Result<Vec<f64>, Error> {
+        check_len(e0.len(), x.len(), y.len())?;
+        let mut st = self.state();
+        let mut out = Vec::with_capacity(e0.len());
+        if !e0.is_empty() {
+            out.push(self.normalisation.mean[2]);
+        }
+        for k in 0..e0.len().saturating_sub(1) {
+            self.observe(&mut st, y[k]);
+            out.push(self.step(&mut st, [e0[k], x[k]]));
+        }
+        Ok(out)
+    }
+
+    /// The network's own mode of use: one-step for an FNN, free-run for an RNN.
+    ///
+    /// # Errors
+    /// When the slices differ in length.
+    pub fn predict(&self, e0: &[f64], x: &[f64], y: &[f64]) -> Result<Vec<f64>, Error> {
+        match self.spec.feedback {
+            Feedback::SeriesParallel => self.one_step(e0, x, y),
+            Feedback::Parallel => self.free_run(e0, x),
+        }
+    }
+
+    /// The network as pretty JSON.
+    ///
+    /// # Errors
+    /// Only if serialisation fails (non-string map keys; not expected).
+    pub fn to_json(&self) -> Result<String, Error> {
+        serde_json::to_string_pretty(self).map_err(|e| Error::data("network", e.to_string()))
+    }
+
+    /// A network from JSON, validated.
+    ///
+    /// # Errors
+    /// [`Error::Data`] for malformed JSON, [`Error::InvalidParameter`] for invalid contents.
+    pub fn from_json(source_name: &str, s: &str) -> Result<Self, Error> {
+        let n: Self = serde_json::from_str(s).map_err(|e| Error::data(source_name, e.to_string()))?;
+        n.validate()?;
+        Ok(n)
+    }
+
+    /// Reads and validates a network file.
+    ///
+    /// # Errors
+    /// [`Error::Data`] when the file cannot be read or parsed.
+    pub fn load(path: &Path) -> Result<Self, Error> {
+        let name = path.display().to_string();
+        let s = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
+        Self::from_json(&name, &s)
+    }
+}
+
+fn check_len(a: usize, b: usize, c: usize) -> Result<(), Error> {
+    if a != b || a != c {
+        return Err(Error::invalid("record lengths", format!("{a}, {b}, {c}"), "must be equal (samples)"));
+    }
+    Ok(())
+}

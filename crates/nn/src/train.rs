@@ -1,0 +1,211 @@
+//! Training a NARX network: seeded Nguyen–Widrow initialisation, a series-parallel LM fit,
+//! then (for an RNN) closed-loop LM stages over segments of growing length with derivatives
+//! through the recurrence.
+
+use mrdamp_core::Error;
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+
+use crate::data::DamperRecord;
+use crate::lm::{LmConfig, levenberg_marquardt};
+use crate::mlp::Mlp;
+use crate::narx::{Feedback, NarxSpec, Normalisation};
+use crate::network::{Narx, Provenance, StageSummary};
+use crate::problem::{Mode, NormData, Problem, split};
+
+/// One closed-loop (parallel) training stage.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParallelStage {
+    /// Segment length (samples): each segment starts from the recorded outputs and then runs
+    /// on the network's own outputs for this many steps.
+    pub segment: usize,
+    /// LM iteration cap of the stage.
+    pub iterations: usize,
+}
+
+/// Training settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainConfig {
+    /// Seed of the initial weights and of the fed-back noise.
+    pub seed: u64,
+    /// LM iterations of the series-parallel (teacher-forced) stage.
+    pub series_parallel_iterations: usize,
+    /// Standard deviation (normalised units) of Gaussian noise added to the fed-back output
+    /// taps in the series-parallel stage of an RNN (0 for none); it makes the start of the
+    /// closed-loop stages less fragile. Never applied to an FNN.
+    pub feedback_noise: f64,
+    /// Closed-loop stages of an RNN, in order (ignored for an FNN).
+    pub parallel_stages: Vec<ParallelStage>,
+    /// Fraction of the record held out for early stopping (blocks spread evenly).
+    pub validation_fraction: f64,
+    /// Block length (samples) of the hold-out split.
+    pub validation_block: usize,
+    /// LM settings (its `max_iterations` is replaced by each stage's cap).
+    pub lm: LmConfig,
+    /// Threads for the `JᵀJ` products (1 = sequential, 2 = two halves of the output;
+    /// results are bit-identical either way).
+    pub threads: usize,
+}
+
+impl TrainConfig {
+    /// Settings for the full-size networks: 60 series-parallel iterations, then closed-loop
+    /// stages of 20, 100, 500 and 2000 samples.
+    pub fn standard(seed: u64) -> Self {
+        Self {
+            seed,
+            series_parallel_iterations: 60,
+            feedback_noise: 0.02,
+            parallel_stages: vec![
+                ParallelStage { segment: 20, iterations: 15 },
+                ParallelStage { segment: 100, iterations: 20 },
+                ParallelStage { segment: 500, iterations: 25 },
+                ParallelStage { segment: 2000, iterations: 40 },
+            ],
+            validation_fraction: 0.15,
+            validation_block: 1000,
+            lm: LmConfig::default(),
+            threads: 2,
+        }
+    }
+
+    /// Checks fractions, block length and thread count.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        mrdamp_core::ensure_range("validation_fraction", self.validation_fraction, 0.0, 0.5, "fraction")?;
+        mrdamp_core::ensure_non_negative("feedback_noise", self.feedback_noise, "normalised units")?;
+        if self.validation_block == 0 {
+            return Err(Error::invalid("validation_block", 0, "must be >= 1 (samples)"));
+        }
+        if let Some(s) = self.parallel_stages.iter().find(|s| s.segment == 0) {
+            return Err(Error::invalid("parallel_stages.segment", s.segment, "must be >= 1 (samples)"));
+        }
+        Ok(())
+    }
+}
+
+/// Trains a network of structure `spec` on `record` (Δ must equal `spec.dt`); `data` names
+/// the record for the provenance.
+///
+/// # Errors
+/// Invalid spec, config or record (too short, constant channel, wrong Δ).
+pub fn train(spec: NarxSpec, record: &DamperRecord, data: &str, cfg: &TrainConfig) -> Result<Narx, Error> {
+    spec.validate()?;
+    cfg.validate()?;
+    record.validate()?;
+    if (record.dt - spec.dt).abs() > 1e-9 * spec.dt {
+        return Err(Error::invalid(
+            "record.dt",
+            record.dt,
+            format!("must equal the network's dt = {} s", spec.dt),
+        ));
+    }
+    let min_len = 4 * spec.inputs().max(cfg.validation_block.min(100));
+    if record.len() < min_len {
+        return Err(Error::invalid("record.len", record.len(), format!("must be >= {min_len} samples")));
+    }
+    let (e0, x, y) = record.channels(spec.direction);
+    let norm = Normalisation::fit(e0, x, y)?;
+    let mut net = Narx::zeros(spec, norm)?;
+    nguyen_widrow(&mut net.mlp, cfg.seed);
+
+    let yn: Vec<f64> = y.iter().map(|&v| norm.to_norm(2, v)).collect();
+    let mut nd = NormData {
+        e0: e0.iter().map(|&v| norm.to_norm(0, v)).collect(),
+        x: x.iter().map(|&v| norm.to_norm(1, v)).collect(),
+        y_fb: yn.clone(),
+        y: yn,
+    };
+    let rnn = net.spec.feedback == Feedback::Parallel;
+    if rnn && cfg.feedback_noise > 0.0 {
+        let mut rng = mrdamp_signal::stream(cfg.seed, "nn-feedback-noise");
+        for (fb, t) in nd.y_fb.iter_mut().zip(&nd.y) {
+            *fb = t + cfg.feedback_noise * mrdamp_signal::standard_normal(&mut rng);
+        }
+    }
+    let n_pred = record.len() - 1;
+    let mut stages = Vec::new();
+    let mut iterations = 0;
+    let mut run =
+        |mode: Mode, seg: usize, iters: usize, nd: &NormData, mlp: &mut Mlp, stages: &mut Vec<_>| {
+            let (train, val) = split(n_pred, cfg.validation_block, cfg.validation_fraction, seg);
+            let problem = Problem {
+                n_exo: net.spec.exogenous_taps,
+                n_out: net.spec.output_taps,
+                data: nd,
+                train,
+                val,
+                mode,
+                threads: cfg.threads,
+            };
+            let lm = LmConfig { max_iterations: iters, ..cfg.lm.clone() };
+            let label = match mode {
+                Mode::SeriesParallel => "series-parallel".to_string(),
+                Mode::Parallel => format!("parallel/{seg}"),
+            };
+            let r = levenberg_marquardt(&problem, mlp, &lm, &label);
+            iterations += r.iterations;
+            stages.push(StageSummary {
+                mode: if mode == Mode::Parallel { "parallel".into() } else { "series-parallel".into() },
+                segment: if mode == Mode::Parallel { seg } else { 0 },
+                iterations: r.iterations,
+                stop: r.stop,
+                train_mse: r.train_mse,
+                validation_mse: r.validation_mse,
+                log: r.log,
+            });
+        };
+    run(
+        Mode::SeriesParallel,
+        cfg.validation_block,
+        cfg.series_parallel_iterations,
+        &nd,
+        &mut net.mlp,
+        &mut stages,
+    );
+    if rnn {
+        nd.y_fb.clone_from(&nd.y);
+        for st in &cfg.parallel_stages {
+            run(Mode::Parallel, st.segment, st.iterations, &nd, &mut net.mlp, &mut stages);
+        }
+    }
+    let one = net.one_step(e0, x, y)?;
+    let free = net.free_run(e0, x)?;
+    let mut prov =
+        Provenance { data: data.to_string(), seed: cfg.seed, iterations, stages, ..Provenance::default() };
+    prov.errors.insert("train_one_step_nrmse".into(), mrdamp_signal::nrmse(&one[1..], &y[1..])?);
+    prov.errors.insert("train_free_run_nrmse".into(), mrdamp_signal::nrmse(&free[1..], &y[1..])?);
+    net.provenance = prov;
+    Ok(net)
+}
+
+/// Nguyen–Widrow initialisation of every tanh layer (row norms `0.7·S^(1/R)`, biases spread
+/// over `±` that), small uniform output weights; seeded by the stream `nn-init`.
+pub fn nguyen_widrow(mlp: &mut Mlp, seed: u64) {
+    let mut rng = mrdamp_signal::stream(seed, "nn-init");
+    let nl = mlp.sizes.len() - 1;
+    let mut off = 0;
+    for l in 1..=nl {
+        let (nin, nout) = (mlp.sizes[l - 1], mlp.sizes[l]);
+        let (w, rest) = mlp.weights[off..].split_at_mut(nout * nin);
+        let b = &mut rest[..nout];
+        if l < nl {
+            let beta = 0.7 * (nout as f64).powf(1.0 / nin as f64);
+            for i in 0..nout {
+                let row = &mut w[i * nin..(i + 1) * nin];
+                row.iter_mut().for_each(|v| *v = rng.random_range(-1.0..1.0));
+                let norm = row.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+                row.iter_mut().for_each(|v| *v *= beta / norm);
+                // Biases evenly spread over [−β, β], as MATLAB's initnw, with a random sign.
+                let frac = if nout > 1 { 2.0 * i as f64 / (nout - 1) as f64 - 1.0 } else { 0.0 };
+                b[i] = beta * frac * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            }
+        } else {
+            let s = 1.0 / (nin as f64).sqrt();
+            w.iter_mut().for_each(|v| *v = s * rng.random_range(-1.0..1.0));
+            b.iter_mut().for_each(|v| *v = 0.0);
+        }
+        off += nout * (nin + 1);
+    }
+}

@@ -1,0 +1,76 @@
+//! Test helper: damper records made by simulating the Table 4.1 modified Bouc-Wen model under
+//! a prescribed displacement (linear between samples) and a held voltage, RK4 with 10
+//! sub-steps per 1 ms sample. No noise, no actuator lag: a clean stand-in for the rig.
+#![allow(dead_code, clippy::unwrap_used)]
+
+use mrdamp_bouc_wen::ModifiedBoucWen;
+use mrdamp_core::{Damper, DamperKinematics};
+use mrdamp_nn::DamperRecord;
+use mrdamp_signal::{band_limited_noise, stream};
+
+pub const DT: f64 = 1e-3;
+
+/// Force record of the damper driven by `x` (m) and `v` (V) at interval [`DT`].
+pub fn simulate(x: &[f64], v: &[f64]) -> DamperRecord {
+    let d = ModifiedBoucWen::table_4_1();
+    let mut s = d.rest_state(x[0], v[0]);
+    let sub = 10;
+    let h = DT / sub as f64;
+    let mut force = Vec::with_capacity(x.len());
+    force.push(d.force(&s, DamperKinematics { x: x[0], xdot: 0.0 }, v[0]));
+    for k in 1..x.len() {
+        let xdot = (x[k] - x[k - 1]) / DT;
+        let vk = v[k - 1];
+        for j in 0..sub {
+            let xa = x[k - 1] + xdot * (j as f64 * h);
+            let f = |s: &[f64; 3], xx: f64| d.evaluate(s, DamperKinematics { x: xx, xdot }, vk).derivative;
+            let add =
+                |a: &[f64; 3], b: &[f64; 3], c: f64| [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]];
+            let k1 = f(&s, xa);
+            let k2 = f(&add(&s, &k1, h / 2.0), xa + xdot * h / 2.0);
+            let k3 = f(&add(&s, &k2, h / 2.0), xa + xdot * h / 2.0);
+            let k4 = f(&add(&s, &k3, h), xa + xdot * h);
+            for i in 0..3 {
+                s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+        force.push(d.force(&s, DamperKinematics { x: x[k], xdot }, v[k]));
+    }
+    DamperRecord { dt: DT, x: x.to_vec(), v: v.to_vec(), force }
+}
+
+/// A shortened Table 5.1 record of `seconds` s (≥ 5): band-limited displacement 0–3 Hz,
+/// ±0.02 m; voltage band-limited 0–4 Hz, 2.5 ± 2.5 V for the first 60 %, then 5 V, 2.5 V,
+/// 0 V and 2.5 + 2.5 sin 4πt in equal parts, like Table 5.1.
+pub fn training(seconds: f64, seed: u64) -> DamperRecord {
+    let n = (seconds / DT).round() as usize;
+    let x = band_limited_noise(n, DT, 0.0, 3.0, 0.02, &mut stream(seed, "test-x")).unwrap();
+    let n_gwn = n * 6 / 10;
+    let g = band_limited_noise(n_gwn, DT, 0.0, 4.0, 2.5, &mut stream(seed, "test-v")).unwrap();
+    let q = (n - n_gwn) / 4;
+    let v: Vec<f64> = (0..n)
+        .map(|k| {
+            let t = k as f64 * DT;
+            if k < n_gwn {
+                2.5 + g[k]
+            } else if k < n_gwn + q {
+                5.0
+            } else if k < n_gwn + 2 * q {
+                2.5
+            } else if k < n_gwn + 3 * q {
+                0.0
+            } else {
+                2.5 + 2.5 * (4.0 * std::f64::consts::PI * t).sin()
+            }
+        })
+        .collect();
+    simulate(&x, &v)
+}
+
+/// Table 5.2 validation set 1-like record: `x = A sin 4πt` for 2 s at constant `volts`.
+pub fn sinusoid(amplitude: f64, volts: f64) -> DamperRecord {
+    let n = 2000;
+    let x: Vec<f64> =
+        (0..n).map(|k| amplitude * (4.0 * std::f64::consts::PI * k as f64 * DT).sin()).collect();
+    simulate(&x, &vec![volts; n])
+}

@@ -1,0 +1,379 @@
+//! The output-error fit: global differential evolution, then Levenberg–Marquardt.
+
+use std::collections::BTreeMap;
+use std::time::Instant;
+
+use mrdamp_bouc_wen::ParametricModel;
+use mrdamp_core::{Error, ensure_positive};
+use serde::{Deserialize, Serialize};
+
+use crate::de::{self, DeConfig};
+use crate::lm::{self, LmConfig};
+use crate::model::{
+    ModelKind, ParamSpec, Sign, Substeps, from_values, replay_model, specs, voltage_parameters,
+};
+use crate::record::Record;
+
+/// Settings of one identification.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FitConfig {
+    /// The model to fit.
+    pub model: ModelKind,
+    /// Fraction of the record, at its end, held out for validation (`0 ≤ holdout < 1`).
+    pub holdout: f64,
+    /// Seed of the global stage's random stream (`identify/de`).
+    pub seed: u64,
+    /// The value at which the hysteresis scale `A` is held (Bouc-Wen models). The models
+    /// are invariant under `z → s·z, A → s·A, α → α/s, β → β/s^(n−1), γ → γ/s^(n−1)`, so
+    /// one of these must be fixed for the others to be identifiable; Table 4.1 has 58.
+    pub a_gauge: f64,
+    /// Fit the exponent `n` too; otherwise it is held at 2 (Table 4.1, Spencer et al. 1997).
+    pub fit_n: bool,
+    /// Further parameters held at given values, by name.
+    pub fixed: Vec<(String, f64)>,
+    /// Time (s) at the start of the record excluded from the residual while the model's
+    /// internal states forget their rest initial condition.
+    pub warmup: f64,
+    /// Global stage settings.
+    pub de: DeConfig,
+    /// Length (s) of the start of the fit part on which the global stage scores candidates.
+    pub de_duration: f64,
+    /// Local stage settings.
+    pub lm: LmConfig,
+    /// Local fits started from the best distinct global candidates.
+    pub starts: usize,
+    /// Integration accuracy target `h·λ` of the local stage (see [`Substeps::Auto`]).
+    pub h_lambda: f64,
+    /// Most RK4 sub-steps per sample.
+    pub max_substeps: usize,
+}
+
+impl FitConfig {
+    /// The defaults for `model`: no hold-out, seed 1, `A = 58`, `n = 2`, no warm-up, a global
+    /// stage of 48 members × 100 generations on the first 4 s, four local starts, `h·λ ≤ 0.5`.
+    pub fn new(model: ModelKind) -> Self {
+        Self {
+            model,
+            holdout: 0.0,
+            seed: 1,
+            a_gauge: 58.0,
+            fit_n: false,
+            fixed: Vec::new(),
+            warmup: 0.0,
+            de: DeConfig {
+                population: 48,
+                generations: 100,
+                strategy: de::Strategy::CurrentToBest,
+                ..DeConfig::default()
+            },
+            de_duration: 4.0,
+            lm: LmConfig::default(),
+            starts: 4,
+            h_lambda: 0.5,
+            max_substeps: 200,
+        }
+    }
+
+    /// Checks the settings.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.holdout.is_finite() && (0.0..1.0).contains(&self.holdout)) {
+            return Err(Error::invalid("holdout", self.holdout, "must be within [0, 1) (fraction)"));
+        }
+        ensure_positive("a_gauge", self.a_gauge, "dimensionless")?;
+        ensure_positive("de_duration", self.de_duration, "s")?;
+        ensure_positive("h_lambda", self.h_lambda, "dimensionless")?;
+        if !(self.warmup.is_finite() && self.warmup >= 0.0) {
+            return Err(Error::invalid("warmup", self.warmup, "must be finite and >= 0 (s)"));
+        }
+        if self.de.population < 4 {
+            return Err(Error::invalid("de.population", self.de.population, "must be >= 4"));
+        }
+        if !(1..=10_000).contains(&self.max_substeps) {
+            return Err(Error::invalid("max_substeps", self.max_substeps, "must be within [1, 10000]"));
+        }
+        Ok(())
+    }
+}
+
+/// What an identification found.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FitResult {
+    /// The fitted model: serialised as `"model"` and `"parameters"`, the parameter-file
+    /// format ([`ParametricModel::from_json_str`] loads the whole result).
+    #[serde(flatten)]
+    pub model: ParametricModel,
+    /// Standard error of each parameter (its unit), `σ·sqrt(diag (JᵀJ)⁻¹)` with `J` the
+    /// Jacobian of the residual at the optimum and `σ² = SSR/(N − p)`; `null` for a held
+    /// parameter or when `JᵀJ` is numerically singular.
+    pub standard_errors: BTreeMap<String, Option<f64>>,
+    /// The parameters held fixed (not fitted).
+    pub fixed: Vec<String>,
+    /// NRMSE `rms(F̂ − F)/rms(F)` on the fitted part (after the warm-up), a fraction.
+    pub nrmse_fit: f64,
+    /// NRMSE on the held-out part (the model replayed through the whole record, scored on
+    /// the hold-out samples only); `null` without a hold-out.
+    pub nrmse_holdout: Option<f64>,
+    /// Samples scored in the fit.
+    pub samples_fit: usize,
+    /// Samples in the hold-out part.
+    pub samples_holdout: usize,
+    /// Residual standard deviation σ (N).
+    pub residual_std: f64,
+    /// RK4 sub-steps per sample of the final replay.
+    pub substeps: usize,
+    /// NRMSE of the best global candidate on the global stage's segment.
+    pub global_nrmse: f64,
+    /// Cost evaluations of the global stage.
+    pub global_evaluations: usize,
+    /// Levenberg–Marquardt iterations of the best local start.
+    pub lm_iterations: usize,
+    /// Wall time of the whole identification (s).
+    pub wall_time: f64,
+    /// The settings used.
+    pub config: FitConfig,
+}
+
+/// Maps the free internal coordinates θ to the full physical parameter vector.
+#[derive(Clone, Debug)]
+struct Codec {
+    kind: ModelKind,
+    base: Vec<f64>,
+    free: Vec<usize>,
+    specs: Vec<ParamSpec>,
+    scale: Vec<f64>,
+}
+
+impl Codec {
+    fn phys(&self, theta: &[f64]) -> Vec<f64> {
+        let mut p = self.base.clone();
+        for (t, &i) in theta.iter().zip(&self.free) {
+            p[i] = match self.specs[i].sign {
+                Sign::Positive => t.exp(),
+                Sign::Signed => t * self.scale[i],
+            };
+        }
+        p
+    }
+    /// `∂p_i/∂θ` for free parameter `i` at `p_i`.
+    fn dp_dtheta(&self, i: usize, p: f64) -> f64 {
+        match self.specs[i].sign {
+            Sign::Positive => p,
+            Sign::Signed => self.scale[i],
+        }
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        let f = |i: usize, v: f64| match self.specs[i].sign {
+            Sign::Positive => v.ln(),
+            Sign::Signed => v / self.scale[i],
+        };
+        let lo = self.free.iter().map(|&i| f(i, self.specs[i].lo)).collect();
+        let hi = self.free.iter().map(|&i| f(i, self.specs[i].hi)).collect();
+        (lo, hi)
+    }
+    fn model(&self, theta: &[f64]) -> ParametricModel {
+        from_values(self.kind, &self.phys(theta))
+    }
+}
+
+fn codec(cfg: &FitConfig, fit: &Record) -> Result<Codec, Error> {
+    let sp = specs(cfg.model, fit, cfg.a_gauge);
+    let mut base: Vec<f64> = sp.iter().map(|s| (s.lo * s.hi).abs().sqrt()).collect();
+    let mut held: Vec<(String, f64)> = Vec::new();
+    if cfg.model != ModelKind::Bingham {
+        held.push(("a".into(), cfg.a_gauge));
+        if !cfg.fit_n {
+            held.push(("n".into(), 2.0));
+        }
+    }
+    if fit.voltage_span() < 0.05 {
+        // A constant voltage cannot separate `c0a` from `c0b·u` nor reveal η.
+        for &name in voltage_parameters(cfg.model) {
+            held.push((name.into(), if name == "eta" { 190.0 } else { 0.0 }));
+        }
+    }
+    held.extend(cfg.fixed.iter().cloned());
+    let mut is_free = vec![true; sp.len()];
+    for (name, v) in &held {
+        let Some(i) = sp.iter().position(|s| s.name == name) else {
+            let names: Vec<&str> = sp.iter().map(|s| s.name).collect();
+            return Err(Error::invalid(
+                "fixed",
+                name,
+                format!("must name a parameter of {}: {names:?}", cfg.model.name()),
+            ));
+        };
+        if !v.is_finite() {
+            return Err(Error::invalid(name.as_str(), v, "must be finite"));
+        }
+        base[i] = *v;
+        is_free[i] = false;
+    }
+    let scale = sp.iter().map(|s| s.lo.abs().max(s.hi.abs()) / 20.0).collect();
+    let free = (0..sp.len()).filter(|&i| is_free[i]).collect();
+    Ok(Codec { kind: cfg.model, base, free, specs: sp, scale })
+}
+
+fn distinct(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> bool {
+    a.iter().zip(b).zip(lo.iter().zip(hi)).any(|((x, y), (l, h))| (x - y).abs() > 0.05 * (h - l))
+}
+
+/// Fits `cfg.model` to `rec`: the first `1 − holdout` of the samples are fitted, the rest
+/// validate. See the crate documentation for the method.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] for bad settings or a record too short for the split;
+/// [`Error::Data`] when no candidate of the global stage can be replayed over the record.
+pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
+    let start = Instant::now();
+    cfg.validate()?;
+    rec.validate()?;
+    let split = rec.split_index(cfg.holdout)?;
+    let fit = rec.slice(0..split);
+    let warm = ((cfg.warmup / rec.dt).round() as usize).min(split.saturating_sub(3));
+    let codec = codec(cfg, &fit)?;
+    let (lo, hi) = codec.bounds();
+
+    // Global stage on the first `de_duration` seconds.
+    let n_de = (((cfg.de_duration / rec.dt).round() as usize).max(warm + 3)).min(split);
+    let seg = fit.slice(0..n_de);
+    let seg_ref: f64 = seg.force[warm..].iter().map(|f| f * f).sum::<f64>().max(1e-300);
+    let de_sub = Substeps::Auto { h_lambda: 2.0 * cfg.h_lambda, min: 2, max: cfg.max_substeps / 2 + 1 };
+    let cost = |theta: &[f64]| -> f64 {
+        match replay_model(&codec.model(theta), &seg, de_sub) {
+            Ok((f, _)) => {
+                f[warm..].iter().zip(&seg.force[warm..]).map(|(a, b)| (a - b) * (a - b)).sum::<f64>()
+                    / seg_ref
+            }
+            Err(_) => f64::INFINITY,
+        }
+    };
+    let mut rng = mrdamp_signal::stream(cfg.seed, "identify/de");
+    let global = if codec.free.is_empty() {
+        de::DeResult { members: vec![Vec::new()], costs: vec![cost(&[])], evaluations: 1 }
+    } else {
+        de::minimise(cost, &lo, &hi, &cfg.de, &mut rng)
+    };
+    if !global.costs[0].is_finite() {
+        return Err(Error::data(
+            "identify",
+            "no candidate of the global stage could be replayed over the record",
+        ));
+    }
+
+    // Local stage from the best distinct candidates, on the whole fit part.
+    let mut starts: Vec<&Vec<f64>> = Vec::new();
+    for (m, c) in global.members.iter().zip(&global.costs) {
+        if starts.len() >= cfg.starts.max(1) || !c.is_finite() {
+            break;
+        }
+        if starts.iter().all(|s| distinct(s, m, &lo, &hi)) {
+            starts.push(m);
+        }
+    }
+    let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
+    let local = |theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
+        let (_, mut sub) = replay_model(&codec.model(theta0), &fit, auto).ok()?;
+        let mut theta = theta0.to_vec();
+        let mut best = None;
+        for _ in 0..2 {
+            let resid = |t: &[f64]| -> Option<Vec<f64>> {
+                let (f, _) = replay_model(&codec.model(t), &fit, Substeps::Fixed(sub)).ok()?;
+                Some(f[warm..].iter().zip(&fit.force[warm..]).map(|(a, b)| a - b).collect())
+            };
+            let r = lm::minimise(resid, &theta, &cfg.lm)?;
+            theta = r.theta.clone();
+            best = Some((r, sub));
+            // Re-fit once if the optimum is stiffer than the sub-steps chosen at the start.
+            let (_, need) = replay_model(&codec.model(&theta), &fit, auto).ok()?;
+            if need <= sub {
+                break;
+            }
+            sub = need;
+        }
+        best
+    };
+    let (best, sub) = starts
+        .iter()
+        .filter_map(|s| local(s))
+        .min_by(|a, b| a.0.ssr.total_cmp(&b.0.ssr))
+        .ok_or_else(|| Error::data("identify", "every local fit failed to replay the record"))?;
+
+    // Standard errors from a central-difference Jacobian at the optimum.
+    let theta = &best.theta;
+    let model = codec.model(theta);
+    model.validate()?;
+    let resid = |t: &[f64]| -> Option<Vec<f64>> {
+        let (f, _) = replay_model(&codec.model(t), &fit, Substeps::Fixed(sub)).ok()?;
+        Some(f[warm..].iter().zip(&fit.force[warm..]).map(|(a, b)| a - b).collect())
+    };
+    let n_res = split - warm;
+    let dof = n_res.saturating_sub(codec.free.len()).max(1);
+    let sigma2 = best.ssr / dof as f64;
+    let cols: Option<Vec<Vec<f64>>> = (0..theta.len())
+        .map(|j| {
+            let h = 1e-5 * theta[j].abs().max(1.0);
+            let (mut a, mut b) = (theta.clone(), theta.clone());
+            a[j] += h;
+            b[j] -= h;
+            let (ra, rb) = (resid(&a)?, resid(&b)?);
+            Some(ra.iter().zip(&rb).map(|(p, q)| (p - q) / (2.0 * h)).collect())
+        })
+        .collect();
+    let inv = cols.as_deref().and_then(lm::inverse_normal);
+    let phys = codec.phys(theta);
+    let mut standard_errors = BTreeMap::new();
+    for (i, s) in codec.specs.iter().enumerate() {
+        let se = codec.free.iter().position(|&f| f == i).and_then(|j| {
+            let inv = inv.as_ref()?;
+            let d = theta.len();
+            Some(codec.dp_dtheta(i, phys[i]).abs() * (sigma2 * inv[j * d + j]).sqrt())
+        });
+        standard_errors.insert(s.name.to_string(), se);
+    }
+    let fixed = (0..codec.specs.len())
+        .filter(|i| !codec.free.contains(i))
+        .map(|i| codec.specs[i].name.into())
+        .collect();
+
+    // Scores.
+    let (f_all, _) = replay_model(&model, rec, Substeps::Fixed(sub))?;
+    let nrmse_fit = mrdamp_signal::nrmse(&f_all[warm..split], &rec.force[warm..split])?;
+    let nrmse_holdout = if split < rec.len() {
+        Some(mrdamp_signal::nrmse(&f_all[split..], &rec.force[split..])?)
+    } else {
+        None
+    };
+    Ok(FitResult {
+        model,
+        standard_errors,
+        fixed,
+        nrmse_fit,
+        nrmse_holdout,
+        samples_fit: n_res,
+        samples_holdout: rec.len() - split,
+        residual_std: sigma2.sqrt(),
+        substeps: sub,
+        global_nrmse: global.costs[0].sqrt(),
+        global_evaluations: global.evaluations,
+        lm_iterations: best.iterations,
+        wall_time: start.elapsed().as_secs_f64(),
+        config: cfg.clone(),
+    })
+}
+
+/// The NRMSE of `model` replayed over the whole of `rec` from rest, scored after
+/// `warmup` seconds, and the number of samples scored.
+///
+/// # Errors
+/// The model's validation error, [`Error::Diverged`], or [`Error::InvalidParameter`] when
+/// the warm-up leaves fewer than 1 sample or the measured force is identically zero.
+pub fn evaluate(model: &ParametricModel, rec: &Record, warmup: f64) -> Result<(f64, usize), Error> {
+    model.validate()?;
+    let warm = (warmup / rec.dt).round() as usize;
+    if !(warmup.is_finite() && warmup >= 0.0) || warm >= rec.len() {
+        return Err(Error::invalid("warmup", warmup, format!("must be within [0, {}) (s)", rec.duration())));
+    }
+    let sub = Substeps::Auto { h_lambda: 0.5, min: 4, max: 200 };
+    let (f, _) = replay_model(model, rec, sub)?;
+    Ok((mrdamp_signal::nrmse(&f[warm..], &rec.force[warm..])?, rec.len() - warm))
+}

@@ -14,4 +14,4 @@ pub mod synthetic;
 pub use csvio::{Units, read_record};
 pub use fit::{FitConfig, FitResult, evaluate, identify};
 pub use model::{ModelKind, Substeps, replay_model};
-pub use record::{Record, VelocitySource};
+pub use record::{Motion, Record, VelocitySource};

@@ -20,6 +20,22 @@ pub struct Record {
     pub voltage: Vec<f64>,
     /// Measured force (N), positive when it resists extension.
     pub force: Vec<f64>,
+    /// How the displacement moves between samples when the model is replayed.
+    #[serde(default)]
+    pub motion: Motion,
+}
+
+/// The displacement between two samples, as the replay reconstructs it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Motion {
+    /// Cubic Hermite through `(x_k, ẋ_k)` and `(x_{k+1}, ẋ_{k+1})`: smooth motion, as a
+    /// real actuator (or the rig with its actuator lag) produces.
+    #[default]
+    Hermite,
+    /// Linear ramps at `(x_{k+1} − x_k)/dt` (first-order hold), as the virtual rig's head
+    /// moves with its actuator lag off ([`Record::from_ramps`]).
+    Linear,
 }
 
 /// Where a record's velocity comes from.
@@ -62,8 +78,28 @@ impl Record {
     ) -> Result<Self, Error> {
         ensure_positive("dt", dt, "s")?;
         let xdot = xdot.unwrap_or_else(|| differentiate(&x, dt));
-        let r = Self { dt, t0, x, xdot, voltage, force };
+        let r = Self { dt, t0, x, xdot, voltage, force, motion: Motion::Hermite };
         r.validate()?;
+        Ok(r)
+    }
+
+    /// A record whose displacement ramps linearly between samples ([`Motion::Linear`]), with
+    /// the velocity of sample `k` the slope of the ramp that ended there (0 at the first
+    /// sample, which is at rest): the virtual rig's head motion without actuator lag.
+    ///
+    /// # Errors
+    /// As [`Record::new`].
+    pub fn from_ramps(
+        dt: f64,
+        t0: f64,
+        x: Vec<f64>,
+        voltage: Vec<f64>,
+        force: Vec<f64>,
+    ) -> Result<Self, Error> {
+        ensure_positive("dt", dt, "s")?;
+        let xdot = (0..x.len()).map(|k| if k == 0 { 0.0 } else { (x[k] - x[k - 1]) / dt }).collect();
+        let mut r = Self::new(dt, t0, x, Some(xdot), voltage, force)?;
+        r.motion = Motion::Linear;
         Ok(r)
     }
 
@@ -123,6 +159,7 @@ impl Record {
             xdot: self.xdot[r.clone()].to_vec(),
             voltage: self.voltage[r.clone()].to_vec(),
             force: self.force[r].to_vec(),
+            motion: self.motion,
         }
     }
 
@@ -171,6 +208,7 @@ impl Record {
             xdot: pick(&self.xdot),
             voltage: pick(&self.voltage),
             force: pick(&self.force),
+            motion: self.motion,
         }
     }
 

@@ -5,11 +5,12 @@
 //! cubics), the command voltage is held at `v_k` (zero-order hold, as the rig and a DAQ
 //! apply it), and the model's states are integrated by classical RK4 with `substeps` equal
 //! steps. The force of sample `k` is the model's output at `t_k` with the sample's own
-//! `x_k`, `ẋ_k`, `v_k`.
+//! `x_k`, `ẋ_k`, `v_k`. A record with [`Motion::Linear`] ramps linearly instead, at
+//! `(x_{k+1} − x_k)/dt` (the virtual rig's head without actuator lag).
 
 use mrdamp_core::{Damper, DamperKinematics, Error, StateVector};
 
-use crate::record::Record;
+use crate::record::{Motion, Record};
 
 /// Largest state magnitude (SI) accepted before a replay counts as diverged.
 pub const DIVERGENCE_LIMIT: f64 = 1e6;
@@ -66,11 +67,20 @@ pub fn replay_from<D: Damper>(
             break;
         }
         let (x0, v0, x1, v1) = (rec.x[k], rec.xdot[k], rec.x[k + 1], rec.xdot[k + 1]);
-        let mut a = hermite(x0, v0, x1, v1, dt, 0.0);
+        let linear = rec.motion == Motion::Linear;
+        let slope = (x1 - x0) / dt;
+        let at = |s: f64| {
+            if linear {
+                DamperKinematics { x: x0 + s * (x1 - x0), xdot: slope }
+            } else {
+                hermite(x0, v0, x1, v1, dt, s)
+            }
+        };
+        let mut a = at(0.0);
         for j in 0..substeps {
             let sa = j as f64 * ds;
-            let m = hermite(x0, v0, x1, v1, dt, sa + 0.5 * ds);
-            let b = hermite(x0, v0, x1, v1, dt, sa + ds);
+            let m = at(sa + 0.5 * ds);
+            let b = at(sa + ds);
             let k1 = d.evaluate(&s, a, v).derivative;
             let k2 = d.evaluate(&s.add_scaled(0.5 * h, &k1), m, v).derivative;
             let k3 = d.evaluate(&s.add_scaled(0.5 * h, &k2), m, v).derivative;

@@ -8,8 +8,10 @@ use anyhow::{Context, Result, bail};
 use mrdamp_experiments::reproduce::{Artifact, all, report};
 use serde_json::Value;
 
-/// Relative drift allowed by `--check` between a regenerated and a committed number: the runs
-/// are deterministic, so anything beyond rounding noise is a real change.
+/// Drift allowed by `--check` between a regenerated and a committed number, relative to the
+/// larger magnitude or to 1 when both are below 1 (so that ratios near zero, such as a 0.2 %
+/// relative difference, are held to 1e-9 absolute): the runs are deterministic, so anything
+/// beyond rounding noise is a real change.
 pub const CHECK_TOLERANCE: f64 = 1e-9;
 
 /// The workspace root (the parent of `xtask/`).
@@ -46,7 +48,7 @@ pub fn diff(a: &Value, b: &Value, path: &str) -> Option<String> {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {
             let (x, y) = (x.as_f64().unwrap_or(f64::NAN), y.as_f64().unwrap_or(f64::NAN));
-            let scale = x.abs().max(y.abs()).max(f64::MIN_POSITIVE);
+            let scale = x.abs().max(y.abs()).max(1.0);
             ((x - y).abs() / scale > CHECK_TOLERANCE).then(|| format!("{path}: {x} vs {y}"))
         }
         (Value::Array(x), Value::Array(y)) => {
@@ -56,7 +58,9 @@ pub fn diff(a: &Value, b: &Value, path: &str) -> Option<String> {
             x.iter().zip(y).enumerate().find_map(|(i, (p, q))| diff(p, q, &format!("{path}[{i}]")))
         }
         (Value::Object(x), Value::Object(y)) => {
-            if let Some(k) = x.keys().find(|k| !y.contains_key(*k)).or_else(|| y.keys().find(|k| !x.contains_key(*k))) {
+            if let Some(k) =
+                x.keys().find(|k| !y.contains_key(*k)).or_else(|| y.keys().find(|k| !x.contains_key(*k)))
+            {
                 return Some(format!("{path}.{k}: present on one side only"));
             }
             x.iter().find_map(|(k, v)| diff(v, &y[k], &format!("{path}.{k}")))
@@ -100,6 +104,9 @@ pub fn check(root: &Path, arts: &[Artifact]) -> Result<()> {
     if problems.is_empty() {
         Ok(())
     } else {
-        bail!("reproduced fixtures are out of date (run `cargo xtask reproduce-tables`):\n  {}", problems.join("\n  "))
+        bail!(
+            "reproduced fixtures are out of date (run `cargo xtask reproduce-tables`):\n  {}",
+            problems.join("\n  ")
+        )
     }
 }

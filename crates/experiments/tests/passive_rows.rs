@@ -71,3 +71,20 @@ fn halving_the_substep_changes_every_metric_by_less_than_0_1_percent() {
         }
     }
 }
+
+#[test]
+fn halving_the_substep_on_the_random_road_changes_rms_by_less_than_0_1_percent() {
+    // The random road is rough (an AR(1) profile): stroke speeds reach ~2 m/s, where the
+    // engine must cut samples finer than the 10-sub-step floor to stay stable.
+    use mrdamp_experiments::scenario::{PlantKind, Scenario, run};
+    use mrdamp_road::RoadSpec;
+    let road = RoadSpec::Random { seed: 7, speed: 20.0, duration: 5.0 };
+    let rms = |substeps: usize| {
+        let sim = SimConfig { substeps, duration: 5.0, ..SimConfig::default() };
+        let r = run(&Scenario::new(PlantKind::QuarterCar, road.clone(), Suspension::MrPassive, None, sim)).unwrap();
+        ["sws", "body_acceleration", "dynamic_tyre_load"].map(|s| r.metrics[s].rms)
+    };
+    for (a, b) in rms(10).into_iter().zip(rms(20)) {
+        assert!((a - b).abs() / b < 1e-3, "{a} vs {b}");
+    }
+}

@@ -11,7 +11,8 @@ pub const RK4_STABILITY: f64 = 2.5;
 pub struct SimConfig {
     /// Controller sample interval Δ (s).
     pub dt: f64,
-    /// RK4 sub-steps per sample (the integration step is `dt / substeps`).
+    /// RK4 sub-steps per sample (the integration step is `dt / substeps`); a floor: the engine
+    /// cuts a sample finer where the damper's local stiffness needs it for stability.
     pub substeps: usize,
     /// Simulated duration (s); samples are taken at `0, dt, …, round(duration/dt)·dt`.
     pub duration: f64,

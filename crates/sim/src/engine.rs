@@ -5,7 +5,11 @@ use mrdamp_core::{
     SystemController,
 };
 
+use crate::config::RK4_STABILITY;
 use crate::{Record, SimConfig};
+
+/// The most sub-steps one sample is ever cut into.
+const MAX_SUBSTEPS: usize = 10_000;
 
 /// The parts of one closed-loop run: a plant excited by a road, a damper between its masses,
 /// a system controller asking for a force and a damper controller commanding the voltage.
@@ -87,9 +91,9 @@ where
     C: DamperController,
 {
     cfg.validate()?;
-    cfg.check_stability(lp.plant.max_rate(0.0).max(lp.damper.max_rate(cfg.stability_speed)))?;
+    let plant_rate = lp.plant.max_rate(0.0);
+    cfg.check_stability(plant_rate.max(lp.damper.max_rate(cfg.stability_speed)))?;
     let n = cfg.samples();
-    let h = cfg.step();
     let dt = cfg.dt;
 
     // Static equilibrium with the damper at rest and its coil unpowered.
@@ -141,8 +145,15 @@ where
 
         v_held = cmd.voltage;
         lp.damper.on_sample(&mut y.1.0, kin, v_held);
-        for j in 0..cfg.substeps {
-            y = lp.rk4(&y, t + j as f64 * h, h, v_held);
+        // `substeps` is a floor: where the damper is locally stiffer than at the nominal
+        // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4
+        // stays stable. The choice depends only on the state, so runs stay deterministic.
+        let speed = 2.0 * kin.xdot.abs() + 0.1;
+        let rate = plant_rate.max(lp.damper.max_rate(speed));
+        let m = cfg.substeps.max(((dt * rate / RK4_STABILITY).ceil() as usize).min(MAX_SUBSTEPS));
+        let hm = dt / m as f64;
+        for j in 0..m {
+            y = lp.rk4(&y, t + j as f64 * hm, hm, v_held);
         }
         lp.check(&y, t + dt, cfg.divergence_limit)?;
     }

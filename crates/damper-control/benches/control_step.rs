@@ -6,8 +6,21 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use mrdamp_core::{DamperController, DamperKinematics, Observation};
 use mrdamp_damper_control::{
-    ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, Signum, SignumParams,
+    ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, InverseRnnParams, NarxInverse,
+    Signum, SignumParams,
 };
+use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
+
+/// A thesis-size inverse RNN (12 inputs, 2 × 18 tanh, 1 linear: 595 weights) with fixed
+/// pseudo-random weights: the cost of a step does not depend on the weights' values.
+fn thesis_size_network() -> Narx {
+    let norm = Normalisation { mean: [0.0, 0.0, 2.5], std: [600.0, 0.008, 1.5] };
+    let mut n = Narx::zeros(NarxSpec::thesis(ModelKind::InverseRnn), norm).unwrap();
+    for (i, w) in n.mlp.weights.iter_mut().enumerate() {
+        *w = 0.3 * ((i as f64) * 0.7).sin();
+    }
+    n
+}
 
 fn bench_controllers(c: &mut Criterion) {
     // A slowly varying desired/measured force pair, so that the branches alternate.
@@ -41,6 +54,11 @@ fn bench_controllers(c: &mut Criterion) {
     run("sfm", &mut |f, o| sfm.command(f, o).voltage);
     let mut cs = ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap();
     run("cs", &mut |f, o| cs.command(f, o).voltage);
+    let mut rnn = NarxInverse::new(thesis_size_network())
+        .unwrap()
+        .into_controller(InverseRnnParams::vehicle())
+        .unwrap();
+    run("inverse_rnn", &mut |f, o| rnn.command(f, o).voltage);
     g.finish();
 }
 

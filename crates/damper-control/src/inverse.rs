@@ -16,6 +16,12 @@ pub trait InverseModel {
     fn step(&mut self, f_desired: f64, x: f64) -> f64;
     /// Clears the delay lines: zero initial conditions (eq 6.13d, `v'_k = 0` for `k < 1`).
     fn reset(&mut self);
+    /// Told the voltage (V) actually applied after clamping, right after each
+    /// [`InverseModel::step`]. A parallel (RNN) model ignores it — the default; a
+    /// series-parallel (FNN) model feeds it back as its true output.
+    fn applied(&mut self, voltage: f64) {
+        let _ = voltage;
+    }
 }
 
 impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
@@ -25,6 +31,9 @@ impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
     }
     fn reset(&mut self) {
         (**self).reset();
+    }
+    fn applied(&mut self, voltage: f64) {
+        (**self).applied(voltage);
     }
 }
 
@@ -93,7 +102,9 @@ impl<M: InverseModel> InverseRnn<M> {
             return FAIL_SAFE;
         }
         let v = self.model.step(f_d, x);
-        if v.is_finite() { clamped(v, self.p.v_max) } else { FAIL_SAFE }
+        let cmd = if v.is_finite() { clamped(v, self.p.v_max) } else { FAIL_SAFE };
+        self.model.applied(cmd.voltage);
+        cmd
     }
 }
 

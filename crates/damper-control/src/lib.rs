@@ -4,11 +4,13 @@
 mod continuous;
 mod heaviside;
 mod inverse;
+mod narx;
 mod signum;
 
 pub use continuous::{ContinuousState, ContinuousStateParams};
 pub use heaviside::{Heaviside, HeavisideParams};
 pub use inverse::{InverseModel, InverseRnn, InverseRnnParams};
+pub use narx::{InverseRnnController, NarxInverse};
 pub use signum::{Signum, SignumParams};
 
 use mrdamp_core::{Error, VoltageCommand, ensure_positive};

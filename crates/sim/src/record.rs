@@ -74,7 +74,8 @@ impl Record {
                 if j > 0 {
                     line.push(',');
                 }
-                line.push_str(&format!("{}", self.columns[i][k]));
+                // `+ 0.0` writes a negative zero as `0`.
+                line.push_str(&format!("{}", self.columns[i][k] + 0.0));
             }
             writeln!(w, "{line}")?;
         }

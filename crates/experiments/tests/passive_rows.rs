@@ -81,7 +81,8 @@ fn halving_the_substep_on_the_random_road_changes_rms_by_less_than_0_1_percent()
     let road = RoadSpec::Random { seed: 7, speed: 20.0, duration: 5.0 };
     let rms = |substeps: usize| {
         let sim = SimConfig { substeps, duration: 5.0, ..SimConfig::default() };
-        let r = run(&Scenario::new(PlantKind::QuarterCar, road.clone(), Suspension::MrPassive, None, sim)).unwrap();
+        let r = run(&Scenario::new(PlantKind::QuarterCar, road.clone(), Suspension::MrPassive, None, sim))
+            .unwrap();
         ["sws", "body_acceleration", "dynamic_tyre_load"].map(|s| r.metrics[s].rms)
     };
     for (a, b) in rms(10).into_iter().zip(rms(20)) {

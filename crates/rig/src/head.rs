@@ -34,9 +34,16 @@ impl HeadSegment {
     /// Head position (m) and velocity (m/s) at `θ` (s) into the interval.
     #[inline]
     pub(crate) fn at(&self, theta: f64) -> (f64, f64) {
+        let decay = if self.tau > 0.0 { (-theta / self.tau).exp() } else { 0.0 };
+        self.at_with_decay(theta, decay)
+    }
+
+    /// As [`HeadSegment::at`], given `decay = exp(−θ/τ)` (precomputed: the stage times are
+    /// the same in every interval).
+    #[inline]
+    pub(crate) fn at_with_decay(&self, theta: f64, decay: f64) -> (f64, f64) {
         let xc = self.command(theta);
         if self.tau > 0.0 {
-            let decay = (-theta / self.tau).exp();
             let st = self.slope * self.tau;
             let e = -st + (self.e0 + st) * decay;
             (xc + e, self.slope - (self.e0 / self.tau + self.slope) * decay)
@@ -69,6 +76,8 @@ mod tests {
             assert!((5e-3 * v - (seg.command(th) - x)).abs() < 1e-15);
         }
         assert!((seg.at(0.0).0 - (0.01 - 0.0003)).abs() < 1e-15);
+        let th = 3.7e-4;
+        assert_eq!(seg.at(th), seg.at_with_decay(th, (-th / 5e-3f64).exp()));
         let ideal = HeadSegment::new(0.0, 0.002, 0.5, 1e-3, 0.0);
         assert_eq!(ideal.at(1e-3), (0.002, 2.0));
     }

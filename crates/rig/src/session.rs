@@ -61,6 +61,8 @@ pub struct RigSession<D: ThermalDamper> {
     command: f64,
     head: f64,
     last: RigSample,
+    /// `exp(−θ/τ)` at the half sub-steps `θ = i·h/2`, `i = 0 … 2·substeps` (0 when τ = 0).
+    decay: Vec<f64>,
 }
 
 impl<D: ThermalDamper> RigSession<D> {
@@ -88,6 +90,7 @@ impl<D: ThermalDamper> RigSession<D> {
             command: x0,
             head: x0,
             last: RigSample::default(),
+            decay: decay_table(&config),
         };
         let true_force = s.damper.force(&s.state, DamperKinematics { x: x0, xdot: 0.0 }, v0);
         s.last = s.measure(0, x0, x0, 0.0, v0, true_force);
@@ -153,7 +156,7 @@ impl<D: ThermalDamper> RigSession<D> {
         let n = self.config.substeps;
         let h = self.config.step();
         for j in 0..n {
-            self.state = self.rk4(&seg, j as f64 * h, h, voltage);
+            self.state = self.rk4(&seg, j, h, voltage);
         }
         let index = self.last.index + 1;
         let time = index as f64 * dt;
@@ -166,13 +169,14 @@ impl<D: ThermalDamper> RigSession<D> {
         Ok(self.last)
     }
 
+    /// One RK4 sub-step `j` (from `θ = j·h`).
     #[inline]
-    fn rk4(&self, seg: &HeadSegment, th: f64, h: f64, v: f64) -> D::State {
-        let kin = |th: f64| {
-            let (x, xdot) = seg.at(th);
+    fn rk4(&self, seg: &HeadSegment, j: usize, h: f64, v: f64) -> D::State {
+        let kin = |i: usize| {
+            let (x, xdot) = seg.at_with_decay(i as f64 * 0.5 * h, self.decay[i]);
             DamperKinematics { x, xdot }
         };
-        let (k0, km, k1) = (kin(th), kin(th + 0.5 * h), kin(th + h));
+        let (k0, km, k1) = (kin(2 * j), kin(2 * j + 1), kin(2 * j + 2));
         let y = &self.state;
         let d1 = self.damper.evaluate(y, k0, v).derivative;
         let d2 = self.damper.evaluate(&y.add_scaled(0.5 * h, &d1), km, v).derivative;
@@ -206,6 +210,7 @@ impl<D: ThermalDamper> RigSession<D> {
         config.check_stability(damper.max_rate(config.max_speed))?;
         self.config = config;
         self.damper = damper;
+        self.decay = decay_table(&self.config);
         Ok(())
     }
 
@@ -225,4 +230,12 @@ impl<D: ThermalDamper> RigSession<D> {
     pub fn state(&self) -> &D::State {
         &self.state
     }
+}
+
+/// `exp(−θ/τ)` at `θ = i·h/2`, `i = 0 … 2·substeps`, `h = dt/substeps` (zeros when τ = 0).
+fn decay_table(c: &RigConfig) -> Vec<f64> {
+    let half = 0.5 * c.step();
+    (0..=2 * c.substeps)
+        .map(|i| if c.actuator_tau > 0.0 { (-(i as f64 * half) / c.actuator_tau).exp() } else { 0.0 })
+        .collect()
 }

@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 pub mod damper_test;
+pub mod identification;
 pub mod passive;
 pub mod reproduce;
 pub mod rig_figures;

@@ -1,0 +1,261 @@
+//! Parametric identification studies (thesis §2.3.1): fitting the modified Bouc-Wen,
+//! Bouc-Wen and Bingham models to virtual-rig records of the Table 4.1 damper, where the
+//! true parameters are known, and to the real Dyke (1996) white-noise test.
+
+use std::path::Path;
+
+use mrdamp_bouc_wen::{ModifiedBoucWenParams, ParametricModel};
+use mrdamp_core::Error;
+use mrdamp_identify::{FitConfig, FitResult, ModelKind, Record, Units, identify, read_record};
+use mrdamp_rig::{Program, Rig, RigConfig};
+use serde::{Deserialize, Serialize};
+
+/// One fitted parameter beside its true (or published) value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParameterRow {
+    /// Parameter name.
+    pub name: String,
+    /// Fitted value (SI).
+    pub fitted: f64,
+    /// Its standard error (SI); `None` when held.
+    pub standard_error: Option<f64>,
+    /// The reference value (SI): the truth for rig records; `None` when unknown.
+    pub reference: Option<f64>,
+    /// `fitted/reference − 1`.
+    pub relative_error: Option<f64>,
+    /// `(fitted − reference)/standard_error`.
+    pub z: Option<f64>,
+}
+
+fn rows(fit: &FitResult, reference: Option<&ParametricModel>) -> Vec<ParameterRow> {
+    let refs: Vec<Option<f64>> = match reference {
+        Some(m) => m.named().into_iter().map(|(_, v)| Some(v)).collect(),
+        None => vec![None; fit.model.named().len()],
+    };
+    fit.model
+        .named()
+        .into_iter()
+        .zip(refs)
+        .map(|((name, fitted), reference)| {
+            let standard_error = fit.standard_errors.get(name).copied().flatten();
+            ParameterRow {
+                name: name.to_string(),
+                fitted,
+                standard_error,
+                reference,
+                relative_error: reference.map(|r| fitted / r - 1.0),
+                z: reference.zip(standard_error).map(|(r, s)| (fitted - r) / s),
+            }
+        })
+        .collect()
+}
+
+/// One fit of a study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FitSummary {
+    /// What was fitted to what.
+    pub label: String,
+    /// Parameters beside their references.
+    pub parameters: Vec<ParameterRow>,
+    /// The full result (parameter file, standard errors, NRMSEs, wall time).
+    pub fit: FitResult,
+}
+
+/// Settings of [`rig_recovery`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigRecoveryConfig {
+    /// Seconds of the Table 5.1 program used (fit part + hold-out).
+    pub seconds: f64,
+    /// Hold-out fraction at the end.
+    pub holdout: f64,
+    /// Seed of the Table 5.1 program.
+    pub program_seed: u64,
+    /// Fit settings (the model field is set per fit).
+    pub fit: FitConfig,
+}
+
+impl Default for RigRecoveryConfig {
+    /// 25 s of Table 5.1 with the last 20 % held out: a 20 s fit record at 1 kHz.
+    fn default() -> Self {
+        Self { seconds: 25.0, holdout: 0.2, program_seed: 3, fit: FitConfig::new(ModelKind::ModifiedBoucWen) }
+    }
+}
+
+/// What [`rig_recovery`] found.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigRecoveryResult {
+    /// Settings.
+    pub config: RigRecoveryConfig,
+    /// Modified Bouc-Wen on the ideal (noise-free, lag-free) rig, against Table 4.1.
+    pub ideal: FitSummary,
+    /// Modified Bouc-Wen on the default rig (load-cell noise, LVDT, actuator lag).
+    pub noisy: FitSummary,
+    /// As `noisy` with the exponent `n` fitted too (13 of the 14 parameters; `A` is the gauge).
+    pub noisy_n_free: FitSummary,
+    /// Bouc-Wen and Bingham fitted to the noisy record (no true values: different models).
+    pub simpler_models: Vec<FitSummary>,
+    /// Largest `|relative error|` of the ideal fit over its fitted parameters.
+    pub ideal_worst_relative_error: f64,
+    /// Fraction of the noisy fit's parameters within 1, 2 and 3 standard errors of the truth.
+    pub noisy_within_se: [f64; 3],
+}
+
+fn rig_record(config: RigConfig, program: &Program, n: usize) -> Result<Record, Error> {
+    let short = Program::new(program.dt(), program.x()[..n].to_vec(), program.v()[..n].to_vec())?;
+    let r = Rig::new(config)?.run(&short)?;
+    if config.actuator_tau == 0.0 {
+        Record::from_ramps(r.dt, r.t[0], r.x, r.v, r.force)
+    } else {
+        Record::new(r.dt, r.t[0], r.x, None, r.v, r.force)
+    }
+}
+
+/// Fits to virtual-rig records of the Table 4.1 damper driven by the Table 5.1 program.
+///
+/// # Errors
+/// Invalid settings, or a fit that fails.
+pub fn rig_recovery(cfg: &RigRecoveryConfig) -> Result<RigRecoveryResult, Error> {
+    let program = Program::table_5_1(cfg.program_seed)?;
+    let n = ((cfg.seconds / program.dt()).round() as usize + 1).min(program.len());
+    let truth = ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1());
+    let fit_cfg =
+        |model: ModelKind, fit_n: bool| FitConfig { model, fit_n, holdout: cfg.holdout, ..cfg.fit.clone() };
+    let summary = |label: &str, rec: &Record, c: FitConfig, reference: Option<&ParametricModel>| {
+        identify(rec, &c).map(|fit| FitSummary {
+            label: label.into(),
+            parameters: rows(&fit, reference),
+            fit,
+        })
+    };
+    let ideal_rec = rig_record(RigConfig::ideal(), &program, n)?;
+    let noisy_rec = rig_record(RigConfig::default(), &program, n)?;
+    let ideal = summary(
+        "modified Bouc-Wen, ideal rig",
+        &ideal_rec,
+        fit_cfg(ModelKind::ModifiedBoucWen, false),
+        Some(&truth),
+    )?;
+    let noisy = summary(
+        "modified Bouc-Wen, default rig",
+        &noisy_rec,
+        fit_cfg(ModelKind::ModifiedBoucWen, false),
+        Some(&truth),
+    )?;
+    let noisy_n_free = summary(
+        "modified Bouc-Wen (n free), default rig",
+        &noisy_rec,
+        fit_cfg(ModelKind::ModifiedBoucWen, true),
+        Some(&truth),
+    )?;
+    let simpler_models = vec![
+        summary("Bouc-Wen, default rig", &noisy_rec, fit_cfg(ModelKind::BoucWen, false), None)?,
+        summary("Bingham, default rig", &noisy_rec, fit_cfg(ModelKind::Bingham, false), None)?,
+    ];
+    let ideal_worst_relative_error = ideal
+        .parameters
+        .iter()
+        .filter(|r| r.standard_error.is_some())
+        .filter_map(|r| r.relative_error.map(f64::abs))
+        .fold(0.0, f64::max);
+    let zs: Vec<f64> = noisy.parameters.iter().filter_map(|r| r.z.map(f64::abs)).collect();
+    let frac = |k: f64| zs.iter().filter(|z| **z < k).count() as f64 / zs.len().max(1) as f64;
+    Ok(RigRecoveryResult {
+        config: cfg.clone(),
+        ideal,
+        noisy,
+        noisy_n_free,
+        simpler_models,
+        ideal_worst_relative_error,
+        noisy_within_se: [frac(1.0), frac(2.0), frac(3.0)],
+    })
+}
+
+/// Settings of [`dyke`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DykeConfig {
+    /// Decimation factor (3: ≈ 3005 Hz → ≈ 1002 Hz, after a centred 3-point mean).
+    pub decimate: usize,
+    /// Fraction of the record, at its end, used for validation.
+    pub holdout: f64,
+    /// Seconds excluded from the residual at the start (the record begins in motion, the
+    /// model at rest).
+    pub warmup: f64,
+    /// The gauge `A`. 301 is the value usually quoted for this damper; with it `α`, `β`,
+    /// `γ` are on the published scale (the fit itself does not depend on the choice).
+    pub a_gauge: f64,
+    /// Fit settings (model, holdout, warm-up and gauge are set per fit).
+    pub fit: FitConfig,
+}
+
+impl Default for DykeConfig {
+    fn default() -> Self {
+        Self {
+            decimate: 3,
+            holdout: 0.5,
+            warmup: 0.5,
+            a_gauge: 301.0,
+            fit: FitConfig::new(ModelKind::ModifiedBoucWen),
+        }
+    }
+}
+
+/// What [`dyke`] found.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DykeResult {
+    /// Settings.
+    pub config: DykeConfig,
+    /// Sample interval after decimation (s).
+    pub dt: f64,
+    /// Samples after decimation.
+    pub samples: usize,
+    /// The three models, fitted on the first part and validated on the rest.
+    pub fits: Vec<FitSummary>,
+    /// The published parameters of this damper (Spencer, Dyke, Sain & Carlson 1997, J. Eng.
+    /// Mech. 123(3), 230–238), when transcribed from a verified source; `None` here: the
+    /// table could not be retrieved reliably, and numbers are not quoted from memory.
+    pub published: Option<Vec<(String, f64)>>,
+    /// Where the data and the published values come from.
+    pub sources: Vec<String>,
+}
+
+/// Fits the three models to the Dyke (1996) white-noise record at `csv` (the
+/// `ranran_50_converted.csv` of `../shared/data/dyke-1996/`).
+///
+/// # Errors
+/// The file cannot be read or parsed, or a fit fails.
+pub fn dyke(csv: &Path, cfg: &DykeConfig) -> Result<DykeResult, Error> {
+    let file = std::fs::File::open(csv).map_err(|e| Error::data(csv.display().to_string(), e.to_string()))?;
+    let rec = read_record(std::io::BufReader::new(file), Units::Dyke, &csv.display().to_string())?
+        .decimate(cfg.decimate);
+    let mut fits = Vec::new();
+    for (model, label) in [
+        (ModelKind::ModifiedBoucWen, "modified Bouc-Wen"),
+        (ModelKind::BoucWen, "Bouc-Wen"),
+        (ModelKind::Bingham, "Bingham"),
+    ] {
+        let c = FitConfig {
+            model,
+            holdout: cfg.holdout,
+            warmup: cfg.warmup,
+            a_gauge: cfg.a_gauge,
+            ..cfg.fit.clone()
+        };
+        let fit = identify(&rec, &c)?;
+        fits.push(FitSummary { label: format!("{label}, Dyke 1996"), parameters: rows(&fit, None), fit });
+    }
+    Ok(DykeResult {
+        config: cfg.clone(),
+        dt: rec.dt,
+        samples: rec.len(),
+        fits,
+        published: None,
+        sources: vec![
+            "S. J. Dyke, Prototype MR Damper Characterization Tests Using White Noise, NEES-2012-1158, \
+             doi:10.4231/D3V11VM6X (converted copy: Abhay3757/PSO-Optimized-Dual-Attention-LSTM-for-MR-Damper-Force-Prediction, MIT)"
+                .into(),
+            "B. F. Spencer Jr., S. J. Dyke, M. K. Sain, J. D. Carlson, Phenomenological model of a \
+             magnetorheological damper, J. Eng. Mech. 123(3) (1997) 230-238: parameter table not retrieved"
+                .into(),
+        ],
+    })
+}

@@ -97,3 +97,14 @@ fn session_rejects_bad_commands_and_temperatures() {
     let e = rig.run(&program).unwrap_err();
     assert!(e.to_string().starts_with("program.dt = 0.002"), "{e}");
 }
+
+#[test]
+fn record_slice_keeps_every_column_aligned() {
+    let rec = Rig::new(RigConfig::default()).unwrap().run(&Program::validation(2, 0).unwrap()).unwrap();
+    let s = rec.slice(100, 250);
+    assert_eq!(s.len(), 150);
+    assert_eq!((s.t[0], s.force[149]), (rec.t[100], rec.force[249]));
+    let (a, b) = (s.truth.as_ref().unwrap(), rec.truth.as_ref().unwrap());
+    assert_eq!((a.velocity[0], a.force[149]), (b.velocity[100], b.force[249]));
+    assert!(rec.slice(1990, 5000).len() == 10 && rec.slice(3000, 4000).is_empty());
+}

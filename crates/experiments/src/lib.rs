@@ -8,3 +8,4 @@ pub mod reproduce;
 pub mod rig_figures;
 pub mod scenario;
 pub mod thesis;
+pub mod tracking;

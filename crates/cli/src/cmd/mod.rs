@@ -9,6 +9,7 @@ pub mod damper;
 pub mod reproduce;
 pub mod rig;
 pub mod simulate;
+pub mod track;
 
 /// The subcommands of `mrdamp`.
 #[derive(Debug, Subcommand)]
@@ -21,6 +22,8 @@ pub enum Command {
     Reproduce(reproduce::Args),
     /// Generate a test record (Table 5.1 training, Table 5.2 validation) on the virtual rig.
     Rig(rig::Args),
+    /// Force tracking (thesis §5.7.5, Fig 5.22): each damper controller on the virtual rig.
+    Track(track::Args),
 }
 
 /// Runs a subcommand.
@@ -30,5 +33,6 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Damper(a) => damper::run(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Rig(a) => rig::run(a),
+        Command::Track(a) => track::run(a),
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod damper_test;
 pub mod identification;
+pub mod networks;
 pub mod passive;
 pub mod reproduce;
 pub mod rig_figures;

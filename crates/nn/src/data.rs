@@ -98,7 +98,8 @@ impl DamperRecord {
         {
             return Err(Error::invalid(format!("t[{}]", i + 1), t[i + 1], "must be strictly increasing (s)"));
         }
-        let m = ((t[n - 1] - t[0]) / dt).floor() as usize + 1;
+        // 1e-9 of a step absorbs round-off in t (e.g. t_k = k·dt read back from text).
+        let m = ((t[n - 1] - t[0]) / dt + 1e-9).floor() as usize + 1;
         let mut out =
             Self { dt, x: Vec::with_capacity(m), v: Vec::with_capacity(m), force: Vec::with_capacity(m) };
         let mut j = 0;

@@ -1,0 +1,459 @@
+//! Neural-network identification of the damper (thesis §5.3–5.6) on the virtual rig.
+//!
+//! - [`train_all`]: the direct/inverse FNN/RNN of §5.4–5.5 on the Table 5.1 record, the
+//!   cold/room/hot inverse RNNs of the scheduled controller (§5.6), and the direct RNN of the
+//!   Dyke 1996 real data; written to `fixtures/networks/` by `cargo xtask train-networks`.
+//! - [`validate`]: free-run and one-step errors on a record; [`two_step`]: the inverse
+//!   models' two-step test of §5.4.2 (predict `v̂` from the recorded `x`, `F`; replay `v̂` on
+//!   the rig under the same `x`; compare `F̃` with `F`).
+//! - [`temperature`]: the §5.6 study; [`dyke`]: the real data; [`figures`]: Figs 5.7, 5.9,
+//!   5.12, 5.14–5.16, 5.18.
+//!
+//! Every "experimental" record here comes from the virtual rig (`mrdamp_rig`), a modified
+//! Bouc-Wen damper with load-cell noise, LVDT quantisation and actuator lag — not the
+//! thesis's RD-1005-3. Errors are NRMSE fractions `rms(ŷ − y)/rms(y)` over samples 1.. of
+//! each record (sample 0 is the zero initial condition).
+
+pub mod dyke;
+pub mod figures;
+pub mod records;
+pub mod temperature;
+
+use std::path::{Path, PathBuf};
+
+use mrdamp_core::{Error, Result};
+use mrdamp_nn::{DamperRecord, Direction, ModelKind, Narx, NarxSpec, ParallelStage, TrainConfig};
+use mrdamp_rig::{Program, Rig, RigConfig, RigRecord};
+use serde::{Deserialize, Serialize};
+
+/// Room temperature (°C) of the main networks (§5.6: the inverse RNN "trained at 20 °C").
+pub const ROOM_TEMPERATURE: f64 = 20.0;
+
+/// Settings of the network experiments.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NetworksConfig {
+    /// The rig (its temperature and seed are set per record). Default: the default rig
+    /// (0.5 % FS load-cell noise, LVDT quantisation, 5 ms actuator lag).
+    pub rig: RigConfig,
+    /// Master seed: Table 5.1 program seed, network initialisation; record noise seeds are
+    /// derived from it (see [`NetworksConfig::noise_seed`]).
+    pub seed: u64,
+    /// Training settings of the FNNs (series-parallel only).
+    pub fnn: TrainConfig,
+    /// Training settings of the RNNs (series-parallel start, then closed-loop stages).
+    pub rnn: TrainConfig,
+    /// Temperatures (°C) of the cold, room and hot inverse RNNs of the scheduled controller.
+    pub schedule: [f64; 3],
+    /// Fraction of the Dyke record (from its start) used for training; the rest validates.
+    pub dyke_train_fraction: f64,
+    /// Show progress bars and per-iteration logs.
+    pub progress: bool,
+}
+
+impl Default for NetworksConfig {
+    fn default() -> Self {
+        Self::standard(1)
+    }
+}
+
+impl NetworksConfig {
+    /// The settings `cargo xtask train-networks` uses: FNNs ≤ 150 series-parallel LM
+    /// iterations; RNNs 40 series-parallel, then closed-loop stages of 20, 100, 500 and
+    /// 2000 samples with ≤ 15, 20, 30, 100 iterations (early stopping on a 15 % hold-out of
+    /// the training record may end each sooner). Schedule 0 / 20 / 40 °C; Dyke split 70 %.
+    pub fn standard(seed: u64) -> Self {
+        let fnn = TrainConfig {
+            series_parallel_iterations: 150,
+            parallel_stages: vec![],
+            ..TrainConfig::standard(seed)
+        };
+        let rnn = TrainConfig {
+            series_parallel_iterations: 40,
+            parallel_stages: vec![
+                ParallelStage { segment: 20, iterations: 15 },
+                ParallelStage { segment: 100, iterations: 20 },
+                ParallelStage { segment: 500, iterations: 30 },
+                ParallelStage { segment: 2000, iterations: 100 },
+            ],
+            ..TrainConfig::standard(seed)
+        };
+        Self {
+            rig: RigConfig::default(),
+            seed,
+            fnn,
+            rnn,
+            schedule: [0.0, ROOM_TEMPERATURE, 40.0],
+            dyke_train_fraction: 0.7,
+            progress: false,
+        }
+    }
+
+    /// Seed of the load-cell noise of a record: `seed·1000 + purpose`, with purpose 0 for
+    /// the training record, 10 + set for validation set `set`, 20 + set for its replay (the
+    /// second step of the two-step test is a new measurement with new noise).
+    pub fn noise_seed(&self, purpose: u64) -> u64 {
+        self.seed.wrapping_mul(1000).wrapping_add(purpose)
+    }
+
+    fn train_config(&self, kind: ModelKind) -> TrainConfig {
+        let mut c = if kind.feedback() == mrdamp_nn::Feedback::Parallel {
+            self.rnn.clone()
+        } else {
+            self.fnn.clone()
+        };
+        c.lm.progress = self.progress;
+        c
+    }
+}
+
+/// The rig at `temperature` (°C) with noise seed `noise_seed`.
+pub fn rig(cfg: &NetworksConfig, temperature: f64, noise_seed: u64) -> Result<Rig> {
+    Rig::new(cfg.rig.at_temperature(temperature).with_seed(noise_seed))
+}
+
+/// The Table 5.1 training record measured on the rig at `temperature` (°C).
+///
+/// # Errors
+/// As [`Rig::run`].
+pub fn training_record(cfg: &NetworksConfig, temperature: f64) -> Result<RigRecord> {
+    rig(cfg, temperature, cfg.noise_seed(0))?.run(&Program::table_5_1(cfg.seed)?)
+}
+
+/// Table 5.2 validation set `set` (1, 2, 3) measured on the rig at `temperature` (°C).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] for a set other than 1–3; as [`Rig::run`].
+pub fn validation_record(cfg: &NetworksConfig, set: u8, temperature: f64) -> Result<(Program, RigRecord)> {
+    let program = Program::validation(set, cfg.seed)?;
+    let rec = rig(cfg, temperature, cfg.noise_seed(10 + u64::from(set)))?.run(&program)?;
+    Ok((program, rec))
+}
+
+/// The measured channels of a rig record as a network record.
+pub fn damper_record(rec: &RigRecord) -> DamperRecord {
+    DamperRecord { dt: rec.dt, x: rec.x.clone(), v: rec.v.clone(), force: rec.force.clone() }
+}
+
+/// Trains a thesis-size network of `kind` on the Table 5.1 record at `temperature` (°C).
+///
+/// # Errors
+/// As [`training_record`] and [`mrdamp_nn::train`].
+pub fn train_on_rig(cfg: &NetworksConfig, kind: ModelKind, temperature: f64) -> Result<Narx> {
+    let rec = training_record(cfg, temperature)?;
+    let settings = serde_json::to_value(
+        rig(cfg, temperature, cfg.noise_seed(0))?.settings(&Program::table_5_1(cfg.seed)?),
+    )
+    .map_err(|e| Error::data("rig settings", e.to_string()))?;
+    let data = format!("virtual rig, Table 5.1 record (program seed {}), {temperature} degC", cfg.seed);
+    let mut net =
+        mrdamp_nn::train(NarxSpec::thesis(kind), &damper_record(&rec), &data, &cfg.train_config(kind))?;
+    net.provenance.data_settings = settings;
+    Ok(net)
+}
+
+/// Errors of a network on one record.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Validation {
+    /// Free-run NRMSE against the recorded output (fraction).
+    pub nrmse: f64,
+    /// One-step-ahead NRMSE against the recorded output, fed the recorded output (fraction).
+    pub one_step_nrmse: f64,
+    /// Samples compared.
+    pub samples: usize,
+    /// Two-step force NRMSE `rms(F̃ − F)/rms(F)` of an inverse network (fraction), when
+    /// the record is a rig validation set that can be replayed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub force_nrmse: Option<f64>,
+}
+
+/// Free-run and one-step errors of `net` on `rec`.
+///
+/// # Errors
+/// When the record is invalid or its Δ differs from the network's.
+pub fn validate(net: &Narx, rec: &DamperRecord) -> Result<Validation> {
+    rec.validate()?;
+    if (rec.dt - net.spec.dt).abs() > 1e-9 * net.spec.dt {
+        return Err(Error::invalid(
+            "record.dt",
+            rec.dt,
+            format!("must equal the network's dt = {} s", net.spec.dt),
+        ));
+    }
+    let (e0, x, y) = rec.channels(net.spec.direction);
+    let free = net.free_run(e0, x)?;
+    let one = net.one_step(e0, x, y)?;
+    Ok(Validation {
+        nrmse: mrdamp_nn::prediction_nrmse(&free, y)?,
+        one_step_nrmse: mrdamp_nn::prediction_nrmse(&one, y)?,
+        samples: rec.len() - 1,
+        force_nrmse: None,
+    })
+}
+
+/// The two-step test of an inverse network (§5.4.2) on validation set `set`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TwoStep {
+    /// Validation set (Table 5.2).
+    pub set: u8,
+    /// Rig temperature (°C) of both steps.
+    pub temperature: f64,
+    /// Time (s).
+    pub t: Vec<f64>,
+    /// Recorded voltage `v` (V).
+    pub v: Vec<f64>,
+    /// Predicted voltage `v̂` (V), as the network gave it (before clamping).
+    pub v_hat: Vec<f64>,
+    /// Recorded (desired) force `F` (N).
+    pub force: Vec<f64>,
+    /// Force `F̃` (N) measured when `v̂`, clamped to [0, 5] V, is replayed under the same `x`.
+    pub force_tilde: Vec<f64>,
+    /// Displacement (m) and velocity (m/s) of the record (true head motion), for loops.
+    pub x: Vec<f64>,
+    /// True head velocity (m/s).
+    pub velocity: Vec<f64>,
+    /// NRMSE of `v̂` against `v` (fraction), the network's own mode of use.
+    pub voltage_nrmse: f64,
+    /// NRMSE of `F̃` against `F` (fraction): the two-step force error.
+    pub force_nrmse: f64,
+    /// The same with the rig's noise-free forces (fraction): the error not due to noise.
+    pub true_force_nrmse: f64,
+}
+
+/// Runs the two-step test: step 1 records set `set` at `temperature` and predicts `v̂` from
+/// its `F`, `x` (an FNN is fed the recorded `v`, an RNN its own output); step 2 replays
+/// `v̂` (clamped to [0, 5] V) under the same commanded `x` on the rig at the same
+/// temperature, with new load-cell noise, and compares `F̃` with `F`.
+///
+/// # Errors
+/// When `net` is not inverse, for a bad set, or as [`Rig::run`].
+pub fn two_step(cfg: &NetworksConfig, net: &Narx, set: u8, temperature: f64) -> Result<TwoStep> {
+    if net.spec.direction != Direction::Inverse {
+        return Err(Error::invalid(
+            "network.spec.direction",
+            "direct",
+            "must be inverse (F, x -> v) for the two-step test",
+        ));
+    }
+    two_step_with(cfg, set, temperature, |rec| {
+        let (e0, x, y) = rec.channels(Direction::Inverse);
+        net.predict(e0, x, y)
+    })
+}
+
+/// [`two_step`] with any voltage predictor `predict(record) -> v̂` (used by the scheduled
+/// controller of [`temperature`]).
+///
+/// # Errors
+/// As [`two_step`].
+pub fn two_step_with(
+    cfg: &NetworksConfig,
+    set: u8,
+    temperature: f64,
+    predict: impl Fn(&DamperRecord) -> Result<Vec<f64>>,
+) -> Result<TwoStep> {
+    let (program, rec) = validation_record(cfg, set, temperature)?;
+    let v_hat = predict(&damper_record(&rec))?;
+    let (lo, hi) = mrdamp_rig::VOLTAGE_RANGE;
+    let applied: Vec<f64> = v_hat.iter().map(|v| v.clamp(lo, hi)).collect();
+    let replay =
+        rig(cfg, temperature, cfg.noise_seed(20 + u64::from(set)))?.run(&program.with_voltage(applied)?)?;
+    let truth = |r: &RigRecord| r.truth.as_ref().map(|t| t.force.clone()).unwrap_or_default();
+    let (tf, ttf) = (truth(&rec), truth(&replay));
+    let true_force_nrmse = if tf.len() == rec.len() && ttf.len() == rec.len() {
+        mrdamp_nn::prediction_nrmse(&ttf, &tf)?
+    } else {
+        f64::NAN
+    };
+    let tr = rec.truth.clone().unwrap_or_default();
+    Ok(TwoStep {
+        set,
+        temperature,
+        t: rec.t.clone(),
+        voltage_nrmse: mrdamp_nn::prediction_nrmse(&v_hat, &rec.v)?,
+        force_nrmse: mrdamp_nn::prediction_nrmse(&replay.force, &rec.force)?,
+        true_force_nrmse,
+        v: rec.v.clone(),
+        v_hat,
+        force: rec.force.clone(),
+        force_tilde: replay.force,
+        x: if tr.x.len() == rec.len() { tr.x } else { rec.x.clone() },
+        velocity: tr.velocity,
+    })
+}
+
+/// Errors of one network on the three Table 5.2 sets at room temperature.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NetworkReport {
+    /// File stem (`direct-rnn`, …).
+    pub name: String,
+    /// Kind.
+    pub kind: ModelKind,
+    /// Validation sets 1–3 (for an inverse network `force_nrmse` holds the two-step error).
+    pub sets: Vec<Validation>,
+    /// The thesis's target for the network's headline error, if it sets one (fraction).
+    pub target: Option<f64>,
+}
+
+/// The targets: direct FNN one-step ≤ 2 %, direct RNN free-run ≤ 5 %, inverse RNN
+/// two-step force ≤ 10 % (NRMSE over each 2 s set).
+pub fn target(kind: ModelKind) -> Option<f64> {
+    match kind {
+        ModelKind::DirectFnn => Some(0.02),
+        ModelKind::DirectRnn => Some(0.05),
+        ModelKind::InverseRnn => Some(0.10),
+        ModelKind::InverseFnn => None,
+    }
+}
+
+/// The headline error of a validation: one-step for an FNN, free-run for a direct RNN,
+/// the two-step force error for an inverse network.
+pub fn headline(kind: ModelKind, v: &Validation) -> f64 {
+    match kind {
+        ModelKind::DirectFnn => v.one_step_nrmse,
+        ModelKind::DirectRnn => v.nrmse,
+        ModelKind::InverseFnn | ModelKind::InverseRnn => v.force_nrmse.unwrap_or(f64::NAN),
+    }
+}
+
+/// Validates `net` on the three Table 5.2 sets at `temperature` (°C); inverse networks also
+/// get the two-step force error.
+///
+/// # Errors
+/// As [`validation_record`], [`validate`], [`two_step`].
+pub fn validate_sets(cfg: &NetworksConfig, net: &Narx, temperature: f64) -> Result<Vec<Validation>> {
+    (1..=3u8)
+        .map(|set| {
+            let (_, rec) = validation_record(cfg, set, temperature)?;
+            let mut v = validate(net, &damper_record(&rec))?;
+            if net.spec.direction == Direction::Inverse {
+                v.force_nrmse = Some(two_step(cfg, net, set, temperature)?.force_nrmse);
+            }
+            Ok(v)
+        })
+        .collect()
+}
+
+/// One trained network with its file stem.
+#[derive(Clone, Debug)]
+pub struct NamedNetwork {
+    /// File stem under `fixtures/networks/`.
+    pub name: String,
+    /// The network (its provenance carries the validation errors).
+    pub net: Narx,
+}
+
+/// Trains every shipped network: `direct-fnn`, `inverse-fnn`, `direct-rnn`, `inverse-rnn`
+/// (20 °C), `inverse-rnn-cold`, `inverse-rnn-hot` (the schedule's other temperatures), and
+/// `dyke-direct-rnn` (from `dyke_csv`, when given). Each network's provenance gets its
+/// Table 5.2 errors (`validation_<set>_<metric>`) and `generated_by`. Deterministic for
+/// `cfg.seed`.
+///
+/// # Errors
+/// As the training and validation functions.
+pub fn train_all(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<NamedNetwork>> {
+    let mut out = Vec::new();
+    for kind in ModelKind::ALL {
+        let mut net = train_on_rig(cfg, kind, ROOM_TEMPERATURE)?;
+        let sets = validate_sets(cfg, &net, ROOM_TEMPERATURE)?;
+        record_sets(&mut net, &sets);
+        out.push(NamedNetwork { name: kind.name().to_string(), net });
+    }
+    for (label, t) in [("cold", cfg.schedule[0]), ("hot", cfg.schedule[2])] {
+        let mut net = train_on_rig(cfg, ModelKind::InverseRnn, t)?;
+        let sets = validate_sets(cfg, &net, t)?;
+        record_sets(&mut net, &sets);
+        out.push(NamedNetwork { name: format!("inverse-rnn-{label}"), net });
+    }
+    if let Some(path) = dyke_csv {
+        out.push(NamedNetwork { name: "dyke-direct-rnn".into(), net: dyke::train(cfg, path)? });
+    }
+    for n in &mut out {
+        n.net.provenance.generated_by = "cargo xtask train-networks".into();
+    }
+    Ok(out)
+}
+
+fn record_sets(net: &mut Narx, sets: &[Validation]) {
+    for (i, v) in sets.iter().enumerate() {
+        let e = &mut net.provenance.errors;
+        e.insert(format!("validation_{}_free_run_nrmse", i + 1), v.nrmse);
+        e.insert(format!("validation_{}_one_step_nrmse", i + 1), v.one_step_nrmse);
+        if let Some(f) = v.force_nrmse {
+            e.insert(format!("validation_{}_two_step_force_nrmse", i + 1), f);
+        }
+    }
+}
+
+/// `fixtures/networks/NAME.json` under the repository root `root`.
+pub fn fixture_path(root: &Path, name: &str) -> PathBuf {
+    root.join("fixtures").join("networks").join(format!("{name}.json"))
+}
+
+/// Everything `cargo xtask train-networks` writes, as `(path under the repository root,
+/// contents)`: `fixtures/networks/NAME.json` for every network of [`train_all`], the
+/// scheduled set's manifest `scheduled-inverse-rnn.json`, `summary.json` (every validation
+/// error and the temperature study) and the SVG figures under `fixtures/networks/figures/`.
+///
+/// # Errors
+/// As [`train_all`], the validations and the figures.
+pub fn artifacts(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<(PathBuf, String)>> {
+    let nets = train_all(cfg, dyke_csv)?;
+    let get = |name: &str| {
+        nets.iter()
+            .find(|n| n.name == name)
+            .map(|n| &n.net)
+            .ok_or_else(|| Error::data("train_all", format!("no {name}")))
+    };
+    let dir = PathBuf::from("fixtures").join("networks");
+    let json = |v: &serde_json::Value| {
+        serde_json::to_string_pretty(v).map_err(|e| Error::data("json", e.to_string()))
+    };
+    let mut out = Vec::new();
+    for n in &nets {
+        out.push((dir.join(format!("{}.json", n.name)), n.net.to_json()? + "\n"));
+    }
+    let schedule = serde_json::json!({
+        "generated_by": "cargo xtask train-networks",
+        "switching": "nearest training temperature (thesis section 5.6: cold / room / hot)",
+        "networks": [
+            {"name": "inverse-rnn-cold", "temperature": cfg.schedule[0]},
+            {"name": "inverse-rnn", "temperature": cfg.schedule[1]},
+            {"name": "inverse-rnn-hot", "temperature": cfg.schedule[2]},
+        ],
+    });
+    out.push((dir.join("scheduled-inverse-rnn.json"), json(&schedule)? + "\n"));
+    let sched = temperature::Scheduled::new(vec![
+        (cfg.schedule[0], get("inverse-rnn-cold")?.clone()),
+        (cfg.schedule[1], get("inverse-rnn")?.clone()),
+        (cfg.schedule[2], get("inverse-rnn-hot")?.clone()),
+    ])?;
+    let study = temperature::study(cfg, get("inverse-rnn")?, &sched, &[0.0, 20.0, 40.0, 60.0])?;
+    let errors: serde_json::Map<String, serde_json::Value> =
+        nets.iter().map(|n| (n.name.clone(), serde_json::json!(n.net.provenance.errors))).collect();
+    let targets: serde_json::Map<String, serde_json::Value> = ModelKind::ALL
+        .into_iter()
+        .filter_map(|k| target(k).map(|t| (k.name().to_string(), serde_json::json!(t))))
+        .collect();
+    let rows = serde_json::to_value(&study.rows).map_err(|e| Error::data("json", e.to_string()))?;
+    let summary = serde_json::json!({
+        "generated_by": "cargo xtask train-networks",
+        "note": "virtual rig (modified Bouc-Wen + load-cell noise, LVDT quantisation, actuator lag), not the thesis's damper; NRMSE fractions",
+        "seed": cfg.seed,
+        "targets": targets,
+        "errors": errors,
+        "temperature_study_set_3": rows,
+    });
+    out.push((dir.join("summary.json"), json(&summary)? + "\n"));
+    let figs = dir.join("figures");
+    out.push((figs.join("fig-5.7.svg"), figures::direct_figure(cfg, get("direct-fnn")?, "5.7")?));
+    out.push((figs.join("fig-5.9.svg"), figures::inverse_figure(cfg, get("inverse-fnn")?, 2, "5.9")?));
+    out.push((figs.join("fig-5.12.svg"), figures::direct_figure(cfg, get("direct-rnn")?, "5.12")?));
+    for (set, fig) in [(1, "5.14"), (2, "5.15"), (3, "5.16")] {
+        out.push((
+            figs.join(format!("fig-{fig}.svg")),
+            figures::inverse_figure(cfg, get("inverse-rnn")?, set, fig)?,
+        ));
+    }
+    out.push((figs.join("fig-5.18.svg"), figures::fig_5_18(&study.cold_room_network)?));
+    Ok(out)
+}

@@ -1,0 +1,108 @@
+//! The Dyke 1996 real MR-damper record (NEES-2012-1158, DOI 10.4231/D3V11VM6X): a direct
+//! RNN trained and validated on a time split of it.
+//!
+//! The file (`ranran_50_converted.csv`) is sampled at ≈ 3005 Hz with `t` (s), `D` (cm),
+//! `Y` (V, to the current driver), `F` (N). We convert to SI (D/100 → m), resample to the
+//! network's Δ = 1 ms by linear interpolation (the inputs are band-limited to 50 Hz, far
+//! below the 500 Hz Nyquist frequency of 1 kHz), train on the first
+//! `dyke_train_fraction` of the time span and validate free-run on the rest.
+
+use std::path::Path;
+
+use mrdamp_core::{Error, Result};
+use mrdamp_nn::{DamperRecord, ModelKind, Narx, NarxSpec};
+
+use super::{NetworksConfig, Validation, validate};
+
+/// Reads the Dyke CSV (columns `t`, `D` in cm, `Y` in V, `F` in N; others ignored) and
+/// resamples it to `dt` (s), in SI units.
+///
+/// # Errors
+/// [`Error::Data`] naming the line for an unreadable file, a missing column or a bad number.
+pub fn read(path: &Path, dt: f64) -> Result<DamperRecord> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
+    parse(&text, &name, dt)
+}
+
+/// [`read`] from text.
+///
+/// # Errors
+/// As [`read`].
+pub fn parse(text: &str, name: &str, dt: f64) -> Result<DamperRecord> {
+    let mut lines = text.lines();
+    let header: Vec<String> =
+        lines.next().unwrap_or("").split(',').map(|h| h.trim().trim_matches('"').to_string()).collect();
+    let col = |c: &str| {
+        header
+            .iter()
+            .position(|h| h == c)
+            .ok_or_else(|| Error::data(name, format!("missing column `{c}` in header")))
+    };
+    let (it, id, iy, i_f) = (col("t")?, col("D")?, col("Y")?, col("F")?);
+    let (mut t, mut x, mut v, mut f) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (n, line) in lines.enumerate() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').collect();
+        let get = |i: usize, c: &str| -> Result<f64> {
+            let s = fields.get(i).map(|s| s.trim()).unwrap_or("");
+            s.parse::<f64>().map_err(|_| {
+                Error::data(name, format!("line {}: column `{c}` = `{s}` is not a number", n + 2))
+            })
+        };
+        t.push(get(it, "t")?);
+        x.push(get(id, "D")? / 100.0);
+        v.push(get(iy, "Y")?);
+        f.push(get(i_f, "F")?);
+    }
+    DamperRecord::resample(&t, &x, &v, &f, dt)
+}
+
+/// Trains the direct RNN on the first part of the record and stores the free-run and
+/// one-step errors of the held-out rest in its provenance (`dyke_validation_*`).
+///
+/// # Errors
+/// As [`read`] and [`mrdamp_nn::train`].
+pub fn train(cfg: &NetworksConfig, path: &Path) -> Result<Narx> {
+    let spec = NarxSpec::thesis(ModelKind::DirectRnn);
+    let (train_rec, val_rec) = split(&read(path, spec.dt)?, cfg.dyke_train_fraction)?;
+    let mut tc = cfg.rnn.clone();
+    tc.lm.progress = cfg.progress;
+    let data = format!(
+        "Dyke 1996 ranran_50 (NEES-2012-1158), resampled to 1 ms, first {:.0} % ({} samples)",
+        100.0 * cfg.dyke_train_fraction,
+        train_rec.len()
+    );
+    let mut net = mrdamp_nn::train(spec, &train_rec, &data, &tc)?;
+    let v = validate(&net, &val_rec)?;
+    net.provenance.errors.insert("dyke_validation_free_run_nrmse".into(), v.nrmse);
+    net.provenance.errors.insert("dyke_validation_one_step_nrmse".into(), v.one_step_nrmse);
+    Ok(net)
+}
+
+/// The training and validation parts of the record.
+///
+/// # Errors
+/// When the fraction leaves either part with fewer than 1000 samples.
+pub fn split(rec: &DamperRecord, train_fraction: f64) -> Result<(DamperRecord, DamperRecord)> {
+    let cut = (rec.len() as f64 * train_fraction).round() as usize;
+    if cut < 1000 || rec.len().saturating_sub(cut) < 1000 {
+        return Err(Error::invalid(
+            "dyke_train_fraction",
+            train_fraction,
+            format!("must leave >= 1000 samples on each side of {}", rec.len()),
+        ));
+    }
+    Ok((rec.slice(0, cut)?, rec.slice(cut, rec.len())?))
+}
+
+/// Free-run and one-step errors of `net` on the held-out part of the Dyke record.
+///
+/// # Errors
+/// As [`read`], [`split`], [`validate`].
+pub fn validate_held_out(cfg: &NetworksConfig, net: &Narx, path: &Path) -> Result<Validation> {
+    let (_, val) = split(&read(path, net.spec.dt)?, cfg.dyke_train_fraction)?;
+    validate(net, &val)
+}

@@ -75,6 +75,7 @@ pub fn fig_5_22_svg(study: &TrackingStudy, window: PlotWindow) -> Result<String,
                       lines: Vec<Line<'_>>|
          -> Result<(), Error> {
             let (lo, hi) = y_range(lines.iter().flat_map(|(p, _, _)| p.iter().map(|q| q.1)));
+            let legend = lines.iter().any(|l| !l.2.is_empty());
             let mut chart = ChartBuilder::on(area)
                 .caption(caption, ("sans-serif", 15))
                 .margin(8)
@@ -89,12 +90,14 @@ pub fn fig_5_22_svg(study: &TrackingStudy, window: PlotWindow) -> Result<String,
                     s.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
                 }
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(draw_err)?;
+            if legend {
+                chart
+                    .configure_series_labels()
+                    .background_style(WHITE.mix(0.8))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(draw_err)?;
+            }
             Ok(())
         };
         let x: Vec<(f64, f64)> = (k0..k1).map(|k| (t(k), 1e3 * study.signals.x[k])).collect();

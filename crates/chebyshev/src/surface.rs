@@ -19,6 +19,9 @@ pub struct SurfacePoint {
     pub force: f64,
 }
 
+/// Grid of the near-duplicate test (normalised units): 1e-9 of the half-range.
+const DEDUP: f64 = 1e-9;
+
 #[derive(Clone, Copy, Debug)]
 struct Vertex {
     p: Point2<f64>,
@@ -48,7 +51,8 @@ pub struct Surface {
 }
 
 impl Surface {
-    /// Triangulates `points` (duplicated positions keep the first sample).
+    /// Triangulates `points`; a sample within 1e-9 (normalised units, i.e. 1e-9 of the
+    /// half-range) of an earlier sample's position is dropped, keeping the first.
     ///
     /// # Errors
     /// When a sample is not finite, or the samples span no triangle (fewer than three, or all
@@ -66,12 +70,17 @@ impl Surface {
                 "x, v and force must be finite",
             ));
         }
+        // Samples closer than DEDUP (normalised units) to an earlier one are dropped: repeated
+        // periods of a periodic test land on the same positions up to round-off, and such
+        // near-coincident points only slow the exact predicates down.
+        let mut seen = std::collections::HashSet::with_capacity(points.len());
         let verts: Vec<Vertex> = points
             .iter()
             .map(|p| Vertex {
                 p: Point2::new(x_range.normalise(p.x), v_range.normalise(p.v)),
                 force: p.force,
             })
+            .filter(|v| seen.insert(((v.p.x / DEDUP).round() as i64, (v.p.y / DEDUP).round() as i64)))
             .collect();
         let tri = DelaunayTriangulation::<Vertex>::bulk_load_stable(verts)
             .map_err(|e| Error::data("surface", format!("triangulation failed: {e:?}")))?;

@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+pub mod chapter4;
 pub mod damper_test;
 pub mod identification;
 pub mod networks;

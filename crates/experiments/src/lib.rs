@@ -2,12 +2,17 @@
 #![warn(missing_docs)]
 
 pub mod chapter4;
+pub mod controllers;
 pub mod damper_test;
 pub mod identification;
 pub mod networks;
 pub mod passive;
+pub mod report_ch67;
 pub mod reproduce;
 pub mod rig_figures;
 pub mod scenario;
+pub mod seat_study;
+pub mod tables;
 pub mod thesis;
 pub mod tracking;
+pub mod vehicle;

@@ -1,16 +1,20 @@
 //! One closed-loop run: a plant on a road with a named suspension, and its metrics.
 
 use std::collections::BTreeMap;
-use std::fmt;
 use std::str::FromStr;
 
+use std::path::PathBuf;
+
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams};
-use mrdamp_core::{ConstantVoltage, Error, NoController, Plant, Road};
+use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, Road};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{PrescribedMotion, RoadSpec};
 use mrdamp_signal::Metrics;
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
+
+pub use crate::controllers::Suspension;
+use crate::controllers::{Target, controllers, default_inverse_network};
 
 /// Which plant to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -38,43 +42,6 @@ impl FromStr for PlantKind {
     }
 }
 
-/// A suspension: what produces the damper force and how it is commanded.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-#[non_exhaustive]
-pub enum Suspension {
-    /// Conventional passive: the linear viscous damper (980 N·s/m for the quarter car,
-    /// Table 6.1; 830 N·s/m for the seat, section 7.2).
-    Passive,
-    /// MR passive: the Table 4.1 modified Bouc-Wen damper with its current driver off (0 V).
-    MrPassive,
-}
-
-impl Suspension {
-    /// The command-line names.
-    pub const NAMES: &'static [&'static str] = &["passive", "mr-passive"];
-}
-
-impl fmt::Display for Suspension {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Passive => "passive",
-            Self::MrPassive => "mr-passive",
-        })
-    }
-}
-
-impl FromStr for Suspension {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self, Error> {
-        match s {
-            "passive" => Ok(Self::Passive),
-            "mr-passive" => Ok(Self::MrPassive),
-            _ => Err(Error::invalid("suspension", s, format!("must be one of {}", Self::NAMES.join(", ")))),
-        }
-    }
-}
-
 /// Everything that defines a run. Serialised as the `scenario` of `mrdamp simulate --format json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Scenario {
@@ -94,6 +61,9 @@ pub struct Scenario {
     pub seat: Option<SeatParams>,
     /// The MR damper's parameters (Table 4.1), when an MR damper is fitted.
     pub mr_damper: Option<ModifiedBoucWenParams>,
+    /// The inverse network, when an inverse-RNN controller is used (default: the shipped
+    /// `fixtures/networks/inverse-rnn.json`).
+    pub network: Option<PathBuf>,
 }
 
 impl Scenario {
@@ -109,7 +79,8 @@ impl Scenario {
             PlantKind::QuarterCar => None,
             PlantKind::Seat => Some(base.unwrap_or(Suspension::Passive)),
         };
-        let uses_mr = suspension != Suspension::Passive || base.is_some_and(|b| b != Suspension::Passive);
+        let uses_mr = suspension.uses_mr_damper() || base.is_some_and(|b| b.uses_mr_damper());
+        let uses_net = suspension.uses_network() || base.is_some_and(|b| b.uses_network());
         Self {
             plant,
             road,
@@ -119,7 +90,16 @@ impl Scenario {
             quarter_car: QuarterCarParams::table_6_1(),
             seat: (plant == PlantKind::Seat).then(SeatParams::section_7_2),
             mr_damper: uses_mr.then(ModifiedBoucWenParams::table_4_1),
+            network: uses_net.then(default_inverse_network),
         }
+    }
+
+    /// The same scenario with another inverse network.
+    pub fn with_network(mut self, network: PathBuf) -> Self {
+        if self.network.is_some() {
+            self.network = Some(network);
+        }
+        self
     }
 }
 
@@ -138,37 +118,31 @@ pub struct ScenarioResult {
     pub signals: Vec<String>,
 }
 
-/// Runs a plant on a road with a suspension; `passive` is the conventional damper.
-fn run_plant<P: Plant + Copy, R: Road>(
+/// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
+/// MR damper (a model, or the rig in the loop) for every other suspension.
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
     plant: P,
     road: R,
     suspension: Suspension,
     passive: LinearViscous,
-    mr: &ModifiedBoucWenParams,
+    mr: D,
+    target: Target,
+    network: &std::path::Path,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
-    match suspension {
-        Suspension::Passive => simulate(
-            &mut ClosedLoop {
-                plant,
-                damper: passive,
-                road,
-                system: NoController,
-                controller: ConstantVoltage(0.0),
-            },
-            sim,
-        ),
-        Suspension::MrPassive => simulate(
-            &mut ClosedLoop {
-                plant,
-                damper: ModifiedBoucWen::new(*mr)?,
-                road,
-                system: NoController,
-                controller: ConstantVoltage(0.0),
-            },
-            sim,
-        ),
+    if suspension == Suspension::Passive {
+        let mut lp = ClosedLoop {
+            plant,
+            damper: passive,
+            road,
+            system: NoController,
+            controller: ConstantVoltage(0.0),
+        };
+        return simulate(&mut lp, sim);
     }
+    let (system, controller) = controllers(suspension, target, network)?;
+    simulate(&mut ClosedLoop { plant, damper: mr, road, system, controller }, sim)
 }
 
 /// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample.
@@ -188,23 +162,55 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
     sim.validate()?;
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;
-    let mr = scenario.mr_damper.unwrap_or(ModifiedBoucWenParams::table_4_1());
+    let mr = ModifiedBoucWen::new(scenario.mr_damper.unwrap_or(ModifiedBoucWenParams::table_4_1()))?;
+    let net = scenario.network.clone().unwrap_or_else(default_inverse_network);
     let (record, names) = match scenario.plant {
         PlantKind::QuarterCar => {
-            let r = run_plant(quarter, road, scenario.suspension, LinearViscous::table_6_1(), &mr, sim)?;
+            let r = run_plant(
+                quarter,
+                road,
+                scenario.suspension,
+                LinearViscous::table_6_1(),
+                mr,
+                Target::Vehicle,
+                &net,
+                sim,
+            )?;
             (r, quarter.output_names())
         }
         PlantKind::Seat => {
             let base_susp = scenario.base.unwrap_or(Suspension::Passive);
-            let body = run_plant(quarter, road, base_susp, LinearViscous::table_6_1(), &mr, sim)?;
+            let body = run_plant(
+                quarter,
+                road,
+                base_susp,
+                LinearViscous::table_6_1(),
+                mr,
+                Target::Vehicle,
+                &net,
+                sim,
+            )?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
             let base = body_motion(&body)?;
-            let r = run_plant(seat, base, scenario.suspension, LinearViscous::seat_section_7_2(), &mr, sim)?;
+            let r = run_plant(
+                seat,
+                base,
+                scenario.suspension,
+                LinearViscous::seat_section_7_2(),
+                mr,
+                Target::Seat,
+                &net,
+                sim,
+            )?;
             (r, seat.output_names())
         }
     };
+    let mut names: Vec<&str> = names.to_vec();
+    if scenario.suspension.uses_mr_damper() {
+        names.extend(["voltage", "desired_force"]);
+    }
     let mut metrics = BTreeMap::new();
-    for name in names {
+    for name in &names {
         if let Some(c) = record.column(name) {
             metrics.insert((*name).to_string(), Metrics::of(c));
         }

@@ -35,12 +35,16 @@ pub struct Args {
     /// Seed of the random and band-limited roads.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// The plant's own suspension.
-    #[arg(long, value_parser = Suspension::NAMES.to_vec())]
+    /// The plant's own suspension: passive, mr-passive, or SYSTEM+DAMPER with SYSTEM one of
+    /// smc, skyhook, groundhook, hybrid and DAMPER one of cs, hsf, sfm, inverse-rnn.
+    #[arg(long)]
     pub suspension: String,
     /// For the seat: the suspension of the quarter car beneath it (default passive).
-    #[arg(long, value_parser = Suspension::NAMES.to_vec())]
+    #[arg(long)]
     pub base: Option<String>,
+    /// The inverse network for `…+inverse-rnn` (default: the shipped fixtures/networks/inverse-rnn.json).
+    #[arg(long)]
+    pub network: Option<PathBuf>,
     /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
     #[arg(long)]
     pub duration: Option<f64>,
@@ -56,6 +60,10 @@ pub struct Args {
     /// Also write the time series as CSV (header row, `t` first).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// The MR damper's parameters from a file (`{"model": "modified-bouc-wen", "parameters"}`,
+    /// e.g. written by `mrdamp identify`) instead of Table 4.1.
+    #[arg(long)]
+    pub damper_params: Option<PathBuf>,
 }
 
 const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
@@ -134,7 +142,22 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let (road, duration) = road_and_duration(&a)?;
     let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
     sim.validate().map_err(|e| CliError::from_core(e, FLAGS))?;
-    let scenario = Scenario::new(plant, road, suspension, base, sim);
+    let mut scenario = Scenario::new(plant, road, suspension, base, sim);
+    if let Some(p) = &a.damper_params {
+        let flag = format!("--damper-params {}", p.display());
+        match mrdamp_bouc_wen::ParametricModel::load(p)
+            .map_err(|e| CliError::Usage(format!("{flag}: {e}")))?
+        {
+            mrdamp_bouc_wen::ParametricModel::ModifiedBoucWen(m) => scenario.mr_damper = Some(m),
+            other => {
+                return Err(CliError::usage(
+                    &flag,
+                    other.name(),
+                    "the MR suspension takes a modified-bouc-wen model",
+                ));
+            }
+        }
+    }
     let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, FLAGS))?;
 
     if let Some(path) = &a.out {

@@ -19,7 +19,7 @@ fn bench(c: &mut Criterion) {
             let mut lp = ClosedLoop {
                 plant,
                 damper: ModifiedBoucWen::table_4_1(),
-                road: road.clone(),
+                road,
                 system: NoController,
                 controller: ConstantVoltage(0.0),
             };

@@ -76,3 +76,47 @@ fn smc_cs_runs_stably_and_reduces_peak_to_peak_sws() {
     // The controller does something: SMC+CS reduces the peak-to-peak SWS.
     assert!(sws_c < sws_p, "SWS ptp {sws_c} >= {sws_p}");
 }
+
+/// The seat (§7.2) with the chosen seat SMC (eqs 7.10–7.15) and CS, on the body motion of the
+/// MR-passive quarter car over the bump (Pas/Con), against the MR-passive seat (Pas/Pas).
+#[test]
+fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
+    use mrdamp_plants::{Seat, SeatParams};
+    use mrdamp_road::PrescribedMotion;
+    let body = run_mr_passive();
+    let base = PrescribedMotion::new(
+        body.dt,
+        col(&body, "x_b").to_vec(),
+        col(&body, "xdot_b").to_vec(),
+        col(&body, "body_acceleration").to_vec(),
+    )
+    .unwrap();
+    let seat = || Seat::new(SeatParams::section_7_2()).unwrap();
+    let mut con = ClosedLoop {
+        plant: seat(),
+        damper: ModifiedBoucWen::table_4_1(),
+        road: &base,
+        system: SlidingMode::new(SlidingModeParams::seat_chosen()).unwrap(),
+        controller: ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap(),
+    };
+    let c = simulate(&mut con, &cfg()).unwrap();
+    let mut pas = ClosedLoop {
+        plant: seat(),
+        damper: ModifiedBoucWen::table_4_1(),
+        road: &base,
+        system: mrdamp_core::NoController,
+        controller: ConstantVoltage(0.0),
+    };
+    let p = simulate(&mut pas, &cfg()).unwrap();
+    let (st_c, st_p) = (peak_to_peak(col(&c, "seat_travel")), peak_to_peak(col(&p, "seat_travel")));
+    let (sa_c, sa_p) =
+        (peak_to_peak(col(&c, "seat_acceleration")), peak_to_peak(col(&p, "seat_acceleration")));
+    eprintln!(
+        "seat on MR-passive body, bump V0, 3 s: travel ptp {st_c:.5} m (SMC+CS) vs {st_p:.5} m (MR-passive); \
+         acceleration ptp {sa_c:.4} vs {sa_p:.4} m/s^2"
+    );
+    for name in c.names() {
+        assert!(col(&c, name).iter().all(|x| x.is_finite()), "{name} not finite");
+    }
+    assert!(col(&c, "voltage").iter().all(|&x| (0.0..=2.0).contains(&x)));
+}

@@ -40,7 +40,8 @@ pub struct FitConfig {
     pub de_duration: f64,
     /// Local stage settings.
     pub lm: LmConfig,
-    /// Local fits started from the best distinct global candidates.
+    /// Local fits started from the best distinct global candidates (each polished on the
+    /// global stage's segment; the best of them is then fitted on the whole fit part).
     pub starts: usize,
     /// Integration accuracy target `h·λ` of the local stage (see [`Substeps::Auto`]).
     pub h_lambda: f64,
@@ -271,20 +272,20 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         }
     }
     let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
-    let local = |theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
-        let (_, mut sub) = replay_model(&codec.model(theta0), &fit, auto).ok()?;
+    let local = |data: &Record, theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
+        let (_, mut sub) = replay_model(&codec.model(theta0), data, auto).ok()?;
         let mut theta = theta0.to_vec();
         let mut best = None;
         for _ in 0..2 {
             let resid = |t: &[f64]| -> Option<Vec<f64>> {
-                let (f, _) = replay_model(&codec.model(t), &fit, Substeps::Fixed(sub)).ok()?;
-                Some(f[warm..].iter().zip(&fit.force[warm..]).map(|(a, b)| a - b).collect())
+                let (f, _) = replay_model(&codec.model(t), data, Substeps::Fixed(sub)).ok()?;
+                Some(f[warm..].iter().zip(&data.force[warm..]).map(|(a, b)| a - b).collect())
             };
             let r = lm::minimise(resid, &theta, &cfg.lm)?;
             theta = r.theta.clone();
             best = Some((r, sub));
             // Re-fit once if the optimum is stiffer than the sub-steps chosen at the start.
-            let (_, need) = replay_model(&codec.model(&theta), &fit, auto).ok()?;
+            let (_, need) = replay_model(&codec.model(&theta), data, auto).ok()?;
             if need <= sub {
                 break;
             }
@@ -292,9 +293,22 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         }
         best
     };
-    let (best, sub) = starts
+    // Every start is polished on the global stage's segment (cheap); the best of them is
+    // then fitted on the whole fit part.
+    let polished = if n_de < split {
+        starts
+            .iter()
+            .filter_map(|s| local(&seg, s))
+            .min_by(|a, b| a.0.ssr.total_cmp(&b.0.ssr))
+            .map(|(r, _)| r.theta)
+            .into_iter()
+            .collect::<Vec<_>>()
+    } else {
+        starts.iter().map(|s| s.to_vec()).collect()
+    };
+    let (best, sub) = polished
         .iter()
-        .filter_map(|s| local(s))
+        .filter_map(|s| local(&fit, s))
         .min_by(|a, b| a.0.ssr.total_cmp(&b.0.ssr))
         .ok_or_else(|| Error::data("identify", "every local fit failed to replay the record"))?;
 

@@ -10,6 +10,8 @@ pub mod reproduce;
 pub mod rig;
 pub mod simulate;
 pub mod track;
+pub mod train;
+pub mod validate;
 
 /// The subcommands of `mrdamp`.
 #[derive(Debug, Subcommand)]
@@ -24,6 +26,10 @@ pub enum Command {
     Rig(rig::Args),
     /// Force tracking (thesis §5.7.5, Fig 5.22): each damper controller on the virtual rig.
     Track(track::Args),
+    /// Train a NARX network (direct/inverse FNN/RNN, thesis §5.4–5.5) on a CSV record.
+    Train(train::Args),
+    /// Free-run and one-step errors of a network on a Table 5.2 set or a CSV record.
+    Validate(validate::Args),
 }
 
 /// Runs a subcommand.
@@ -34,5 +40,7 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Reproduce(a) => reproduce::run(a),
         Command::Rig(a) => rig::run(a),
         Command::Track(a) => track::run(a),
+        Command::Train(a) => train::run(a),
+        Command::Validate(a) => validate::run(a),
     }
 }

@@ -1,0 +1,138 @@
+//! `mrdamp train`: train a NARX network (thesis §5.4–5.5) on a CSV record.
+
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use mrdamp_experiments::networks::NetworksConfig;
+use mrdamp_experiments::networks::records::{Units, read_csv};
+use mrdamp_nn::{ModelKind, NarxSpec};
+
+use crate::error::CliError;
+use crate::output::write_atomic;
+
+/// The network kinds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Model {
+    /// Direct FNN (v, x → F), fed the measured force (eq 5.4).
+    #[value(name = "direct-fnn")]
+    DirectFnn,
+    /// Direct RNN (v, x → F), fed its own output (eq 5.6).
+    #[value(name = "direct-rnn")]
+    DirectRnn,
+    /// Inverse FNN (F, x → v), fed the applied voltage.
+    #[value(name = "inverse-fnn")]
+    InverseFnn,
+    /// Inverse RNN (F, x → v), fed its own output (eq 5.7).
+    #[value(name = "inverse-rnn")]
+    InverseRnn,
+}
+
+impl Model {
+    fn kind(self) -> ModelKind {
+        match self {
+            Self::DirectFnn => ModelKind::DirectFnn,
+            Self::DirectRnn => ModelKind::DirectRnn,
+            Self::InverseFnn => ModelKind::InverseFnn,
+            Self::InverseRnn => ModelKind::InverseRnn,
+        }
+    }
+}
+
+/// Units of the input CSV.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum UnitsArg {
+    /// `t` s, `x` m, `v` V, `force` N (the rig's records).
+    Si,
+    /// The Dyke 1996 file: `t` s, `D` cm, `Y` V, `F` N.
+    Dyke,
+}
+
+impl UnitsArg {
+    /// The library's units.
+    pub fn units(self) -> Units {
+        match self {
+            Self::Si => Units::Si,
+            Self::Dyke => Units::Dyke,
+        }
+    }
+}
+
+/// Arguments of `mrdamp train`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Network kind.
+    #[arg(long, value_enum)]
+    pub model: Model,
+    /// Training record (CSV with a header row).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Names of the time, displacement, voltage and force columns, in that order
+    /// (default `t,x,v,force`; `t,D,Y,F` with --units dyke).
+    #[arg(long)]
+    pub columns: Option<String>,
+    /// Units of the CSV; the record is converted to SI and resampled to Δ = 1 ms.
+    #[arg(long, value_enum, default_value = "si")]
+    pub units: UnitsArg,
+    /// Seed of the weight initialisation.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Cap on LM iterations per training stage (default: the shipped networks' settings,
+    /// FNN 40; RNN 25 series-parallel then 8, 10, 12, 30 closed-loop), within [1, 10000].
+    #[arg(long)]
+    pub iterations: Option<usize>,
+    /// Output network file (JSON with provenance).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+const FLAGS: &[&str] = &["model", "data", "columns", "units", "seed", "iterations", "out"];
+
+/// Parses `--columns`: four comma-separated non-empty names.
+pub fn parse_columns(s: Option<&str>, units: Units) -> Result<[String; 4], CliError> {
+    let Some(s) = s else {
+        return Ok(units.default_columns().map(String::from));
+    };
+    let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
+    match <[String; 4]>::try_from(parts) {
+        Ok(c) if c.iter().all(|p| !p.is_empty()) => Ok(c),
+        _ => {
+            Err(CliError::usage("--columns", s, "must be four comma-separated column names: time,x,v,force"))
+        }
+    }
+}
+
+/// Runs `mrdamp train`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let core = |e| CliError::from_core(e, FLAGS);
+    let units = a.units.units();
+    let cols = parse_columns(a.columns.as_deref(), units)?;
+    let kind = a.model.kind();
+    let spec = NarxSpec::thesis(kind);
+    if !a.data.is_file() {
+        return Err(CliError::usage("--data", a.data.display(), "must be a readable CSV file"));
+    }
+    let rec = read_csv(&a.data, [&cols[0], &cols[1], &cols[2], &cols[3]], units, spec.dt).map_err(core)?;
+    let base = NetworksConfig::standard(a.seed);
+    let mut cfg = if kind.feedback() == mrdamp_nn::Feedback::Parallel { base.rnn } else { base.fnn };
+    if let Some(n) = a.iterations {
+        if !(1..=10_000).contains(&n) {
+            return Err(CliError::usage("--iterations", n, "must be within [1, 10000]"));
+        }
+        cfg.series_parallel_iterations = cfg.series_parallel_iterations.min(n);
+        cfg.parallel_stages.iter_mut().for_each(|s| s.iterations = s.iterations.min(n));
+    }
+    cfg.lm.progress = true;
+    let data = format!("{} ({:?} units, columns {})", a.data.display(), a.units, cols.join(","));
+    let mut net = mrdamp_nn::train(spec, &rec, &data, &cfg).map_err(core)?;
+    net.provenance.generated_by = format!("mrdamp train --model {}", kind.name());
+    let text = net.to_json().map_err(core)?;
+    write_atomic(&a.out, |w| w.write_all(text.as_bytes()))?;
+    eprintln!(
+        "{}: trained {} iterations; training-record NRMSE one-step {:.4}, free-run {:.4}",
+        a.out.display(),
+        net.provenance.iterations,
+        net.provenance.errors.get("train_one_step_nrmse").copied().unwrap_or(f64::NAN),
+        net.provenance.errors.get("train_free_run_nrmse").copied().unwrap_or(f64::NAN),
+    );
+    Ok(())
+}

@@ -1,0 +1,161 @@
+//! `mrdamp validate`: free-run and one-step errors of a network on a Table 5.2 set (with the
+//! two-step force test for an inverse network) or on any CSV record.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use comfy_table::Table;
+use mrdamp_experiments::networks::records::read_csv;
+use mrdamp_experiments::networks::{
+    NetworksConfig, ROOM_TEMPERATURE, Validation, damper_record, two_step, validate, validation_record,
+};
+use mrdamp_nn::{Direction, Narx};
+
+use super::train::{UnitsArg, parse_columns};
+use crate::error::CliError;
+use crate::output::print_json;
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// `{"nrmse": f, "one_step_nrmse": f, "samples": n}` (+ `"force_nrmse"` for an inverse
+    /// network on --set).
+    Json,
+    /// A human-readable table.
+    Table,
+}
+
+/// Arguments of `mrdamp validate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Network file (JSON, as written by `mrdamp train` or `cargo xtask train-networks`).
+    #[arg(long)]
+    pub network: PathBuf,
+    /// Table 5.2 validation set (1, 2 or 3), recorded on the virtual rig.
+    #[arg(long, required_unless_present = "data", conflicts_with = "data")]
+    pub set: Option<u8>,
+    /// Any record (CSV with a header row) instead of a set.
+    #[arg(long)]
+    pub data: Option<PathBuf>,
+    /// Names of the time, displacement, voltage and force columns of --data.
+    #[arg(long, requires = "data")]
+    pub columns: Option<String>,
+    /// Units of --data.
+    #[arg(long, value_enum, default_value = "si")]
+    pub units: UnitsArg,
+    /// Rig surface temperature (°C) for --set, within [-40, 150].
+    #[arg(long, default_value_t = ROOM_TEMPERATURE, allow_negative_numbers = true)]
+    pub temperature: f64,
+    /// Seed of the rig records for --set (set 3's voltage and the load-cell noise), as
+    /// `cargo xtask train-networks --seed`.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+const FLAGS: &[&str] = &["network", "set", "data", "columns", "units", "temperature", "seed", "format"];
+
+/// Runs `mrdamp validate`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let core = |e| CliError::from_core(e, FLAGS);
+    if !a.network.is_file() {
+        return Err(CliError::usage(
+            "--network",
+            a.network.display(),
+            "must be a readable network JSON file",
+        ));
+    }
+    let net = Narx::load(&a.network).map_err(core)?;
+    let result = if let Some(set) = a.set {
+        if !(1..=3).contains(&set) {
+            return Err(CliError::usage("--set", set, "must be 1, 2 or 3 (Table 5.2)"));
+        }
+        let cfg = NetworksConfig::standard(a.seed);
+        let (_, rec) = validation_record(&cfg, set, a.temperature).map_err(core)?;
+        let mut v = validate(&net, &damper_record(&rec)).map_err(core)?;
+        if net.spec.direction == Direction::Inverse {
+            v.force_nrmse = Some(two_step(&cfg, &net, set, a.temperature).map_err(core)?.force_nrmse);
+        }
+        v
+    } else if let Some(path) = &a.data {
+        let units = a.units.units();
+        let cols = parse_columns(a.columns.as_deref(), units)?;
+        if !path.is_file() {
+            return Err(CliError::usage("--data", path.display(), "must be a readable CSV file"));
+        }
+        let rec =
+            read_csv(path, [&cols[0], &cols[1], &cols[2], &cols[3]], units, net.spec.dt).map_err(core)?;
+        validate(&net, &rec).map_err(core)?
+    } else {
+        return Err(CliError::usage("--set", "none", "give --set 1|2|3 or --data FILE.csv"));
+    };
+    match a.format {
+        Format::Json => print_json(&result),
+        Format::Table => print_table(&net, &result),
+    }
+}
+
+fn print_table(net: &Narx, v: &Validation) -> Result<(), CliError> {
+    let mut t = Table::new();
+    t.set_header(vec!["network", "samples", "free-run NRMSE", "one-step NRMSE", "two-step force NRMSE"]);
+    let f = v.force_nrmse.map(|f| format!("{f:.4}")).unwrap_or_else(|| "-".into());
+    t.add_row(vec![
+        net.spec.kind().to_string(),
+        v.samples.to_string(),
+        format!("{:.4}", v.nrmse),
+        format!("{:.4}", v.one_step_nrmse),
+        f,
+    ]);
+    writeln!(std::io::stdout().lock(), "{t}")?;
+    Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::cmd::train;
+
+    /// `mrdamp train` then `mrdamp validate --data` on a short rig record: the commands run
+    /// end to end, write the network atomically, and reject bad flags with usage errors.
+    #[test]
+    fn train_then_validate_a_record() {
+        let dir = std::env::temp_dir().join(format!("mrdamp-train-validate-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("rec.csv");
+        let rig = mrdamp_rig::Rig::new(mrdamp_rig::RigConfig::default()).unwrap();
+        let rec = rig.run(&mrdamp_rig::Program::sinusoid(0.01, 2.0, 1.5, 2.5).unwrap()).unwrap();
+        std::fs::write(&csv, mrdamp_rig::to_csv(&rec)).unwrap();
+        let out = dir.join("net.json");
+        let args = |model| train::Args {
+            model,
+            data: csv.clone(),
+            columns: None,
+            units: UnitsArg::Si,
+            seed: 3,
+            iterations: Some(2),
+            out: out.clone(),
+        };
+        train::run(args(train::Model::DirectFnn)).unwrap();
+        let net = Narx::load(&out).unwrap();
+        assert_eq!(net.provenance.seed, 3);
+        let v = |format| Args {
+            network: out.clone(),
+            set: None,
+            data: Some(csv.clone()),
+            columns: None,
+            units: UnitsArg::Si,
+            temperature: 20.0,
+            seed: 1,
+            format,
+        };
+        run(v(Format::Json)).unwrap();
+        run(Args { set: Some(4), data: None, ..v(Format::Table) }).unwrap_err();
+        let bad = train::run(train::Args { columns: Some("t,x".into()), ..args(train::Model::DirectRnn) });
+        assert!(matches!(bad, Err(CliError::Usage(m)) if m.contains("--columns")));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -22,6 +22,34 @@ fn main() -> Result<()> {
             }
             Ok(())
         }
-        _ => bail!("usage: cargo xtask reproduce-tables [--check]"),
+        Some("train-networks") => train_networks(&root, &args[1..]),
+        _ => bail!("usage: cargo xtask reproduce-tables [--check] | train-networks [--seed N]"),
     }
+}
+
+/// `cargo xtask train-networks [--seed N]`: trains every shipped network and writes
+/// `fixtures/networks/` (see `mrdamp_experiments::networks::artifacts`).
+fn train_networks(root: &std::path::Path, args: &[String]) -> Result<()> {
+    use mrdamp_experiments::networks::{NetworksConfig, artifacts};
+    let seed = match args {
+        [] => 1,
+        [flag, n] if flag == "--seed" => {
+            n.parse().map_err(|_| anyhow::anyhow!("--seed = {n}: must be an integer"))?
+        }
+        _ => bail!("train-networks: expected [--seed N], got {args:?}"),
+    };
+    let dyke = root.join("..").join("shared").join("data").join("dyke-1996").join("ranran_50_converted.csv");
+    let cfg = NetworksConfig { progress: true, ..NetworksConfig::standard(seed) };
+    let arts = artifacts(&cfg, dyke.exists().then_some(dyke.as_path()))?;
+    for (rel, text) in &arts {
+        let path = root.join(rel);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir)?;
+        }
+        let tmp = path.with_extension("tmp");
+        std::fs::write(&tmp, text)?;
+        std::fs::rename(&tmp, &path)?;
+    }
+    eprintln!("wrote {} files under fixtures/networks", arts.len());
+    Ok(())
 }

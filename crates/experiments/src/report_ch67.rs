@@ -1,14 +1,12 @@
 //! The chapter-6 and chapter-7 artifacts: Tables 6.4–6.7, Fig 6.11, Tables 7.2–7.3.
 
-use std::collections::BTreeMap;
-
 use mrdamp_core::Error;
 use serde_json::json;
 
 use crate::reproduce::{Artifact, GENERATED};
 use crate::seat_study::{self, SeatConfig};
 use crate::tables::{Table, beats, build, lowest, markdown};
-use crate::vehicle::{self, Spread, VehicleConfig};
+use crate::vehicle::{self, Rows, SpreadRows, Values, VehicleConfig};
 
 const VEHICLE_REFS: [&str; 3] = ["conventional-passive", "mr-passive", "cs"];
 const SEAT_REFS: [&str; 3] = ["pas-pas", "pas-con", "con-pas"];
@@ -32,14 +30,14 @@ fn artifact(
     }
 }
 
-fn vehicle_claims(t: &mut Table, rows: &[(String, BTreeMap<String, f64>)]) {
+fn vehicle_claims(t: &mut Table, rows: &[(String, Values)]) {
     let s = &vehicle::SIGNALS;
     t.claims.push(beats(rows, "inverse-rnn", "cs", s, "the inverse RNN beats CS on SWS, BA and DTL"));
     t.claims.push(lowest(rows, "inverse-rnn", s, "the inverse-RNN system has the lowest SWS, BA and DTL"));
     t.claims.push(beats(rows, "cs", "mr-passive", s, "CS control improves on MR passive on every criterion"));
 }
 
-fn means(rows: &[(String, BTreeMap<String, Spread>)]) -> Vec<(String, BTreeMap<String, f64>)> {
+fn means(rows: &SpreadRows) -> Rows {
     rows.iter().map(|(n, m)| (n.clone(), m.iter().map(|(k, v)| (k.clone(), v.mean)).collect())).collect()
 }
 

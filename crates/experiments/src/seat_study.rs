@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::controllers::Suspension;
 use crate::scenario::{PlantKind, Scenario, run};
-use crate::vehicle::Spread;
+use crate::vehicle::{Rows, Spread, SpreadRows};
 
 /// The four combinations: `(row key, vehicle suspension, seat suspension)`.
 pub const COMBINATIONS: [(&str, Suspension, Suspension); 4] = [
@@ -71,7 +71,7 @@ fn column<'a>(r: &'a crate::scenario::ScenarioResult, s: &str) -> Result<&'a [f6
 }
 
 /// Table 7.2: PTP on the bump at V₀.
-pub fn bump_rows(cfg: &SeatConfig) -> Result<Vec<(String, BTreeMap<String, f64>)>, Error> {
+pub fn bump_rows(cfg: &SeatConfig) -> Result<Rows, Error> {
     COMBINATIONS
         .iter()
         .map(|(name, v, s)| {
@@ -86,7 +86,7 @@ pub fn bump_rows(cfg: &SeatConfig) -> Result<Vec<(String, BTreeMap<String, f64>)
 }
 
 /// Table 7.3: RMS on the random road, over the seeds.
-pub fn random_rows(cfg: &SeatConfig) -> Result<Vec<(String, BTreeMap<String, Spread>)>, Error> {
+pub fn random_rows(cfg: &SeatConfig) -> Result<SpreadRows, Error> {
     COMBINATIONS
         .iter()
         .map(|(name, v, s)| {

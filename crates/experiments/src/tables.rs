@@ -1,12 +1,11 @@
 //! Printed-versus-reproduced tables with the thesis's improvement columns and its claims.
 
-use std::collections::BTreeMap;
-
 use serde::Serialize;
 use serde_json::Value;
 
 use crate::reproduce::{Comparison, improvement, markdown_table};
 use crate::thesis::table;
+use crate::vehicle::Values;
 
 /// One improvement cell: `(reference − system)/reference`, as the thesis computes its
 /// "% Imp." columns, here as fractions.
@@ -67,7 +66,7 @@ fn printed_improvement(
 /// every system over each of `references` that precedes it.
 pub fn build(
     number: &str,
-    rows: &[(String, BTreeMap<String, f64>)],
+    rows: &[(String, Values)],
     signals: &[&str],
     column: Option<(&str, usize)>,
     references: &[&str],
@@ -101,13 +100,7 @@ pub fn build(
 }
 
 /// "`better` beats `worse` on every criterion": lower is better.
-pub fn beats(
-    rows: &[(String, BTreeMap<String, f64>)],
-    better: &str,
-    worse: &str,
-    signals: &[&str],
-    claim: &str,
-) -> Claim {
+pub fn beats(rows: &[(String, Values)], better: &str, worse: &str, signals: &[&str], claim: &str) -> Claim {
     let get = |n: &str| rows.iter().find(|(k, _)| k == n).map(|(_, v)| v);
     match (get(better), get(worse)) {
         (Some(b), Some(w)) => {
@@ -124,7 +117,7 @@ pub fn beats(
 }
 
 /// "`best` has the lowest value of every criterion among all rows".
-pub fn lowest(rows: &[(String, BTreeMap<String, f64>)], best: &str, signals: &[&str], claim: &str) -> Claim {
+pub fn lowest(rows: &[(String, Values)], best: &str, signals: &[&str], claim: &str) -> Claim {
     let mut detail = Vec::new();
     let mut ok = true;
     for s in signals {

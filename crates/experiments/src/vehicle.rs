@@ -74,6 +74,12 @@ impl Default for VehicleConfig {
 /// One system's value of each criterion.
 pub type Values = BTreeMap<String, f64>;
 
+/// A table's rows: `(system, criterion → value)`, in row order.
+pub type Rows = Vec<(String, Values)>;
+
+/// A table's rows over seeds: `(system, criterion → spread)`.
+pub type SpreadRows = Vec<(String, BTreeMap<String, Spread>)>;
+
 fn quarter() -> Result<QuarterCar, Error> {
     QuarterCar::new(QuarterCarParams::table_6_1())
 }
@@ -109,7 +115,7 @@ fn stats(r: &Record, f: fn(&[f64]) -> f64) -> Result<Values, Error> {
 }
 
 /// Tables 6.4/6.5: PTP of each criterion for each system on the bump at `speed` (m/s).
-pub fn bump_rows(cfg: &VehicleConfig, speed: f64) -> Result<Vec<(String, Values)>, Error> {
+pub fn bump_rows(cfg: &VehicleConfig, speed: f64) -> Result<Rows, Error> {
     let sim = SimConfig { duration: cfg.bump_duration, ..cfg.sim };
     SYSTEMS
         .iter()
@@ -151,9 +157,7 @@ impl Spread {
 
 /// Table 6.6: RMS of each criterion on the random road, over `cfg.random_seeds`.
 /// Also returns, per seed, whether the inverse RNN beat CS on every criterion.
-pub fn random_rows(
-    cfg: &VehicleConfig,
-) -> Result<(Vec<(String, BTreeMap<String, Spread>)>, Vec<bool>), Error> {
+pub fn random_rows(cfg: &VehicleConfig) -> Result<(SpreadRows, Vec<bool>), Error> {
     let sim = SimConfig { duration: cfg.random_duration, ..cfg.sim };
     let mut per_system: Vec<(String, Vec<Values>)> = Vec::new();
     for (name, s) in SYSTEMS {
@@ -203,7 +207,7 @@ pub fn hils_run(cfg: &VehicleConfig, s: Suspension) -> Result<Record, Error> {
 }
 
 /// Table 6.7: RMS of each criterion with the rig in the loop.
-pub fn hils_rows(cfg: &VehicleConfig) -> Result<Vec<(String, Values)>, Error> {
+pub fn hils_rows(cfg: &VehicleConfig) -> Result<Rows, Error> {
     SYSTEMS.iter().map(|(name, s)| Ok(((*name).to_string(), stats(&hils_run(cfg, *s)?, rms)?))).collect()
 }
 

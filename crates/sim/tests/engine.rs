@@ -1,4 +1,5 @@
 //! The engine's contract: zero-order hold, divergence reporting, equilibrium start, energy.
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] fns; a panic is how a test fails
 
 use mrdamp_bouc_wen::LinearViscous;
 use mrdamp_core::{

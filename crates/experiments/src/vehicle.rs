@@ -158,15 +158,10 @@ impl Spread {
 /// Table 6.6: RMS of each criterion on the random road, over `cfg.random_seeds`.
 /// Also returns, per seed, whether the inverse RNN beat CS on every criterion.
 pub fn random_rows(cfg: &VehicleConfig) -> Result<(SpreadRows, Vec<bool>), Error> {
-    let sim = SimConfig { duration: cfg.random_duration, ..cfg.sim };
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let mut per_system: Vec<(String, Vec<Values>)> = Vec::new();
     for (name, s) in SYSTEMS {
-        let mut runs = Vec::new();
-        for seed in &cfg.random_seeds {
-            let road = RandomRoad::new(RandomRoadConfig::thesis(*seed, cfg.random_duration), cfg.sim.dt)?;
-            runs.push(stats(&run_quarter_car(road, s, &cfg.inverse_network, &sim)?, rms)?);
-        }
-        per_system.push((name.to_string(), runs));
+        per_system.push((name.to_string(), random_sweep(cfg, s, &cfg.random_seeds, threads)?));
     }
     let wins = (0..cfg.random_seeds.len())
         .map(|i| SIGNALS.iter().all(|s| per_system[3].1[i][*s] < per_system[2].1[i][*s]))
@@ -182,6 +177,31 @@ pub fn random_rows(cfg: &VehicleConfig) -> Result<(SpreadRows, Vec<bool>), Error
         })
         .collect();
     Ok((rows, wins))
+}
+
+/// RMS of each criterion for one suspension over many random-road seeds, on a pool of
+/// `threads` threads (rayon); the result is in seed order and does not depend on `threads`.
+pub fn random_sweep(
+    cfg: &VehicleConfig,
+    s: Suspension,
+    seeds: &[u64],
+    threads: usize,
+) -> Result<Vec<Values>, Error> {
+    use rayon::prelude::*;
+    let sim = SimConfig { duration: cfg.random_duration, ..cfg.sim };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::invalid("threads", threads, format!("cannot start a pool: {e}")))?;
+    pool.install(|| {
+        seeds
+            .par_iter()
+            .map(|seed| {
+                let road = RandomRoad::new(RandomRoadConfig::thesis(*seed, cfg.random_duration), cfg.sim.dt)?;
+                stats(&run_quarter_car(road, s, &cfg.inverse_network, &sim)?, rms)
+            })
+            .collect()
+    })
 }
 
 /// The HILS road: band-limited 0–3 Hz, ±0.02 m (§6.5.2).

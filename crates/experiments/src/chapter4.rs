@@ -12,12 +12,13 @@ pub mod programs;
 
 use std::path::PathBuf;
 
-use mrdamp_chebyshev::{ChebyshevSeries, DataSet, Grid, WeaveConfig, weave_fit};
+use mrdamp_chebyshev::{Grid, WeaveConfig, weave_fit};
 use mrdamp_core::{Error, Result};
 use mrdamp_signal::{nrmse, rms};
 use serde::{Deserialize, Serialize};
 
-pub use dyke::{DykeConfig, DykeFit, DykeRecord, fit_dyke, read_dyke};
+pub use dyke::{DykeConfig, DykeFit, DykeRecord, fit_dyke, read_dyke, split_dyke};
+pub use mrdamp_chebyshev::{ChebyshevSeries, DataSet};
 pub use programs::{Acquisition, Sine, Source, ValidationProgram};
 
 /// The choices this reproduction makes where the thesis is silent or ambiguous.

@@ -5,6 +5,7 @@ use clap::Subcommand;
 
 use crate::error::CliError;
 
+pub mod chebyshev;
 pub mod damper;
 pub mod reproduce;
 pub mod rig;
@@ -16,6 +17,8 @@ pub mod validate;
 /// The subcommands of `mrdamp`.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Chebyshev restoring-force surfaces (thesis chapter 4): fit and validate.
+    Chebyshev(chebyshev::Args),
     /// Simulate a quarter car or a seat on a road with a suspension.
     Simulate(simulate::Args),
     /// Drive a damper model with x = A·sin(2πft) at a constant voltage.
@@ -35,6 +38,7 @@ pub enum Command {
 /// Runs a subcommand.
 pub fn dispatch(command: Command) -> Result<(), CliError> {
     match command {
+        Command::Chebyshev(a) => chebyshev::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Damper(a) => damper::run(a),
         Command::Reproduce(a) => reproduce::run(a),

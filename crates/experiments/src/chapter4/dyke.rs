@@ -132,15 +132,7 @@ pub fn fit_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeFit> {
         return Err(Error::invalid("train_fraction", cfg.train_fraction, "must be within (0, 1)"));
     }
     mrdamp_core::ensure_non_negative("margin", cfg.margin, "fraction of the span")?;
-    let split = (rec.len() as f64 * cfg.train_fraction).round() as usize;
-    let (train, validation) = (rec.slice(0, split), rec.slice(split, rec.len()));
-    if validation.len() < 10 {
-        return Err(Error::invalid(
-            "train_fraction",
-            cfg.train_fraction,
-            "leaves fewer than 10 validation samples",
-        ));
-    }
+    let (train, validation) = split_dyke(rec, cfg)?;
     let names = ["displacement", "velocity", "voltage"];
     let ranges = [&train.x, &train.v, &train.voltage]
         .iter()
@@ -156,6 +148,25 @@ pub fn fit_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeFit> {
         (0..train.len()).flat_map(|k| [train.x[k], train.v[k], train.voltage[k]]).collect();
     let series = fit_least_squares(ranges, cfg.terms.clone(), &points, &train.force)?;
     Ok(DykeFit { series, train, validation })
+}
+
+/// The time split of `rec`: the first `train_fraction` of the samples, and the rest.
+///
+/// # Errors
+/// For a fraction outside (0, 1) or a part with fewer than 10 samples.
+pub fn split_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<(DykeRecord, DykeRecord)> {
+    if !(cfg.train_fraction > 0.0 && cfg.train_fraction < 1.0) {
+        return Err(Error::invalid("train_fraction", cfg.train_fraction, "must be within (0, 1)"));
+    }
+    let split = (rec.len() as f64 * cfg.train_fraction).round() as usize;
+    if split < 10 || rec.len() - split < 10 {
+        return Err(Error::invalid(
+            "train_fraction",
+            cfg.train_fraction,
+            "leaves fewer than 10 samples in a part",
+        ));
+    }
+    Ok((rec.slice(0, split), rec.slice(split, rec.len())))
 }
 
 /// The fit's prediction over `rec`.

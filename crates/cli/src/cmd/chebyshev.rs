@@ -1,0 +1,305 @@
+//! `mrdamp chebyshev`: fit and validate Chebyshev restoring-force surfaces (thesis chapter 4).
+
+use std::path::{Path, PathBuf};
+
+use clap::{Subcommand, ValueEnum};
+use comfy_table::Table;
+use mrdamp_experiments::chapter4::{
+    self, Chapter4Config, ChebyshevSeries, DykeConfig, FigureOfMerit, FitSpec, Source, StoredFit,
+    ValidationTrace, plots,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::error::CliError;
+use crate::output::{print_json, write_atomic};
+
+/// Default location of the Dyke 1996 record, relative to the repository root.
+const DYKE_DEFAULT: &str = "../shared/data/dyke-1996/ranran_50_converted.csv";
+
+/// Arguments of `mrdamp chebyshev`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// `fit` or `validate`.
+    #[command(subcommand)]
+    pub command: Sub,
+}
+
+/// The `chebyshev` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Sub {
+    /// Weave a Table 4.2 data set into a surface and fit it (eq 4.18), or fit the Dyke 1996
+    /// record by least squares; writes the fit as JSON.
+    Fit(FitArgs),
+    /// Validate a fit on a Table 4.3 set (or the Dyke validation split): RMS figures.
+    Validate(ValidateArgs),
+}
+
+/// Where the identification records come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SourceArg {
+    /// The Table 4.1 modified Bouc-Wen model, ideal prescribed motion (§4.5).
+    BoucWen,
+    /// The virtual rig with noise, quantisation and lag (§4.6's "experimental" data).
+    Rig,
+}
+
+/// Arguments of `mrdamp chebyshev fit`.
+#[derive(Debug, clap::Args)]
+pub struct FitArgs {
+    /// Table 4.2 data set (1, 2: 2-D at 1.5 V; 3: 3-D) or `dyke` (the real Dyke 1996 data).
+    #[arg(long, value_parser = ["1", "2", "3", "dyke"])]
+    pub set: String,
+    /// Terms per variable, e.g. `20x20` or `20x20x10`. Default: 20x20(x10) for bouc-wen,
+    /// 18x18(x8) for rig (from a 20x20(x10) grid), 10x10x3 for dyke.
+    #[arg(long)]
+    pub terms: Option<String>,
+    /// Source of the records for sets 1–3.
+    #[arg(long, value_enum, default_value = "bouc-wen")]
+    pub source: SourceArg,
+    /// Amplitude of data set 2 (m); the thesis prints none.
+    #[arg(long, default_value_t = 0.01)]
+    pub set2_amplitude: f64,
+    /// Seed of the rig's noise (and of validation set 5's voltage, stored in the fit).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The Dyke 1996 CSV (for `--set dyke`).
+    #[arg(long, default_value = DYKE_DEFAULT)]
+    pub data: PathBuf,
+    /// Output JSON file.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Output format of `validate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// `{"reference_rms", "predicted_rms", "rms_difference", "nrmse"}` (N, N, fraction, fraction).
+    Json,
+    /// A one-row table.
+    Table,
+}
+
+/// Arguments of `mrdamp chebyshev validate`.
+#[derive(Debug, clap::Args)]
+pub struct ValidateArgs {
+    /// A fit written by `mrdamp chebyshev fit`.
+    #[arg(long)]
+    pub fit: PathBuf,
+    /// Table 4.3 validation set (1–2 for a 2-D fit, 3–5 for a 3-D fit) or `dyke` for a Dyke
+    /// fit (its validation split).
+    #[arg(long, value_parser = ["1", "2", "3", "4", "5", "dyke"])]
+    pub set: String,
+    /// Write SVG figures (the surface and the validation loops) into this directory.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: Format,
+}
+
+/// The fit file.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+enum FitFile {
+    /// A woven Table 4.2 surface.
+    Surface {
+        /// How it was made.
+        config: Chapter4Config,
+        /// The fit.
+        fit: Box<StoredFit>,
+    },
+    /// The Dyke least-squares fit.
+    Dyke {
+        /// The data file it was trained on.
+        data: PathBuf,
+        /// Its settings.
+        config: DykeConfig,
+        /// The series (displacement m, velocity m/s, voltage V → N).
+        series: ChebyshevSeries,
+    },
+}
+
+/// Runs `mrdamp chebyshev`.
+pub fn run(args: Args) -> Result<(), CliError> {
+    match args.command {
+        Sub::Fit(a) => fit(a),
+        Sub::Validate(a) => validate(a),
+    }
+}
+
+fn parse_terms(s: &str, dim: usize) -> Result<Vec<usize>, CliError> {
+    let expected =
+        format!("must be {dim} positive integers joined by 'x' (e.g. {})", ["20"; 3][..dim].join("x"));
+    let t: Vec<usize> = s
+        .split(['x', 'X', '×'])
+        .map(|p| p.trim().parse::<usize>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| CliError::usage("--terms", s, &expected))?;
+    if t.len() != dim || t.iter().any(|&n| n == 0 || n > mrdamp_chebyshev_max()) {
+        return Err(CliError::usage(
+            "--terms",
+            s,
+            format!("{expected}, each within [1, {}]", mrdamp_chebyshev_max()),
+        ));
+    }
+    Ok(t)
+}
+
+/// Largest terms per variable accepted on the command line.
+fn mrdamp_chebyshev_max() -> usize {
+    64
+}
+
+fn core(flags: &'static [&'static str]) -> impl Fn(mrdamp_core::Error) -> CliError {
+    move |e| CliError::from_core(e, flags)
+}
+
+fn fit(a: FitArgs) -> Result<(), CliError> {
+    let file = if a.set == "dyke" {
+        let terms = a.terms.as_deref().map(|t| parse_terms(t, 3)).transpose()?;
+        let config = DykeConfig {
+            terms: terms.unwrap_or_else(|| DykeConfig::default().terms),
+            ..DykeConfig::default()
+        };
+        let rec = read_data(&a.data, config.decimate)?;
+        let f = chapter4::fit_dyke(&rec, &config).map_err(core(&[]))?;
+        FitFile::Dyke { data: a.data.clone(), config, series: f.series }
+    } else {
+        if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
+            return Err(CliError::usage(
+                "--set2-amplitude",
+                a.set2_amplitude,
+                "must be within (0, 0.015] (m): set 2 runs up to 10 Hz and the rig follows at most 1 m/s",
+            ));
+        }
+        let set: u8 =
+            a.set.parse().map_err(|_| CliError::usage("--set", &a.set, "must be 1, 2, 3 or dyke"))?;
+        let source = match a.source {
+            SourceArg::BoucWen => Source::BoucWen,
+            SourceArg::Rig => Source::Rig,
+        };
+        let mut spec = FitSpec::thesis(source, set, a.set2_amplitude).map_err(core(&["set"]))?;
+        if let Some(t) = &a.terms {
+            let terms = parse_terms(t, spec.points.len())?;
+            spec.points = spec.points.iter().zip(&terms).map(|(p, t)| (*p).max(*t)).collect();
+            spec.terms = terms;
+        }
+        let mut config =
+            Chapter4Config { set2_amplitude: a.set2_amplitude, seed: a.seed, ..Chapter4Config::default() };
+        config.acquisition.rig = config.acquisition.rig.with_seed(a.seed);
+        let fit = chapter4::fit(&spec, &config).map_err(core(&["set", "set2-amplitude"]))?;
+        FitFile::Surface { config, fit: Box::new(fit) }
+    };
+    let text = serde_json::to_string_pretty(&file).map_err(|e| CliError::Other(e.into()))?;
+    write_atomic(&a.out, |w| w.write_all(text.as_bytes()))
+}
+
+fn read_data(path: &Path, decimate: usize) -> Result<chapter4::DykeRecord, CliError> {
+    if !path.is_file() {
+        return Err(CliError::usage(
+            "--data",
+            path.display(),
+            "must be the Dyke 1996 CSV (ranran_50_converted.csv)",
+        ));
+    }
+    chapter4::read_dyke(path, decimate).map_err(core(&[]))
+}
+
+fn validate(a: ValidateArgs) -> Result<(), CliError> {
+    let text = std::fs::read_to_string(&a.fit)
+        .map_err(|e| CliError::usage("--fit", a.fit.display(), format!("cannot be read: {e}")))?;
+    let file: FitFile = serde_json::from_str(&text).map_err(|e| {
+        CliError::usage("--fit", a.fit.display(), format!("is not a chebyshev fit file: {e}"))
+    })?;
+    let (merit, trace, title, surfaces) = match &file {
+        FitFile::Surface { config, fit } => {
+            if a.set == "dyke" {
+                return Err(CliError::usage("--set", "dyke", "a Table 4.2 surface validates on sets 1-5"));
+            }
+            let set: u8 =
+                a.set.parse().map_err(|_| CliError::usage("--set", &a.set, "must be 1..5 or dyke"))?;
+            let want = if fit.series.dim() == 2 { 1..=2 } else { 3..=5 };
+            if !want.contains(&set) {
+                return Err(CliError::usage(
+                    "--set",
+                    set,
+                    format!(
+                        "a {}-D fit validates on Table 4.3 sets {}..{}",
+                        fit.series.dim(),
+                        want.start(),
+                        want.end()
+                    ),
+                ));
+            }
+            let program = chapter4::thesis_program(fit.spec.source, set, config).map_err(core(&["set"]))?;
+            let (m, tr) = chapter4::validate(fit, &program, &config.acquisition).map_err(core(&["set"]))?;
+            let title =
+                format!("{} fit of set {}, validation set {set}", fit.spec.source.name(), fit.spec.set());
+            (m, tr, title, Some(fit))
+        }
+        FitFile::Dyke { data, config, series } => {
+            if a.set != "dyke" {
+                return Err(CliError::usage(
+                    "--set",
+                    &a.set,
+                    "a Dyke fit validates only on `dyke` (its validation split)",
+                ));
+            }
+            let rec = read_data(data, config.decimate)?;
+            let (_, val) = chapter4::split_dyke(&rec, config).map_err(core(&[]))?;
+            let predicted = chapter4::dyke::predict(series, &val);
+            let m = FigureOfMerit::of(&val.force, &predicted).map_err(core(&[]))?;
+            let dt = if val.t.len() > 1 {
+                (val.t[val.t.len() - 1] - val.t[0]) / (val.t.len() - 1) as f64
+            } else {
+                1.0
+            };
+            let tr = ValidationTrace {
+                dt,
+                x: val.x,
+                v: val.v,
+                voltage: val.voltage,
+                reference: val.force,
+                predicted,
+            };
+            (m, tr, "Dyke 1996 least-squares fit, validation split".to_string(), None)
+        }
+    };
+    if let Some(dir) = &a.plot {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            CliError::usage("--plot", dir.display(), format!("cannot create the directory: {e}"))
+        })?;
+        let svg = plots::validation_svg(&trace, &title).map_err(core(&[]))?;
+        write_atomic(&dir.join(format!("validation-{}.svg", a.set)), |w| w.write_all(svg.as_bytes()))?;
+        if let Some(fit) = surfaces {
+            let voltages: Vec<Option<f64>> =
+                if fit.series.dim() == 3 { vec![Some(0.5), Some(2.5), Some(4.5)] } else { vec![None] };
+            for u in voltages {
+                let name = u.map_or("surface.svg".to_string(), |u| format!("surface-{u}V.svg"));
+                let t = format!(
+                    "Chebyshev surface, {} data set {}{}",
+                    fit.spec.source.name(),
+                    fit.spec.set(),
+                    u.map_or(String::new(), |u| format!(" at {u} V"))
+                );
+                let svg = plots::surface_svg(fit, u, &t).map_err(core(&[]))?;
+                write_atomic(&dir.join(name), |w| w.write_all(svg.as_bytes()))?;
+            }
+        }
+    }
+    match a.format {
+        Format::Json => print_json(&merit),
+        Format::Table => {
+            let mut t = Table::new();
+            t.set_header(["reference RMS (N)", "predicted RMS (N)", "RMS difference", "NRMSE"]);
+            t.add_row([
+                format!("{:.2}", merit.reference_rms),
+                format!("{:.2}", merit.predicted_rms),
+                format!("{:+.2} %", 100.0 * merit.rms_difference),
+                format!("{:.2} %", 100.0 * merit.nrmse),
+            ]);
+            println!("{t}");
+            Ok(())
+        }
+    }
+}

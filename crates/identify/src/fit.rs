@@ -109,6 +109,9 @@ pub struct FitResult {
     pub standard_errors: BTreeMap<String, Option<f64>>,
     /// The parameters held fixed (not fitted).
     pub fixed: Vec<String>,
+    /// Positive parameters the fit drove to ≈ 0 (below 10⁻⁶ of their search box's lower
+    /// end): the data do not support them; no standard error.
+    pub at_zero: Vec<String>,
     /// NRMSE `rms(F̂ − F)/rms(F)` on the fitted part (after the warm-up), a fraction.
     pub nrmse_fit: f64,
     /// NRMSE on the held-out part (the model replayed through the whole record, scored on
@@ -333,17 +336,32 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
             Some(ra.iter().zip(&rb).map(|(p, q)| (p - q) / (2.0 * h)).collect())
         })
         .collect();
-    let inv = cols.as_deref().and_then(lm::inverse_normal);
     let phys = codec.phys(theta);
+    // A positive parameter driven far below its search box (to ~0: the data want it absent)
+    // has no influence and would make JᵀJ singular; it is reported in `at_zero` and left out
+    // of the covariance of the others.
+    let at_zero: Vec<usize> = (0..theta.len())
+        .filter(|&j| {
+            let i = codec.free[j];
+            codec.specs[i].sign == Sign::Positive && phys[i] < 1e-6 * codec.specs[i].lo
+        })
+        .collect();
+    let kept: Vec<usize> = (0..theta.len()).filter(|j| !at_zero.contains(j)).collect();
+    let inv = cols.as_deref().and_then(|c| {
+        let sub: Vec<Vec<f64>> = kept.iter().map(|&j| c[j].clone()).collect();
+        lm::inverse_normal(&sub)
+    });
     let mut standard_errors = BTreeMap::new();
     for (i, s) in codec.specs.iter().enumerate() {
         let se = codec.free.iter().position(|&f| f == i).and_then(|j| {
             let inv = inv.as_ref()?;
-            let d = theta.len();
-            Some(codec.dp_dtheta(i, phys[i]).abs() * (sigma2 * inv[j * d + j]).sqrt())
+            let k = kept.iter().position(|&q| q == j)?;
+            let d = kept.len();
+            Some(codec.dp_dtheta(i, phys[i]).abs() * (sigma2 * inv[k * d + k]).sqrt())
         });
         standard_errors.insert(s.name.to_string(), se);
     }
+    let at_zero = at_zero.iter().map(|&j| codec.specs[codec.free[j]].name.to_string()).collect();
     let fixed = (0..codec.specs.len())
         .filter(|i| !codec.free.contains(i))
         .map(|i| codec.specs[i].name.into())
@@ -361,6 +379,7 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         model,
         standard_errors,
         fixed,
+        at_zero,
         nrmse_fit,
         nrmse_holdout,
         samples_fit: n_res,

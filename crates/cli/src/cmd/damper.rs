@@ -22,9 +22,12 @@ pub enum Format {
 /// Arguments of `mrdamp damper`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The model.
-    #[arg(long, value_parser = MODEL_NAMES.to_vec())]
-    pub model: String,
+    /// The model, with its preset parameters (or give `--params`).
+    #[arg(long, value_parser = MODEL_NAMES.to_vec(), required_unless_present = "params")]
+    pub model: Option<String>,
+    /// A parameter file (`{"model", "parameters"}`, e.g. written by `mrdamp identify`).
+    #[arg(long, conflicts_with = "model")]
+    pub params: Option<std::path::PathBuf>,
     /// Displacement amplitude A (m).
     #[arg(long)]
     pub amplitude: f64,
@@ -53,7 +56,13 @@ const FLAGS: &[&str] = &["amplitude", "frequency", "voltage", "duration", "dt", 
 /// Runs `mrdamp damper`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let test = DamperTest {
-        damper: damper_test::preset(&a.model).map_err(|e| CliError::from_core(e, FLAGS))?,
+        damper: match (&a.params, &a.model) {
+            (Some(p), _) => mrdamp_bouc_wen::ParametricModel::load(p)
+                .map_err(|e| CliError::Usage(format!("--params {}: {e}", p.display())))?,
+            (None, m) => {
+                damper_test::preset(m.as_deref().unwrap_or("")).map_err(|e| CliError::from_core(e, FLAGS))?
+            }
+        },
         motion: Sine { amplitude: a.amplitude, frequency: a.frequency },
         voltage: a.voltage,
         sim: SimConfig { dt: a.dt, substeps: a.substeps, duration: a.duration, ..SimConfig::default() },

@@ -7,6 +7,8 @@ use crate::error::CliError;
 
 pub mod chebyshev;
 pub mod damper;
+pub mod evaluate;
+pub mod identify;
 pub mod reproduce;
 pub mod rig;
 pub mod simulate;
@@ -23,6 +25,10 @@ pub enum Command {
     Simulate(simulate::Args),
     /// Drive a damper model with x = A·sin(2πft) at a constant voltage.
     Damper(damper::Args),
+    /// Fit a parametric damper model (modified Bouc-Wen, Bouc-Wen, Bingham) to a test record.
+    Identify(identify::Args),
+    /// Replay a parameter file's model over a test record and score it (NRMSE).
+    Evaluate(evaluate::Args),
     /// Run every thesis study on the built-in defaults, print the tables, write the report.
     Reproduce(reproduce::Args),
     /// Generate a test record (Table 5.1 training, Table 5.2 validation) on the virtual rig.
@@ -41,6 +47,8 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Chebyshev(a) => chebyshev::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Damper(a) => damper::run(a),
+        Command::Identify(a) => identify::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::Rig(a) => rig::run(a),
         Command::Track(a) => track::run(a),

@@ -1,0 +1,59 @@
+//! `mrdamp evaluate`: replay a parameter file's model over a test record.
+
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use mrdamp_bouc_wen::ParametricModel;
+
+use crate::cmd::identify::{MotionArg, UnitsArg, load_record};
+use crate::error::CliError;
+use crate::output::print_json;
+
+/// Output format of `evaluate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// `{"nrmse": f, "samples": n}`.
+    Json,
+}
+
+/// Arguments of `mrdamp evaluate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// A parameter file (`{"model", "parameters"}`, e.g. written by `mrdamp identify`).
+    #[arg(long)]
+    pub params: PathBuf,
+    /// The test record (CSV with a header row).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Column layout and units of `--data`.
+    #[arg(long, value_enum, default_value_t = UnitsArg::Si)]
+    pub units: UnitsArg,
+    /// Keep every N-th sample after a centred N-point mean.
+    #[arg(long, default_value_t = 1)]
+    pub decimate: usize,
+    /// Seconds at the start excluded from the score.
+    #[arg(long, default_value_t = 0.0)]
+    pub warmup: f64,
+    /// Motion between samples.
+    #[arg(long, value_enum, default_value_t = MotionArg::Hermite)]
+    pub motion: MotionArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    pub format: Format,
+}
+
+/// Runs `mrdamp evaluate`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let model = ParametricModel::load(&a.params).map_err(|e| match e {
+        mrdamp_core::Error::InvalidParameter { field, value, expected } => {
+            CliError::usage(&format!("--params {}: {field}", a.params.display()), value, expected)
+        }
+        other => CliError::Usage(format!("--params {other}")),
+    })?;
+    let rec = load_record(&a.data, a.units, a.decimate, a.motion)?;
+    let (nrmse, samples) =
+        mrdamp_identify::evaluate(&model, &rec, a.warmup).map_err(|e| CliError::from_core(e, &["warmup"]))?;
+    match a.format {
+        Format::Json => print_json(&serde_json::json!({ "nrmse": nrmse, "samples": samples })),
+    }
+}

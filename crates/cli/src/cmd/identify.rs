@@ -1,0 +1,193 @@
+//! `mrdamp identify`: fit a parametric damper model to a test record.
+
+use std::path::{Path, PathBuf};
+
+use clap::ValueEnum;
+use comfy_table::Table;
+use mrdamp_bouc_wen::MODEL_NAMES;
+use mrdamp_identify::{FitConfig, ModelKind, Record, Units, identify, read_record};
+
+use crate::error::CliError;
+use crate::output::{print_json, write_atomic};
+
+/// Output format of `identify`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// The fit result as JSON (the same object as the `--out` file).
+    Json,
+    /// A table of parameters and standard errors.
+    Table,
+}
+
+/// Column layout of `--data`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum UnitsArg {
+    /// `t,x,v,force` (s, m, V, N) with a header row, as `mrdamp rig` writes; optional `xdot`.
+    Si,
+    /// The Dyke (1996) columns `t,A,D,Y,fs,V,F` (s, cm, V, cm/s, N).
+    Dyke,
+}
+
+/// How the displacement moves between samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MotionArg {
+    /// Smooth (cubic Hermite through x and velocity): real test machines, the default rig.
+    Hermite,
+    /// Linear ramps (the ideal rig, actuator lag off).
+    Linear,
+}
+
+/// Arguments of `mrdamp identify`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The model to fit.
+    #[arg(long, value_parser = MODEL_NAMES.to_vec())]
+    pub model: String,
+    /// The test record (CSV with a header row).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Column layout and units of `--data`.
+    #[arg(long, value_enum, default_value_t = UnitsArg::Si)]
+    pub units: UnitsArg,
+    /// Fraction of the record, at its end, held out for validation, within [0, 1).
+    #[arg(long, default_value_t = 0.2)]
+    pub holdout: f64,
+    /// Seed of the global search.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The fitted parameter file (JSON), written atomically.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Keep every N-th sample after a centred N-point mean (e.g. 3 for the ≈ 3 kHz Dyke data).
+    #[arg(long, default_value_t = 1)]
+    pub decimate: usize,
+    /// Seconds at the start excluded from the residual (records that begin in motion).
+    #[arg(long, default_value_t = 0.0)]
+    pub warmup: f64,
+    /// Motion between samples.
+    #[arg(long, value_enum, default_value_t = MotionArg::Hermite)]
+    pub motion: MotionArg,
+    /// The value at which the hysteresis scale A is held (it is not identifiable, see docs).
+    #[arg(long, default_value_t = 58.0)]
+    pub a_gauge: f64,
+    /// Fit the exponent n too (default: held at 2).
+    #[arg(long)]
+    pub fit_n: bool,
+    /// Generations of the global search.
+    #[arg(long, default_value_t = 100)]
+    pub generations: usize,
+    /// Population of the global search (>= 4).
+    #[arg(long, default_value_t = 48)]
+    pub population: usize,
+    /// Also write force, force-displacement and force-velocity plots (SVG) into this directory.
+    #[arg(long)]
+    pub plots: Option<PathBuf>,
+}
+
+const FLAGS: &[&str] = &["holdout", "warmup", "a-gauge", "population", "decimate"];
+
+/// Reads `--data` in the given layout (shared with `evaluate`).
+pub fn load_record(
+    path: &Path,
+    units: UnitsArg,
+    decimate: usize,
+    motion: MotionArg,
+) -> Result<Record, CliError> {
+    if decimate == 0 {
+        return Err(CliError::usage("--decimate", 0, "must be >= 1"));
+    }
+    let file = std::fs::File::open(path)
+        .map_err(|e| CliError::usage("--data", path.display(), format!("cannot be read: {e}")))?;
+    let units = match units {
+        UnitsArg::Si => Units::Si,
+        UnitsArg::Dyke => Units::Dyke,
+    };
+    let rec = read_record(std::io::BufReader::new(file), units, &path.display().to_string())
+        .map_err(|e| CliError::from_core(e, FLAGS))?
+        .decimate(decimate);
+    Ok(match motion {
+        MotionArg::Hermite => rec,
+        MotionArg::Linear => Record::from_ramps(rec.dt, rec.t0, rec.x, rec.voltage, rec.force)
+            .map_err(|e| CliError::from_core(e, FLAGS))?,
+    })
+}
+
+/// Runs `mrdamp identify`.
+pub fn run(a: Args) -> Result<(), CliError> {
+    let model: ModelKind = a.model.parse().map_err(|e| CliError::from_core(e, FLAGS))?;
+    if let Some(dir) = &a.plots
+        && !dir.is_dir()
+    {
+        return Err(CliError::usage("--plots", dir.display(), "must be an existing directory"));
+    }
+    let rec = load_record(&a.data, a.units, a.decimate, a.motion)?;
+    let mut cfg = FitConfig::new(model);
+    cfg.holdout = a.holdout;
+    cfg.seed = a.seed;
+    cfg.warmup = a.warmup;
+    cfg.a_gauge = a.a_gauge;
+    cfg.fit_n = a.fit_n;
+    cfg.de.generations = a.generations;
+    cfg.de.population = a.population;
+    let fit = identify(&rec, &cfg).map_err(|e| {
+        let e = match e {
+            mrdamp_core::Error::InvalidParameter { field, value, expected } if field == "de.population" => {
+                mrdamp_core::Error::InvalidParameter { field: "population".into(), value, expected }
+            }
+            other => other,
+        };
+        CliError::from_core(e, FLAGS)
+    })?;
+    let text = serde_json::to_string_pretty(&fit).map_err(anyhow::Error::from)?;
+    write_atomic(&a.out, |w| writeln!(w, "{text}"))?;
+    if let Some(dir) = &a.plots {
+        let (force, _) =
+            mrdamp_identify::replay_model(&fit.model, &rec, mrdamp_identify::Substeps::Fixed(fit.substeps))
+                .map_err(|e| CliError::Other(e.into()))?;
+        let plots = mrdamp_identify::plot::fit_plots(
+            &rec,
+            &force,
+            0..rec.len(),
+            &format!("{} fit", fit.model.name()),
+        )
+        .map_err(|e| CliError::Other(e.into()))?;
+        for (name, svg) in [
+            ("force_time.svg", &plots.force_time),
+            ("force_displacement.svg", &plots.force_displacement),
+            ("force_velocity.svg", &plots.force_velocity),
+        ] {
+            write_atomic(&dir.join(name), |w| w.write_all(svg.as_bytes()))?;
+        }
+    }
+    match a.format {
+        Format::Json => print_json(&fit),
+        Format::Table => {
+            let mut t = Table::new();
+            t.set_header(["parameter", "value (SI)", "standard error", "relative SE"]);
+            for (name, v) in fit.model.named() {
+                let se = fit.standard_errors.get(name).copied().flatten();
+                let (se_s, rel) = match se {
+                    Some(s) => (format!("{s:.4e}"), format!("{:.2} %", 100.0 * s / v.abs())),
+                    None if fit.fixed.iter().any(|f| f == name) => ("held".into(), String::new()),
+                    None if fit.at_zero.iter().any(|f| f == name) => ("at zero".into(), String::new()),
+                    None => ("singular".into(), String::new()),
+                };
+                t.add_row([name.to_string(), format!("{v:.6e}"), se_s, rel]);
+            }
+            println!(
+                "{} fitted to {} ({} samples, dt = {} s)",
+                fit.model.name(),
+                a.data.display(),
+                rec.len(),
+                rec.dt
+            );
+            println!("{t}");
+            let hold = fit.nrmse_holdout.map_or("none".to_string(), |v| format!("{v:.4}"));
+            println!("NRMSE fit {:.4}, hold-out {hold}; wall time {:.1} s", fit.nrmse_fit, fit.wall_time);
+            Ok(())
+        }
+    }
+}

@@ -57,23 +57,25 @@ impl Default for NetworksConfig {
 }
 
 impl NetworksConfig {
-    /// The settings `cargo xtask train-networks` uses: FNNs ≤ 150 series-parallel LM
-    /// iterations; RNNs 40 series-parallel, then closed-loop stages of 20, 100, 500 and
-    /// 2000 samples with ≤ 15, 20, 30, 100 iterations (early stopping on a 15 % hold-out of
-    /// the training record may end each sooner). Schedule 0 / 20 / 40 °C; Dyke split 70 %.
+    /// The settings `cargo xtask train-networks` uses: FNNs ≤ 40 series-parallel LM
+    /// iterations; RNNs 25 series-parallel, then closed-loop stages of 20, 100, 500 and
+    /// 2000 samples with ≤ 8, 10, 12, 30 iterations (early stopping on a 15 % hold-out of
+    /// the training record may end each sooner): ≈ 460 iterations in all, sized so the
+    /// whole run fits well within an hour on a shared 2-core machine. Schedule 0 / 20 /
+    /// 40 °C; Dyke split 70 %.
     pub fn standard(seed: u64) -> Self {
         let fnn = TrainConfig {
-            series_parallel_iterations: 150,
+            series_parallel_iterations: 40,
             parallel_stages: vec![],
             ..TrainConfig::standard(seed)
         };
         let rnn = TrainConfig {
-            series_parallel_iterations: 40,
+            series_parallel_iterations: 25,
             parallel_stages: vec![
-                ParallelStage { segment: 20, iterations: 15 },
-                ParallelStage { segment: 100, iterations: 20 },
-                ParallelStage { segment: 500, iterations: 30 },
-                ParallelStage { segment: 2000, iterations: 100 },
+                ParallelStage { segment: 20, iterations: 8 },
+                ParallelStage { segment: 100, iterations: 10 },
+                ParallelStage { segment: 500, iterations: 12 },
+                ParallelStage { segment: 2000, iterations: 30 },
             ],
             ..TrainConfig::standard(seed)
         };
@@ -456,4 +458,86 @@ pub fn artifacts(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<(P
     }
     out.push((figs.join("fig-5.18.svg"), figures::fig_5_18(&study.cold_room_network)?));
     Ok(out)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn root() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("..")
+    }
+
+    fn shipped(name: &str) -> Narx {
+        Narx::load(&fixture_path(&root(), name)).unwrap()
+    }
+
+    /// The shipped networks are up to date: re-running their Table 5.2 validation (rig
+    /// records regenerated from the seed in their provenance) reproduces the errors stored
+    /// by `cargo xtask train-networks`. The rig and the networks are deterministic, so the
+    /// tolerance is round-off only (1e-9 relative); a changed rig, network code or stale
+    /// fixture fails.
+    #[test]
+    fn shipped_networks_reproduce_their_validation_errors() {
+        for name in
+            ["direct-fnn", "inverse-fnn", "direct-rnn", "inverse-rnn", "inverse-rnn-cold", "inverse-rnn-hot"]
+        {
+            let net = shipped(name);
+            let cfg = NetworksConfig::standard(net.provenance.seed);
+            let t = match name {
+                "inverse-rnn-cold" => cfg.schedule[0],
+                "inverse-rnn-hot" => cfg.schedule[2],
+                _ => ROOM_TEMPERATURE,
+            };
+            let sets = validate_sets(&cfg, &net, t).unwrap();
+            for (i, v) in sets.iter().enumerate() {
+                let stored = |m: &str| net.provenance.errors[&format!("validation_{}_{m}", i + 1)];
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-12);
+                assert!(close(v.nrmse, stored("free_run_nrmse")), "{name} set {}: {}", i + 1, v.nrmse);
+                assert!(close(v.one_step_nrmse, stored("one_step_nrmse")), "{name} set {}", i + 1);
+                if let Some(f) = v.force_nrmse {
+                    assert!(close(f, stored("two_step_force_nrmse")), "{name} set {}: {f}", i + 1);
+                }
+                assert_eq!(v.samples, 1999);
+            }
+        }
+    }
+
+    #[test]
+    fn schedule_picks_the_nearest_training_temperature() {
+        let n = shipped("inverse-rnn");
+        let s = temperature::Scheduled::new(vec![(0.0, n.clone()), (20.0, n.clone()), (40.0, n.clone())])
+            .unwrap();
+        assert_eq!(s.select(-5.0).0, 0.0);
+        assert_eq!(s.select(10.0).0, 0.0);
+        assert_eq!(s.select(11.0).0, 20.0);
+        assert_eq!(s.select(60.0).0, 40.0);
+        assert!(temperature::Scheduled::new(vec![(0.0, shipped("direct-rnn"))]).is_err());
+        assert!(two_step(&NetworksConfig::default(), &shipped("direct-fnn"), 1, 20.0).is_err());
+    }
+
+    #[test]
+    fn dyke_record_reads_in_si_and_splits() {
+        let path =
+            root().join("..").join("shared").join("data").join("dyke-1996").join("ranran_50_converted.csv");
+        if !path.exists() {
+            return; // the shared data set is outside the repository; nothing to check without it
+        }
+        let rec = dyke::read(&path, 1e-3).unwrap();
+        // 24.65 s at 1 ms: 24 650 ± 2 samples. The file's D spans −0.557…0.667 cm and Y
+        // −0.43…2.69 V (switching transients around the nominal 0 / 2.25 V): in SI the
+        // displacement must stay within ±1 cm (a missed cm → m conversion gives ±0.67 m).
+        assert!((rec.len() as i64 - 24_650).abs() <= 2, "{}", rec.len());
+        assert!(mrdamp_signal::max_abs(&rec.x) < 0.01);
+        assert!(rec.v.iter().all(|v| (-0.5..2.7).contains(v)));
+        let (a, b) = dyke::split(&rec, 0.7).unwrap();
+        assert_eq!(a.len() + b.len(), rec.len());
+        assert!(dyke::split(&rec, 0.01).is_err());
+        // The shipped network's held-out errors reproduce (deterministic; round-off only).
+        let net = shipped("dyke-direct-rnn");
+        let v = dyke::validate_held_out(&NetworksConfig::standard(net.provenance.seed), &net, &path).unwrap();
+        let stored = net.provenance.errors["dyke_validation_free_run_nrmse"];
+        assert!((v.nrmse - stored).abs() <= 1e-9 * stored, "{} vs {stored}", v.nrmse);
+    }
 }

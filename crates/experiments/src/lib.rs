@@ -4,6 +4,7 @@
 pub mod chapter4;
 pub mod controllers;
 pub mod damper_test;
+pub mod figures_ch67;
 pub mod identification;
 pub mod networks;
 pub mod passive;
@@ -12,6 +13,7 @@ pub mod reproduce;
 pub mod rig_figures;
 pub mod scenario;
 pub mod seat_study;
+mod svg;
 pub mod tables;
 pub mod thesis;
 pub mod tracking;

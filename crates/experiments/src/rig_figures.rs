@@ -11,6 +11,8 @@ use mrdamp_signal::{max_abs, rms};
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::svg::envelope;
+
 /// Settings of the rig figures.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RigFiguresConfig {
@@ -96,34 +98,6 @@ fn e<E: std::fmt::Display>(e: E) -> String {
 
 fn plot_err(figure: &str) -> impl Fn(String) -> Error + '_ {
     move |e| Error::data(figure, format!("drawing failed: {e}"))
-}
-
-/// The envelope of `y` over `t` in at most `bins` bins (min and max of each, in time order),
-/// so that a 50 000-sample record draws as ~2·bins points without losing its extremes.
-fn envelope(t: &[f64], y: &[f64], bins: usize) -> Vec<(f64, f64)> {
-    let n = t.len().min(y.len());
-    if n <= 2 * bins {
-        return t.iter().zip(y).map(|(a, b)| (*a, *b)).collect();
-    }
-    let mut out = Vec::with_capacity(2 * bins);
-    for b in 0..bins {
-        let (lo, hi) = (b * n / bins, ((b + 1) * n / bins).max(b * n / bins + 1));
-        let (mut kmin, mut kmax) = (lo, lo);
-        for k in lo..hi {
-            if y[k] < y[kmin] {
-                kmin = k;
-            }
-            if y[k] > y[kmax] {
-                kmax = k;
-            }
-        }
-        let (a, c) = if kmin <= kmax { (kmin, kmax) } else { (kmax, kmin) };
-        out.push((t[a], y[a]));
-        if c != a {
-            out.push((t[c], y[c]));
-        }
-    }
-    out
 }
 
 fn padded(s: &SignalSummary, unit_scale: f64) -> std::ops::Range<f64> {
@@ -301,17 +275,6 @@ fn draw_5_17(svg: &mut String, records: &[(f64, RigRecord)]) -> std::result::Res
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn envelope_keeps_extremes_in_time_order() {
-        let t: Vec<f64> = (0..10_000).map(|k| k as f64).collect();
-        let y: Vec<f64> = t.iter().map(|t| (t * 0.01).sin()).collect();
-        let e = envelope(&t, &y, 100);
-        assert!(e.len() <= 200);
-        assert!(e.windows(2).all(|w| w[1].0 > w[0].0));
-        let ymax = e.iter().map(|p| p.1).fold(f64::MIN, f64::max);
-        assert_eq!(ymax, y.iter().copied().fold(f64::MIN, f64::max));
-    }
 
     #[test]
     fn fig_5_17_force_falls_with_temperature_and_draws() {

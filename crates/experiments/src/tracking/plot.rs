@@ -6,6 +6,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::TrackingStudy;
+use crate::svg::{Line, line_panel};
 
 /// The time window (s) plotted.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -24,21 +25,8 @@ impl Default for PlotWindow {
     }
 }
 
-/// One line of a panel: its points `(t, y)`, colour and legend label (empty: no legend).
-type Line<'a> = (Vec<(f64, f64)>, RGBColor, &'a str);
-
 fn draw_err(e: impl std::fmt::Display) -> Error {
     Error::data("fig 5.22", e.to_string())
-}
-
-/// Range of `ys` with a 5 % margin (a unit range around a constant signal).
-fn y_range(ys: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), y| (l.min(y), h.max(y)));
-    if !(lo.is_finite() && hi.is_finite()) {
-        return (-1.0, 1.0);
-    }
-    let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
-    (lo - pad, hi + pad)
 }
 
 /// Fig 5.22 of the study over `window`, as an SVG document.
@@ -74,31 +62,15 @@ pub fn fig_5_22_svg(study: &TrackingStudy, window: PlotWindow) -> Result<String,
                       y_desc: &str,
                       lines: Vec<Line<'_>>|
          -> Result<(), Error> {
-            let (lo, hi) = y_range(lines.iter().flat_map(|(p, _, _)| p.iter().map(|q| q.1)));
-            let legend = lines.iter().any(|l| !l.2.is_empty());
-            let mut chart = ChartBuilder::on(area)
-                .caption(caption, ("sans-serif", 15))
-                .margin(8)
-                .x_label_area_size(28)
-                .y_label_area_size(55)
-                .build_cartesian_2d(t(k0)..t(k1), lo..hi)
-                .map_err(draw_err)?;
-            chart.configure_mesh().x_desc("t (s)").y_desc(y_desc).draw().map_err(draw_err)?;
-            for (points, color, label) in lines {
-                let s = chart.draw_series(LineSeries::new(points, color)).map_err(draw_err)?;
-                if !label.is_empty() {
-                    s.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color));
-                }
-            }
-            if legend {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.8))
-                    .border_style(BLACK)
-                    .draw()
-                    .map_err(draw_err)?;
-            }
-            Ok(())
+            line_panel(
+                area,
+                caption,
+                ("t (s)", y_desc),
+                t(k0)..t(k1),
+                lines,
+                SeriesLabelPosition::MiddleRight,
+            )
+            .map_err(draw_err)
         };
         let x: Vec<(f64, f64)> = (k0..k1).map(|k| (t(k), 1e3 * study.signals.x[k])).collect();
         series(&top, "(a) relative displacement x".into(), "x (mm)", vec![(x, BLUE, "")])?;

@@ -1,0 +1,625 @@
+//! The figures of chapters 6 and 7 as SVG, computed from the studies of [`crate::vehicle`] and
+//! [`crate::seat_study`]:
+//!
+//! - Fig 6.8, bump at V₀ (§6.5.1): (a) road displacement, (b) SWS, (c) BA, (d) DTL for the four
+//!   systems, (e) the input voltage of the two controlled ones;
+//! - Fig 6.9, random road (§6.5.1): FFT magnitude of (a) SWS, (b) BA, (c) DTL over 0.5–20 Hz,
+//!   (d) the input voltage and (e) a zoom on it (6–8 s);
+//! - Fig 6.10, the rig in the loop on the band-limited road (§6.5.2): (a) SWS, (b) BA, (c) DTL,
+//!   (d) the input voltage;
+//! - Fig 6.11 (§6.5.3): (a) body displacement with the rig in the loop and with the direct RNN
+//!   as the damper (inverse-RNN control on both), (b) their difference;
+//! - Fig 7.9, seat on the bump (§7.4): (a) body displacement (the seat's base) under the passive
+//!   and the controlled vehicle, (b) seat travel, (c) seat acceleration for the four
+//!   combinations;
+//! - Fig 7.10, its random-road version in the frequency domain (FFT magnitudes, 0.5–20 Hz).
+//!
+//! Choices the thesis leaves open, fixed here: the random-road figures use the first seed of
+//! the study's config; a spectrum is the single-sided FFT magnitude
+//! ([`mrdamp_signal::fft_magnitude`]) of the record with its mean removed, smoothed by a
+//! centred moving average [`SMOOTHING_HZ`] wide (the thesis "smoothed by curve fitting", without
+//! saying how); long records are drawn as min/max envelopes of [`ENVELOPE_BINS`] bins per line,
+//! which keeps every extreme. Units are SI (m, m/s², N, V; magnitudes in the signal's unit).
+//! The output is deterministic: the same configs give the same bytes.
+
+use std::ops::Range;
+
+use mrdamp_core::{Error, Road};
+use mrdamp_road::{Bump, BumpParams, RandomRoad, RandomRoadConfig, RoadSpec};
+use mrdamp_signal::{fft_magnitude, mean};
+use mrdamp_sim::{Record, SimConfig};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::controllers::Suspension;
+use crate::scenario::{PlantKind, Scenario, run};
+use crate::seat_study::{COMBINATIONS, SeatConfig};
+use crate::svg::{Line, envelope, line_panel};
+use crate::vehicle::{SIGNALS, SYSTEMS, VehicleConfig, fig_6_11, hils_run, run_quarter_car};
+
+/// The frequency band of the spectra (Hz), as Figs 6.9 and 7.10.
+pub const SPECTRUM_BAND: (f64, f64) = (0.5, 20.0);
+
+/// Width (Hz) of the centred moving average applied to the FFT magnitudes (5 bins of a 10 s
+/// record): wide enough to tame the scatter of a single realisation's periodogram, narrow
+/// enough to keep the body (≈1.3 Hz) and wheel (≈10 Hz) resonances apart.
+pub const SMOOTHING_HZ: f64 = 0.5;
+
+/// The voltage zoom of Fig 6.9(e) (s). When the record ends before it, the last 2 s are shown.
+pub const VOLTAGE_ZOOM: (f64, f64) = (6.0, 8.0);
+
+/// Envelope bins per line of a time history (about one per pixel column).
+pub const ENVELOPE_BINS: usize = 1000;
+
+/// Width of every figure (px) and height of one panel (px).
+const WIDTH: u32 = 1000;
+const PANEL_HEIGHT: u32 = 250;
+
+/// The random road's speed of the seat study (m/s), as `seat_study::random_rows`.
+const SEAT_RANDOM_SPEED: f64 = 20.0;
+
+/// Every figure: `(file name, SVG document)`, in thesis order (6.8, 6.9, 6.10, 6.11, 7.9,
+/// 7.10). Runs the studies it needs on `vehicle` and `seat` (about 30 closed-loop runs).
+///
+/// # Errors
+/// Invalid configs (e.g. no random seed), a missing or invalid network, a failed run, or a
+/// drawing failure ([`Error::Data`] naming the figure).
+pub fn figures(vehicle: &VehicleConfig, seat: &SeatConfig) -> Result<Vec<(String, String)>, Error> {
+    Ok(vec![
+        ("fig-6.8.svg".to_string(), fig_6_8_svg(vehicle)?),
+        ("fig-6.9.svg".to_string(), fig_6_9_svg(vehicle)?),
+        ("fig-6.10.svg".to_string(), fig_6_10_svg(vehicle)?),
+        ("fig-6.11.svg".to_string(), fig_6_11_svg(vehicle)?),
+        ("fig-7.9.svg".to_string(), fig_7_9_svg(seat)?),
+        ("fig-7.10.svg".to_string(), fig_7_10_svg(seat)?),
+    ])
+}
+
+/// Legend label of a row key of [`SYSTEMS`] or [`COMBINATIONS`].
+fn label(key: &str) -> &str {
+    match key {
+        "conventional-passive" => "conventional passive",
+        "mr-passive" => "MR passive",
+        "cs" => "SMC + CS",
+        "inverse-rnn" => "SMC + inverse RNN",
+        "pas-pas" => "Pas/Pas",
+        "pas-con" => "Pas/Con",
+        "con-pas" => "Con/Pas",
+        "con-con" => "Con/Con",
+        other => other,
+    }
+}
+
+/// Line colour of the `i`-th system or combination (black, green, blue, red).
+fn colour(i: usize) -> RGBColor {
+    [BLACK, RGBColor(0, 150, 0), RGBColor(0, 90, 200), RGBColor(200, 0, 0)][i % 4]
+}
+
+fn column<'a>(r: &'a Record, name: &str) -> Result<&'a [f64], Error> {
+    r.column(name).ok_or_else(|| Error::data("record", format!("no `{name}` column")))
+}
+
+/// A run's record with its legend label and colour.
+struct Run<'a> {
+    label: &'a str,
+    colour: RGBColor,
+    record: Record,
+}
+
+impl Run<'_> {
+    /// The envelope of `signal` (see [`envelope`]) within `window` (s).
+    fn history(&self, signal: &[f64], window: &Range<f64>) -> Result<Vec<(f64, f64)>, Error> {
+        let t = column(&self.record, "t")?;
+        let k0 = t.partition_point(|&x| x < window.start);
+        let k1 = t.partition_point(|&x| x <= window.end).min(signal.len());
+        Ok(envelope(&t[k0..k1.max(k0)], &signal[k0.min(k1)..k1], ENVELOPE_BINS))
+    }
+
+    /// The time history of a recorded column as a labelled line.
+    fn line(&self, name: &str, window: &Range<f64>) -> Result<Line<'_>, Error> {
+        Ok((self.history(column(&self.record, name)?, window)?, self.colour, self.label))
+    }
+
+    /// The smoothed spectrum of a recorded column as a labelled line.
+    fn spectrum_line(&self, name: &str) -> Result<Line<'_>, Error> {
+        Ok((spectrum(column(&self.record, name)?, self.record.dt)?, self.colour, self.label))
+    }
+}
+
+/// Single-sided FFT magnitude of `x` (mean removed) over [`SPECTRUM_BAND`], smoothed by a
+/// centred moving average of `2h + 1` bins, `2h` = round([`SMOOTHING_HZ`]/Δf) (none when a bin
+/// is wider than half of it): points `(f (Hz), |X| (signal unit))`.
+///
+/// # Errors
+/// An empty record or a bad `dt`; a record too short to have two bins in the band.
+pub fn spectrum(x: &[f64], dt: f64) -> Result<Vec<(f64, f64)>, Error> {
+    let m = mean(x);
+    let centred: Vec<f64> = x.iter().map(|v| v - m).collect();
+    let (f, a) = fft_magnitude(&centred, dt)?;
+    let df = f.get(1).copied().unwrap_or(f64::INFINITY);
+    let half = (SMOOTHING_HZ / df).round() as usize / 2;
+    let points: Vec<(f64, f64)> = (0..f.len())
+        .filter(|&k| f[k] >= SPECTRUM_BAND.0 && f[k] <= SPECTRUM_BAND.1)
+        .map(|k| {
+            let (lo, hi) = (k.saturating_sub(half), (k + half).min(a.len() - 1));
+            (f[k], a[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64)
+        })
+        .collect();
+    if points.len() < 2 {
+        return Err(Error::invalid(
+            "duration",
+            x.len() as f64 * dt,
+            format!(
+                "must be long enough for two FFT bins in {}-{} Hz (>= {} s)",
+                SPECTRUM_BAND.0,
+                SPECTRUM_BAND.1,
+                2.0 / (SPECTRUM_BAND.1 - SPECTRUM_BAND.0)
+            ),
+        ));
+    }
+    Ok(points)
+}
+
+/// One panel to draw: caption, axis labels, x range and lines.
+struct Panel<'a> {
+    caption: String,
+    axes: (&'a str, &'a str),
+    x: Range<f64>,
+    lines: Vec<Line<'a>>,
+}
+
+/// Draws the panels stacked vertically, as one SVG document.
+fn stack(figure: &str, panels: Vec<Panel<'_>>) -> Result<String, Error> {
+    let err = |e: String| Error::data(figure, format!("drawing failed: {e}"));
+    let mut svg = String::new();
+    {
+        let height = PANEL_HEIGHT * panels.len().max(1) as u32;
+        let root: DrawingArea<SVGBackend<'_>, Shift> =
+            SVGBackend::with_string(&mut svg, (WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+        let areas = root.split_evenly((panels.len().max(1), 1));
+        for (area, p) in areas.iter().zip(panels) {
+            line_panel(area, p.caption, p.axes, p.x, p.lines, SeriesLabelPosition::UpperRight)
+                .map_err(err)?;
+        }
+        root.present().map_err(|e| err(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// The record's time span `[0, t_end]` (s).
+fn span(r: &Record) -> Result<Range<f64>, Error> {
+    let t = column(r, "t")?;
+    Ok(0.0..t.last().copied().filter(|&e| e > 0.0).unwrap_or(1.0))
+}
+
+/// Time-history panels of `signals` (column, caption, y label) for every run, then one of the
+/// voltage of the controlled runs.
+fn history_panels<'a>(
+    title: &str,
+    runs: &'a [Run<'a>],
+    controlled: &[bool],
+    signals: &[(&str, &str, &'a str)],
+    letters: &mut impl Iterator<Item = char>,
+) -> Result<Vec<Panel<'a>>, Error> {
+    let first = runs.first().ok_or_else(|| Error::data(title, "no runs"))?;
+    let window = span(&first.record)?;
+    let mut panels = Vec::new();
+    for (name, caption, unit) in signals {
+        let lines = runs.iter().map(|r| r.line(name, &window)).collect::<Result<Vec<_>, Error>>()?;
+        let letter = letters.next().unwrap_or('?');
+        panels.push(Panel {
+            caption: format!("{title} ({letter}) {caption}"),
+            axes: ("t (s)", unit),
+            x: window.clone(),
+            lines,
+        });
+    }
+    let volts = runs
+        .iter()
+        .zip(controlled)
+        .filter(|(_, c)| **c)
+        .map(|(r, _)| r.line("voltage", &window))
+        .collect::<Result<Vec<_>, Error>>()?;
+    let letter = letters.next().unwrap_or('?');
+    panels.push(Panel {
+        caption: format!("{title} ({letter}) input voltage"),
+        axes: ("t (s)", "v (V)"),
+        x: window,
+        lines: volts,
+    });
+    Ok(panels)
+}
+
+/// The vehicle criteria: column, caption, y label.
+const VEHICLE_SIGNALS: [(&str, &str, &str); 3] = [
+    (SIGNALS[0], "suspension working space", "SWS (m)"),
+    (SIGNALS[1], "body acceleration", "BA (m/s²)"),
+    (SIGNALS[2], "dynamic tyre load", "DTL (N)"),
+];
+
+fn is_controlled(s: Suspension) -> bool {
+    matches!(s, Suspension::Controlled(..))
+}
+
+fn vehicle_runs(
+    mut run: impl FnMut(Suspension) -> Result<Record, Error>,
+) -> Result<(Vec<Run<'static>>, Vec<bool>), Error> {
+    let mut runs = Vec::with_capacity(SYSTEMS.len());
+    for (i, (key, s)) in SYSTEMS.iter().enumerate() {
+        runs.push(Run { label: label(key), colour: colour(i), record: run(*s)? });
+    }
+    Ok((runs, SYSTEMS.iter().map(|(_, s)| is_controlled(*s)).collect()))
+}
+
+/// Fig 6.8: the bump at V₀ for the four systems of Table 6.4 (`cfg.bump_duration` s).
+///
+/// # Errors
+/// As [`figures`].
+pub fn fig_6_8_svg(cfg: &VehicleConfig) -> Result<String, Error> {
+    let sim = SimConfig { duration: cfg.bump_duration, ..cfg.sim };
+    let speed = BumpParams::THESIS_SPEED;
+    let (runs, controlled) =
+        vehicle_runs(|s| run_quarter_car(Bump::thesis(speed)?, s, &cfg.inverse_network, &sim))?;
+    let road = Bump::thesis(speed)?;
+    let first = &runs[0].record;
+    let window = span(first)?;
+    let t = column(first, "t")?;
+    let x_r: Vec<(f64, f64)> = t.iter().map(|&t| (t, road.excitation(t).displacement)).collect();
+    let mut panels = vec![Panel {
+        caption: format!("Fig 6.8 (a) road displacement, bump at V0 = {speed} m/s"),
+        axes: ("t (s)", "x_r (m)"),
+        x: window,
+        lines: vec![(envelope_points(&x_r), BLACK, "")],
+    }];
+    panels.extend(history_panels("Fig 6.8", &runs, &controlled, &VEHICLE_SIGNALS, &mut ('b'..='z'))?);
+    stack("fig-6.8", panels)
+}
+
+fn envelope_points(p: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let (t, y): (Vec<f64>, Vec<f64>) = p.iter().copied().unzip();
+    envelope(&t, &y, ENVELOPE_BINS)
+}
+
+/// The zoom window of Fig 6.9(e) within a record ending at `t_end` (s).
+fn zoom_window(t_end: f64) -> Range<f64> {
+    if t_end >= VOLTAGE_ZOOM.1 { VOLTAGE_ZOOM.0..VOLTAGE_ZOOM.1 } else { (t_end - 2.0).max(0.0)..t_end }
+}
+
+/// Fig 6.9: the random road (first seed of `cfg.random_seeds`, `cfg.random_duration` s).
+///
+/// # Errors
+/// As [`figures`]; [`Error::InvalidParameter`] when there is no seed or the run is too short
+/// for the spectrum.
+pub fn fig_6_9_svg(cfg: &VehicleConfig) -> Result<String, Error> {
+    let seed = *cfg
+        .random_seeds
+        .first()
+        .ok_or_else(|| Error::invalid("random_seeds", "[]", "must hold at least one seed"))?;
+    let sim = SimConfig { duration: cfg.random_duration, ..cfg.sim };
+    let (runs, controlled) = vehicle_runs(|s| {
+        let road = RandomRoad::new(RandomRoadConfig::thesis(seed, cfg.random_duration), cfg.sim.dt)?;
+        run_quarter_car(road, s, &cfg.inverse_network, &sim)
+    })?;
+    let mut panels = Vec::new();
+    for ((name, caption, unit), letter) in VEHICLE_SIGNALS.iter().zip('a'..) {
+        let lines = runs.iter().map(|r| r.spectrum_line(name)).collect::<Result<Vec<_>, Error>>()?;
+        panels.push(Panel {
+            caption: format!("Fig 6.9 ({letter}) FFT magnitude of {caption}, random road (seed {seed})"),
+            axes: ("f (Hz)", unit),
+            x: SPECTRUM_BAND.0..SPECTRUM_BAND.1,
+            lines,
+        });
+    }
+    let window = span(&runs[0].record)?;
+    let zoom = zoom_window(window.end);
+    let zoom_caption = format!("(e) input voltage, {}-{} s", zoom.start, zoom.end);
+    for (caption, w) in [("(d) input voltage".to_string(), window), (zoom_caption, zoom)] {
+        let lines = runs
+            .iter()
+            .zip(&controlled)
+            .filter(|(_, c)| **c)
+            .map(|(r, _)| r.line("voltage", &w))
+            .collect::<Result<Vec<_>, Error>>()?;
+        panels.push(Panel { caption: format!("Fig 6.9 {caption}"), axes: ("t (s)", "v (V)"), x: w, lines });
+    }
+    stack("fig-6.9", panels)
+}
+
+/// Fig 6.10: the rig in the loop on the band-limited road ([`crate::vehicle::hils_road`]),
+/// `cfg.hils_duration` s.
+///
+/// # Errors
+/// As [`figures`].
+pub fn fig_6_10_svg(cfg: &VehicleConfig) -> Result<String, Error> {
+    let (runs, controlled) = vehicle_runs(|s| hils_run(cfg, s))?;
+    let panels = history_panels("Fig 6.10 HILS", &runs, &controlled, &VEHICLE_SIGNALS, &mut ('a'..='z'))?;
+    stack("fig-6.10", panels)
+}
+
+/// Fig 6.11: body displacement with the rig in the loop and with the direct RNN
+/// (`cfg.direct_network`) as the damper, and their difference ([`fig_6_11`]).
+///
+/// # Errors
+/// As [`figures`].
+pub fn fig_6_11_svg(cfg: &VehicleConfig) -> Result<String, Error> {
+    let (fig, hils, neural) = fig_6_11(cfg)?;
+    let window = span(&hils)?;
+    let runs = [
+        Run { label: "HILS (rig in the loop)", colour: BLACK, record: hils },
+        Run { label: "direct RNN damper", colour: RGBColor(200, 0, 0), record: neural },
+    ];
+    let a = column(&runs[0].record, "body_displacement")?;
+    let b = column(&runs[1].record, "body_displacement")?;
+    let diff: Vec<f64> = a.iter().zip(b).map(|(x, y)| y - x).collect();
+    let lines =
+        runs.iter().map(|r| r.line("body_displacement", &window)).collect::<Result<Vec<_>, Error>>()?;
+    let panels = vec![
+        Panel {
+            caption: "Fig 6.11 (a) body displacement, SMC + inverse RNN on the HILS road".to_string(),
+            axes: ("t (s)", "x_b (m)"),
+            x: window.clone(),
+            lines,
+        },
+        Panel {
+            caption: format!(
+                "Fig 6.11 (b) difference (RNN - HILS): RMS {:.2} %, peak {:.2} % of HILS",
+                100.0 * fig.nrmse,
+                100.0 * fig.peak_error
+            ),
+            axes: ("t (s)", "error (m)"),
+            x: window.clone(),
+            lines: vec![(runs[0].history(&diff, &window)?, BLACK, "")],
+        },
+    ];
+    stack("fig-6.11", panels)
+}
+
+/// The four seat combinations on `road` for `duration` s, as `seat_study` runs them.
+fn seat_runs(cfg: &SeatConfig, road: RoadSpec, duration: f64) -> Result<Vec<Run<'static>>, Error> {
+    let sim = SimConfig { duration, ..cfg.sim };
+    COMBINATIONS
+        .iter()
+        .enumerate()
+        .map(|(i, (key, vehicle, seat))| {
+            let scenario = Scenario::new(PlantKind::Seat, road.clone(), *seat, Some(*vehicle), sim)
+                .with_network(cfg.network.clone());
+            Ok(Run { label: label(key), colour: colour(i), record: run(&scenario)?.record })
+        })
+        .collect()
+}
+
+/// The seat's base (body) displacement of a seat run: `seat_displacement − seat_travel` (m).
+fn body_displacement(r: &Record) -> Result<Vec<f64>, Error> {
+    let (x_s, travel) = (column(r, "seat_displacement")?, column(r, "seat_travel")?);
+    Ok(x_s.iter().zip(travel).map(|(s, d)| s - d).collect())
+}
+
+/// One run per distinct vehicle suspension of [`COMBINATIONS`]: `(index, legend label)`.
+fn base_runs() -> Vec<(usize, &'static str)> {
+    let mut out: Vec<(usize, &'static str)> = Vec::new();
+    for (i, (_, v, _)) in COMBINATIONS.iter().enumerate() {
+        if !out.iter().any(|(j, _)| COMBINATIONS[*j].1 == *v) {
+            out.push((i, if is_controlled(*v) { "controlled vehicle" } else { "passive vehicle" }));
+        }
+    }
+    out
+}
+
+const SEAT_SIGNALS: [(&str, &str, &str); 2] =
+    [("seat_travel", "seat travel", "travel (m)"), ("seat_acceleration", "seat acceleration", "a_s (m/s²)")];
+
+/// Fig 7.9: the seat on the bump at V₀ (`cfg.bump_duration` s).
+///
+/// # Errors
+/// As [`figures`].
+pub fn fig_7_9_svg(cfg: &SeatConfig) -> Result<String, Error> {
+    let runs = seat_runs(cfg, RoadSpec::Bump { speed: BumpParams::THESIS_SPEED }, cfg.bump_duration)?;
+    let window = span(&runs[0].record)?;
+    let mut body = Vec::new();
+    for (i, name) in base_runs() {
+        let r = &runs[i];
+        body.push((r.history(&body_displacement(&r.record)?, &window)?, r.colour, name));
+    }
+    let mut panels = vec![Panel {
+        caption: "Fig 7.9 (a) body displacement (seat base), bump at V0".to_string(),
+        axes: ("t (s)", "x_b (m)"),
+        x: window.clone(),
+        lines: body,
+    }];
+    for ((name, caption, unit), letter) in SEAT_SIGNALS.iter().zip('b'..) {
+        let lines = runs.iter().map(|r| r.line(name, &window)).collect::<Result<Vec<_>, Error>>()?;
+        panels.push(Panel {
+            caption: format!("Fig 7.9 ({letter}) {caption}"),
+            axes: ("t (s)", unit),
+            x: window.clone(),
+            lines,
+        });
+    }
+    stack("fig-7.9", panels)
+}
+
+/// Fig 7.10: the seat on the random road (first seed of `cfg.random_seeds`, 20 m/s,
+/// `cfg.random_duration` s), FFT magnitudes over [`SPECTRUM_BAND`].
+///
+/// # Errors
+/// As [`fig_6_9_svg`].
+pub fn fig_7_10_svg(cfg: &SeatConfig) -> Result<String, Error> {
+    let seed = *cfg
+        .random_seeds
+        .first()
+        .ok_or_else(|| Error::invalid("random_seeds", "[]", "must hold at least one seed"))?;
+    let road = RoadSpec::Random { seed, speed: SEAT_RANDOM_SPEED, duration: cfg.random_duration };
+    let runs = seat_runs(cfg, road, cfg.random_duration)?;
+    let mut body = Vec::new();
+    for (i, name) in base_runs() {
+        let r = &runs[i];
+        body.push((spectrum(&body_displacement(&r.record)?, r.record.dt)?, r.colour, name));
+    }
+    let band = SPECTRUM_BAND.0..SPECTRUM_BAND.1;
+    let mut panels = vec![Panel {
+        caption: format!("Fig 7.10 (a) FFT magnitude of body displacement, random road (seed {seed})"),
+        axes: ("f (Hz)", "x_b (m)"),
+        x: band.clone(),
+        lines: body,
+    }];
+    for ((name, caption, unit), letter) in SEAT_SIGNALS.iter().zip('b'..) {
+        let lines = runs.iter().map(|r| r.spectrum_line(name)).collect::<Result<Vec<_>, Error>>()?;
+        panels.push(Panel {
+            caption: format!("Fig 7.10 ({letter}) FFT magnitude of {caption}"),
+            axes: ("f (Hz)", unit),
+            x: band.clone(),
+            lines,
+        });
+    }
+    stack("fig-7.10", panels)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use std::path::{Path, PathBuf};
+
+    use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
+
+    use super::*;
+
+    /// Untrained (all-zero) networks of the thesis structure: the inverse one outputs its
+    /// normalisation mean voltage (1 V), the direct one its mean force (0 N). They exercise the
+    /// real inverse-RNN and neural-damper paths while the shipped networks may not exist.
+    fn zero_networks(dir: &Path) -> (PathBuf, PathBuf) {
+        std::fs::create_dir_all(dir).unwrap();
+        let write = |kind: ModelKind, mean: [f64; 3], std: [f64; 3]| {
+            let net = Narx::zeros(NarxSpec::thesis(kind), Normalisation { mean, std }).unwrap();
+            let path = dir.join(format!("{}.json", kind.name()));
+            std::fs::write(&path, net.to_json().unwrap()).unwrap();
+            path
+        };
+        let inverse = write(ModelKind::InverseRnn, [0.0, 0.0, 1.0], [500.0, 0.01, 1.0]);
+        let direct = write(ModelKind::DirectRnn, [1.0, 0.0, 0.0], [1.0, 0.01, 500.0]);
+        (inverse, direct)
+    }
+
+    /// Short runs: 1 s bump and HILS, a 2 s random road (df = 0.5 Hz: 40 bins in the band).
+    fn short_configs(dir: &Path) -> (VehicleConfig, SeatConfig) {
+        let (inverse, direct) = zero_networks(dir);
+        let vehicle = VehicleConfig {
+            bump_duration: 1.0,
+            random_duration: 2.0,
+            random_seeds: vec![3],
+            hils_duration: 1.0,
+            inverse_network: inverse.clone(),
+            direct_network: direct,
+            ..VehicleConfig::default()
+        };
+        let seat = SeatConfig {
+            bump_duration: 1.0,
+            random_duration: 2.0,
+            random_seeds: vec![3],
+            network: inverse,
+            ..SeatConfig::default()
+        };
+        (vehicle, seat)
+    }
+
+    const LABELS: [&str; 12] = [
+        "conventional passive",
+        "MR passive",
+        "SMC + CS",
+        "SMC + inverse RNN",
+        "Pas/Pas",
+        "Pas/Con",
+        "Con/Pas",
+        "Con/Con",
+        "passive vehicle",
+        "controlled vehicle",
+        "HILS (rig in the loop)",
+        "direct RNN damper",
+    ];
+
+    fn count(s: &str, pat: &str) -> usize {
+        s.matches(pat).count()
+    }
+
+    /// Polylines of more than two points: the data lines (mesh lines, axes and legend samples
+    /// are two-point polylines).
+    fn data_lines(svg: &str) -> usize {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|el| {
+                let points = el.split("points=\"").nth(1).and_then(|p| p.split('"').next()).unwrap_or("");
+                points.split_whitespace().count() > 2
+            })
+            .count()
+    }
+
+    #[test]
+    fn figures_are_well_formed_svg_with_every_series_and_deterministic() {
+        let dir = std::env::temp_dir().join(format!("mrdamp-figures-ch67-{}", std::process::id()));
+        let (vehicle, seat) = short_configs(&dir);
+        let figs = figures(&vehicle, &seat).unwrap();
+        let names: Vec<&str> = figs.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(
+            names,
+            ["fig-6.8.svg", "fig-6.9.svg", "fig-6.10.svg", "fig-6.11.svg", "fig-7.9.svg", "fig-7.10.svg"]
+        );
+        // Per figure: (labelled lines, unlabelled lines, panels).
+        let expected = [
+            (4 * 3 + 2, 1, 5),     // 6.8: road; SWS, BA, DTL × 4 systems; voltage × 2 controlled
+            (4 * 3 + 2 * 2, 0, 5), // 6.9: three spectra × 4; voltage and its zoom × 2
+            (4 * 3 + 2, 0, 4),     // 6.10: SWS, BA, DTL × 4; voltage × 2
+            (2, 1, 2),             // 6.11: HILS and RNN body displacement; their difference
+            (2 + 4 * 2, 0, 3),     // 7.9: body under Pas and Con vehicles; travel, acceleration × 4
+            (2 + 4 * 2, 0, 3),     // 7.10: the same, as spectra
+        ];
+        for ((name, svg), (labelled, plain, panels)) in figs.iter().zip(expected) {
+            assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{name}");
+            assert_eq!(count(svg, "<svg"), 1, "{name}");
+            assert_eq!(data_lines(svg), labelled + plain, "{name}: series");
+            let legend_entries: usize = LABELS.iter().map(|l| count(svg, &format!("\n{l}\n</text>"))).sum();
+            assert_eq!(legend_entries, labelled, "{name}: legend entries");
+            assert_eq!(count(svg, "Fig "), panels, "{name}: panels");
+            assert!(!svg.contains("NaN") && !svg.contains("inf"), "{name}: non-finite value");
+            assert!(svg.len() < 2_000_000, "{name}: {} bytes", svg.len());
+        }
+        for label in ["conventional passive", "MR passive", "SMC + CS", "SMC + inverse RNN"] {
+            assert!(figs[0].1.contains(label), "fig 6.8 legend lacks {label}");
+        }
+        for label in ["Pas/Pas", "Pas/Con", "Con/Pas", "Con/Con", "passive vehicle", "controlled vehicle"] {
+            assert!(figs[4].1.contains(label), "fig 7.9 legend lacks {label}");
+        }
+        // Same configs, same bytes (one figure re-run: the drawing is the same code for all).
+        assert_eq!(fig_6_9_svg(&vehicle).unwrap(), figs[1].1);
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn spectrum_finds_a_sine_in_the_band() {
+        // 3 V at 5 Hz over 10 s (on a bin, Δf = 0.1 Hz) on a 7 V offset: the 5-bin moving
+        // average spreads the line over 4.8-5.2 Hz at 3/5 of its amplitude; the mean is removed
+        // and a bin-centred sine leaks nothing, so every other bin is ~0 (1e-9 V: rounding).
+        let dt = 1e-3;
+        let x: Vec<f64> = (0..10_000)
+            .map(|k| 3.0 * (2.0 * std::f64::consts::PI * 5.0 * k as f64 * dt).sin() + 7.0)
+            .collect();
+        let s = spectrum(&x, dt).unwrap();
+        assert!((s[0].0 - SPECTRUM_BAND.0).abs() < 1e-9 && (s[s.len() - 1].0 - SPECTRUM_BAND.1).abs() < 1e-9);
+        for (f, a) in s {
+            let expected = if (f - 5.0).abs() < 0.25 { 0.6 } else { 0.0 };
+            assert!((a - expected).abs() < 1e-9, "{f} Hz: {a}");
+        }
+    }
+
+    #[test]
+    fn spectrum_of_a_too_short_record_names_the_duration() {
+        let e = spectrum(&[0.0, 1.0, 0.0], 1e-3).unwrap_err();
+        assert!(e.to_string().contains("duration"), "{e}");
+    }
+
+    #[test]
+    fn zoom_falls_back_to_the_last_two_seconds() {
+        assert_eq!(zoom_window(10.0), 6.0..8.0);
+        assert_eq!(zoom_window(3.0), 1.0..3.0);
+        assert_eq!(zoom_window(1.0), 0.0..1.0);
+    }
+}

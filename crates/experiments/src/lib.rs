@@ -8,6 +8,7 @@ pub mod figures_ch67;
 pub mod identification;
 pub mod networks;
 pub mod passive;
+pub mod report_ch45;
 pub mod report_ch67;
 pub mod reproduce;
 pub mod rig_figures;

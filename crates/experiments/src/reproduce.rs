@@ -3,11 +3,9 @@
 //! both call [`all`].
 
 use mrdamp_core::Error;
-use mrdamp_sim::SimConfig;
 use serde::Serialize;
-use serde_json::{Value, json};
+use serde_json::Value;
 
-use crate::passive::{PassiveTables, passive_tables};
 use crate::thesis::printed;
 
 /// The notice every generated file carries.
@@ -95,67 +93,13 @@ pub fn improvement(reference: f64, system: f64) -> f64 {
     (reference - system) / reference
 }
 
-fn passive_artifacts(t: &PassiveTables) -> Vec<Artifact> {
-    let cols = [("V0", 0), ("2V0", 1), ("4V0", 2)];
-    let mut rows_65 = Vec::new();
-    let mut rows_64 = Vec::new();
-    for row in &t.table_6_5 {
-        for (col, i) in cols {
-            let v = &row.values[i];
-            for (sig, x) in [
-                ("sws", v.sws),
-                ("body_acceleration", v.body_acceleration),
-                ("dynamic_tyre_load", v.dynamic_tyre_load),
-            ] {
-                rows_65.push(Comparison::new("6.5", &row.system, sig, Some((col, i)), x));
-                if i == 0 {
-                    rows_64.push(Comparison::new("6.4", &row.system, sig, None, x));
-                }
-            }
-        }
-    }
-    let pp = &t.table_7_2_pas_pas;
-    let rows_72 = vec![
-        Comparison::new("7.2", "pas-pas", "seat_travel", None, pp.seat_travel),
-        Comparison::new("7.2", "pas-pas", "seat_acceleration", None, pp.seat_acceleration),
-    ];
-    let sim = serde_json::to_value(t.sim).unwrap_or(Value::Null);
-    let art = |file: &str, table: &str, title: &str, rows: &[Comparison], note: &str| Artifact {
-        file: file.to_string(),
-        json: json!({ "_generated": GENERATED, "table": table, "statistic": "ptp", "sim": sim, "rows": rows }),
-        markdown: format!("### Table {table}: {title}\n\n{}\n{note}\n", markdown_table(rows)),
-    };
-    vec![
-        art(
-            "table-6.4.json",
-            "6.4",
-            "bump at V₀, peak-to-peak (passive rows)",
-            &rows_64,
-            "Deterministic rows; SPEC §7 expects them within 2 % of print, and a test asserts it. \
-             Table 6.4 prints BA with one significant figure fewer than Table 6.5 (5.7 vs 5.67).",
-        ),
-        art(
-            "table-6.5.json",
-            "6.5",
-            "bump at V₀, 2V₀, 4V₀, peak-to-peak (passive rows)",
-            &rows_65,
-            "The V₀ column is asserted within 2 %; the 2V₀ and 4V₀ columns are reported only (SPEC §7).",
-        ),
-        art(
-            "table-7.2.json",
-            "7.2",
-            "seat on the bump, peak-to-peak (Pas/Pas)",
-            &rows_72,
-            "Pas/Pas is asserted within 2 %.",
-        ),
-    ]
-}
-
 /// Runs every study and returns its artifacts, reporting each study's name to `progress`.
 pub fn all(progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
     let mut out = Vec::new();
-    progress("passive rows of Tables 6.4, 6.5, 7.2");
-    out.extend(passive_artifacts(&passive_tables(SimConfig::default())?));
+    out.push(crate::report_ch45::chapter_4_artifact(crate::report_ch45::dyke_record(), progress)?);
+    out.push(crate::report_ch45::chapter_5_artifact(progress)?);
+    out.extend(crate::report_ch67::chapter_6(&crate::vehicle::VehicleConfig::default(), progress)?);
+    out.extend(crate::report_ch67::chapter_7(&crate::seat_study::SeatConfig::default(), progress)?);
     Ok(out)
 }
 

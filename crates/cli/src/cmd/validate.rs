@@ -127,7 +127,8 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let csv = dir.join("rec.csv");
         let rig = mrdamp_rig::Rig::new(mrdamp_rig::RigConfig::default()).unwrap();
-        let rec = rig.run(&mrdamp_rig::Program::sinusoid(0.01, 2.0, 1.5, 2.5).unwrap()).unwrap();
+        // Set 3 has a varying voltage (a constant one cannot be z-score normalised).
+        let rec = rig.run(&mrdamp_rig::Program::validation(3, 1).unwrap()).unwrap();
         std::fs::write(&csv, mrdamp_rig::to_csv(&rec)).unwrap();
         let out = dir.join("net.json");
         let args = |model| train::Args {

@@ -118,5 +118,6 @@ pub fn report(artifacts: &[Artifact]) -> String {
         s.push_str(&a.markdown);
         s.push('\n');
     }
+    s.push_str(include_str!("discussion.md"));
     s
 }

@@ -26,7 +26,14 @@ fn pretty(v: &Value) -> Result<String> {
 /// Runs every study, printing progress to stderr.
 pub fn artifacts() -> Result<Vec<Artifact>> {
     let start = std::time::Instant::now();
-    let arts = all(&mut |s| eprintln!("[{:7.1} s] {s}", start.elapsed().as_secs_f64()))?;
+    // The fixtures include the chapter-4 fit on the real Dyke 1996 record, which lives in
+    // `shared/` beside the repository; without it they cannot be regenerated or checked.
+    let Some(dyke) = mrdamp_experiments::report_ch45::dyke_record() else {
+        bail!(
+            "the Dyke 1996 record is missing: expected ../shared/data/dyke-1996/ranran_50_converted.csv beside the repository"
+        );
+    };
+    let arts = all(Some(dyke), &mut |s| eprintln!("[{:7.1} s] {s}", start.elapsed().as_secs_f64()))?;
     eprintln!("[{:7.1} s] done", start.elapsed().as_secs_f64());
     Ok(arts)
 }

@@ -151,6 +151,31 @@ impl TryFrom<String> for Suspension {
     }
 }
 
+/// Serialises a path as written under the workspace root (`fixtures/networks/x.json`), or as
+/// its file name elsewhere, so that generated fixtures do not depend on where the repository
+/// is checked out.
+pub fn portable_path<S: serde::Serializer>(p: &Path, s: S) -> Result<S::Ok, S::Error> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let clean = |q: &Path| {
+        q.components().fold(PathBuf::new(), |mut acc, c| {
+            match c {
+                std::path::Component::ParentDir => {
+                    acc.pop();
+                }
+                std::path::Component::CurDir => {}
+                other => acc.push(other),
+            }
+            acc
+        })
+    };
+    let (p, root) = (clean(p), clean(&root));
+    let shown = match p.strip_prefix(&root) {
+        Ok(rel) => rel.to_string_lossy().replace('\\', "/"),
+        Err(_) => p.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
+    };
+    s.serialize_str(&shown)
+}
+
 /// The shipped networks' folder, `fixtures/networks/` of this workspace.
 pub fn networks_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/networks")

@@ -94,9 +94,10 @@ pub fn improvement(reference: f64, system: f64) -> f64 {
 }
 
 /// Runs every study and returns its artifacts, reporting each study's name to `progress`.
-pub fn all(progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
+/// `dyke` is the Dyke 1996 record for chapter 4's real-data fit (skipped when `None`).
+pub fn all(dyke: Option<std::path::PathBuf>, progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
     let mut out = Vec::new();
-    out.push(crate::report_ch45::chapter_4_artifact(crate::report_ch45::dyke_record(), progress)?);
+    out.push(crate::report_ch45::chapter_4_artifact(dyke, progress)?);
     out.push(crate::report_ch45::chapter_5_artifact(progress)?);
     out.extend(crate::report_ch67::chapter_6(&crate::vehicle::VehicleConfig::default(), progress)?);
     out.extend(crate::report_ch67::chapter_7(&crate::seat_study::SeatConfig::default(), progress)?);

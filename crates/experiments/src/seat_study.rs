@@ -40,6 +40,7 @@ pub struct SeatConfig {
     /// Seeds of the random road (Table 7.3 reports the mean; the spread is recorded).
     pub random_seeds: Vec<u64>,
     /// The inverse network (vehicle and seat).
+    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub network: std::path::PathBuf,
 }
 

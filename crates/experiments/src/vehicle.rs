@@ -50,8 +50,10 @@ pub struct VehicleConfig {
     /// The virtual rig standing in for the HILS test machine.
     pub rig: RigConfig,
     /// The inverse network of the `inverse-rnn` rows.
+    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub inverse_network: PathBuf,
     /// The direct network of Fig 6.11.
+    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub direct_network: PathBuf,
 }
 

@@ -28,7 +28,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
     let artifacts =
-        all(&mut |study| bar.set_message(study.to_string())).map_err(|e| CliError::Other(e.into()))?;
+        all(mrdamp_experiments::report_ch45::dyke_record(), &mut |study| bar.set_message(study.to_string()))
+            .map_err(|e| CliError::Other(e.into()))?;
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
     let figs = mrdamp_experiments::figures_ch67::figures(&VehicleConfig::default(), &SeatConfig::default())
         .map_err(|e| CliError::Other(e.into()))?;

@@ -140,6 +140,18 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
     Ok(out)
 }
 
+/// The controller presets behind the "Con" rows: Table 6.2 for the vehicle, and the seat's
+/// values chosen in `mrdamp-system-control` (the thesis prints none), recorded in the fixtures.
+fn controllers_used() -> serde_json::Value {
+    use mrdamp_damper_control::InverseRnnParams;
+    use mrdamp_system_control::SlidingModeParams;
+    json!({
+        "vehicle_sliding_mode_table_6_2": SlidingModeParams::table_6_2(),
+        "seat_sliding_mode_chosen": SlidingModeParams::seat_chosen(),
+        "inverse_rnn": InverseRnnParams::vehicle(),
+    })
+}
+
 /// Tables 7.2 (bump) and 7.3 (random road).
 pub fn chapter_7(cfg: &SeatConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
     let s = &seat_study::SIGNALS;
@@ -169,7 +181,8 @@ pub fn chapter_7(cfg: &SeatConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec
             "table-7.2.json",
             "7.2",
             "seat on the bump at V0, peak-to-peak",
-            json!({ "statistic": "ptp", "settings": cfg, "values": t72.values, "improvements": t72.improvements, "claims": t72.claims }),
+            json!({ "statistic": "ptp", "settings": cfg, "controllers": controllers_used(),
+                    "values": t72.values, "improvements": t72.improvements, "claims": t72.claims }),
             markdown(&t72),
             &format!("Pas/Pas is deterministic and asserted within 2 % by a test. {note}"),
         ),
@@ -177,7 +190,7 @@ pub fn chapter_7(cfg: &SeatConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec
             "table-7.3.json",
             "7.3",
             "seat on the random road, RMS, mean over seeds",
-            json!({ "statistic": "rms", "settings": cfg,
+            json!({ "statistic": "rms", "settings": cfg, "controllers": controllers_used(),
                     "spread": rows73.iter().map(|(n, m)| json!({"system": n, "signals": m})).collect::<Vec<_>>(),
                     "values": t73.values, "improvements": t73.improvements, "claims": t73.claims }),
             markdown(&t73),

@@ -178,7 +178,8 @@ pub fn portable_path<S: serde::Serializer>(p: &Path, s: S) -> Result<S::Ok, S::E
 
 /// The shipped networks' folder, `fixtures/networks/` of this workspace.
 pub fn networks_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/networks")
+    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    crate_dir.parent().and_then(Path::parent).unwrap_or(crate_dir).join("fixtures/networks")
 }
 
 /// The shipped inverse RNN (room temperature), `fixtures/networks/inverse-rnn.json`.

@@ -57,8 +57,7 @@ pub const DEFAULT_NETWORK: &str = "fixtures/networks/inverse-rnn.json";
 /// The shipped inverse RNN's path in this source tree ([`DEFAULT_NETWORK`] under the
 /// workspace root this crate was built in).
 pub fn default_network_path() -> PathBuf {
-    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    crate_dir.parent().and_then(Path::parent).unwrap_or(crate_dir).join(DEFAULT_NETWORK)
+    crate::controllers::default_inverse_network()
 }
 
 /// Reads and validates a network file.

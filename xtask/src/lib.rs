@@ -26,11 +26,11 @@ fn pretty(v: &Value) -> Result<String> {
 /// Runs every study, printing progress to stderr.
 pub fn artifacts() -> Result<Vec<Artifact>> {
     let start = std::time::Instant::now();
-    // The fixtures include the chapter-4 fit on the real Dyke 1996 record, which lives in
-    // `shared/` beside the repository; without it they cannot be regenerated or checked.
+    // The fixtures include the chapter-4 fit on the real Dyke 1996 record, shipped in
+    // `fixtures/data/dyke-1996/`; without it they cannot be regenerated or checked.
     let Some(dyke) = mrdamp_experiments::report_ch45::dyke_record() else {
         bail!(
-            "the Dyke 1996 record is missing: expected ../shared/data/dyke-1996/ranran_50_converted.csv beside the repository"
+            "the Dyke 1996 record is missing: expected fixtures/data/dyke-1996/ranran_50_converted.csv in the repository"
         );
     };
     let arts = all(Some(dyke), &mut |s| eprintln!("[{:7.1} s] {s}", start.elapsed().as_secs_f64()))?;

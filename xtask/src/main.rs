@@ -38,7 +38,7 @@ fn train_networks(root: &std::path::Path, args: &[String]) -> Result<()> {
         }
         _ => bail!("train-networks: expected [--seed N], got {args:?}"),
     };
-    let dyke = root.join("..").join("shared").join("data").join("dyke-1996").join("ranran_50_converted.csv");
+    let dyke = root.join("fixtures/data/dyke-1996/ranran_50_converted.csv");
     let cfg = NetworksConfig { progress: true, ..NetworksConfig::standard(seed) };
     let arts = artifacts(&cfg, dyke.exists().then_some(dyke.as_path()))?;
     for (rel, text) in &arts {

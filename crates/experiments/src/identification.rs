@@ -320,7 +320,7 @@ pub const SOURCES: [&str; 3] = [
 ];
 
 /// Fits the three models to the Dyke (1996) white-noise record at `csv` (the
-/// `ranran_50_converted.csv` of `../shared/data/dyke-1996/`).
+/// `ranran_50_converted.csv` of `fixtures/data/dyke-1996/`).
 ///
 /// # Errors
 /// The file cannot be read or parsed, or a fit fails.

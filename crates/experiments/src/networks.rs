@@ -573,11 +573,7 @@ mod tests {
 
     #[test]
     fn dyke_record_reads_in_si_and_splits() {
-        let path =
-            root().join("..").join("shared").join("data").join("dyke-1996").join("ranran_50_converted.csv");
-        if !path.exists() {
-            return; // the shared data set is outside the repository; nothing to check without it
-        }
+        let path = root().join("fixtures/data/dyke-1996/ranran_50_converted.csv");
         let rec = dyke::read(&path, 1e-3).unwrap();
         // 24.65 s at 1 ms: 24 650 ± 2 samples. The file's D spans −0.557…0.667 cm and Y
         // −0.43…2.69 V (switching transients around the nominal 0 / 2.25 V): in SI the

@@ -26,10 +26,7 @@ fn affine_viscous_nrmse(xdot: &[f64], force: &[f64]) -> f64 {
 
 #[test]
 fn published_parameters_describe_the_dyke_record() {
-    let Some(csv) = mrdamp_experiments::report_ch45::dyke_record() else {
-        eprintln!("the Dyke 1996 record is not beside the repository: nothing to check");
-        return;
-    };
+    let csv = mrdamp_experiments::report_ch45::dyke_record().expect("fixtures/data/dyke-1996 ships the record");
     let cfg = DykeConfig::default();
     let published = dyke_published(&csv, &cfg).unwrap();
     let rec = dyke_record(&csv, &cfg).unwrap();

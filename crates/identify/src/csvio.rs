@@ -14,7 +14,7 @@ pub enum Units {
     /// Header row with `t` (s), `x` (m), the voltage as `v` or `voltage` (V) and `force`
     /// (N); optional velocity `xdot` or `velocity` (m/s). Other columns are ignored.
     Si,
-    /// The Dyke (1996) white-noise test as converted (`../shared/data/dyke-1996`): `t` (s),
+    /// The Dyke (1996) white-noise test as converted (`fixtures/data/dyke-1996`): `t` (s),
     /// `D` displacement (cm), `Y` voltage (V), `V` velocity (cm/s), `F` force (N), `fs` the
     /// sampling rate (Hz) on the first row; converted to SI on reading.
     Dyke,

@@ -14,7 +14,7 @@ use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
 
 /// Default location of the Dyke 1996 record, relative to the repository root.
-const DYKE_DEFAULT: &str = "../shared/data/dyke-1996/ranran_50_converted.csv";
+const DYKE_DEFAULT: &str = "fixtures/data/dyke-1996/ranran_50_converted.csv";
 
 /// Arguments of `mrdamp chebyshev`.
 #[derive(Debug, clap::Args)]

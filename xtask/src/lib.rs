@@ -5,7 +5,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use mrdamp_experiments::reproduce::{Artifact, all, report};
+use mrdamp_report::reproduce::{Artifact, Sources, all, report};
 use serde_json::Value;
 
 /// Drift allowed by `--check` between a regenerated and a committed number, relative to the
@@ -23,17 +23,33 @@ fn pretty(v: &Value) -> Result<String> {
     Ok(serde_json::to_string_pretty(v)? + "\n")
 }
 
+/// The Dyke 1996 record shipped under `root` (`fixtures/data/dyke-1996/`).
+pub fn dyke_record(root: &Path) -> PathBuf {
+    root.join("fixtures/data/dyke-1996/ranran_50_converted.csv")
+}
+
+/// The files the studies read, in the repository at `root`.
+pub fn sources(root: &Path) -> Sources {
+    let dyke = dyke_record(root);
+    Sources {
+        root: root.to_path_buf(),
+        networks_dir: root.join("fixtures/networks"),
+        dyke_record: dyke.exists().then_some(dyke),
+    }
+}
+
 /// Runs every study, printing progress to stderr.
 pub fn artifacts() -> Result<Vec<Artifact>> {
     let start = std::time::Instant::now();
-    // The fixtures include the chapter-4 fit on the real Dyke 1996 record, shipped in
+    let sources = sources(&root());
+    // The fixtures include the Chebyshev fit on the real Dyke 1996 record, shipped in
     // `fixtures/data/dyke-1996/`; without it they cannot be regenerated or checked.
-    let Some(dyke) = mrdamp_experiments::report_ch45::dyke_record() else {
+    if sources.dyke_record.is_none() {
         bail!(
             "the Dyke 1996 record is missing: expected fixtures/data/dyke-1996/ranran_50_converted.csv in the repository"
         );
-    };
-    let arts = all(Some(dyke), &mut |s| eprintln!("[{:7.1} s] {s}", start.elapsed().as_secs_f64()))?;
+    }
+    let arts = all(&sources, &mut |s| eprintln!("[{:7.1} s] {s}", start.elapsed().as_secs_f64()))?;
     eprintln!("[{:7.1} s] done", start.elapsed().as_secs_f64());
     Ok(arts)
 }

@@ -28,9 +28,10 @@ fn main() -> Result<()> {
 }
 
 /// `cargo xtask train-networks [--seed N]`: trains every shipped network and writes
-/// `fixtures/networks/` (see `mrdamp_experiments::networks::artifacts`).
+/// `fixtures/networks/` (see `mrdamp_report::network_artifacts::artifacts`).
 fn train_networks(root: &std::path::Path, args: &[String]) -> Result<()> {
-    use mrdamp_experiments::networks::{NetworksConfig, artifacts};
+    use mrdamp_experiments::networks::NetworksConfig;
+    use mrdamp_report::network_artifacts::artifacts;
     let seed = match args {
         [] => 1,
         [flag, n] if flag == "--seed" => {
@@ -38,7 +39,7 @@ fn train_networks(root: &std::path::Path, args: &[String]) -> Result<()> {
         }
         _ => bail!("train-networks: expected [--seed N], got {args:?}"),
     };
-    let dyke = root.join("fixtures/data/dyke-1996/ranran_50_converted.csv");
+    let dyke = xtask::dyke_record(root);
     let cfg = NetworksConfig { progress: true, ..NetworksConfig::standard(seed) };
     let arts = artifacts(&cfg, dyke.exists().then_some(dyke.as_path()))?;
     for (rel, text) in &arts {

@@ -4,14 +4,19 @@
 //! `sweep_64_seeds` timings). The inverse network is the shipped one when present, otherwise a
 //! zero-weight network of the thesis's size (the same cost per step).
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use mrdamp_experiments::controllers::Suspension;
 use mrdamp_experiments::vehicle::{VehicleConfig, random_sweep, run_quarter_car};
 use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
 use mrdamp_road::{RandomRoad, RandomRoadConfig};
+use mrdamp_scenario::Suspension;
 use mrdamp_sim::SimConfig;
 
+/// The repository's `fixtures/networks/` (benches, like tests, may find fixtures from here).
+fn shipped_networks() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/networks")
+}
+
 fn network(dir: &std::path::Path) -> std::path::PathBuf {
-    let shipped = mrdamp_experiments::controllers::default_inverse_network();
+    let shipped = shipped_networks().join("inverse-rnn.json");
     if shipped.exists() {
         return shipped;
     }
@@ -40,8 +45,11 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
 
-    let cfg =
-        VehicleConfig { random_duration: 2.0, inverse_network: net.clone(), ..VehicleConfig::default() };
+    let cfg = VehicleConfig {
+        random_duration: 2.0,
+        inverse_network: net.clone(),
+        ..VehicleConfig::standard(&shipped_networks())
+    };
     let seeds: Vec<u64> = (1..=64).collect();
     let mut g = c.benchmark_group("sweep_64_seeds");
     g.sample_size(10);

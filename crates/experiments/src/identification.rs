@@ -175,7 +175,7 @@ pub fn rig_recovery(cfg: &RigRecoveryConfig) -> Result<RigRecoveryResult, Error>
 
 /// Settings of [`dyke`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DykeConfig {
+pub struct DykeIdentificationConfig {
     /// Decimation factor (3: ≈ 3005 Hz → ≈ 1002 Hz, after a centred 3-point mean).
     pub decimate: usize,
     /// Fraction of the record, at its end, used for validation.
@@ -190,7 +190,7 @@ pub struct DykeConfig {
     pub fit: FitConfig,
 }
 
-impl Default for DykeConfig {
+impl Default for DykeIdentificationConfig {
     fn default() -> Self {
         Self {
             decimate: 3,
@@ -206,7 +206,7 @@ impl Default for DykeConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DykeResult {
     /// Settings.
-    pub config: DykeConfig,
+    pub config: DykeIdentificationConfig,
     /// Sample interval after decimation (s).
     pub dt: f64,
     /// Samples after decimation.
@@ -281,7 +281,7 @@ pub fn replay_on_split(
 ///
 /// # Errors
 /// The file cannot be read or parsed.
-pub fn dyke_record(csv: &Path, cfg: &DykeConfig) -> Result<Record, Error> {
+pub fn dyke_record(csv: &Path, cfg: &DykeIdentificationConfig) -> Result<Record, Error> {
     let file = std::fs::File::open(csv).map_err(|e| Error::data(csv.display().to_string(), e.to_string()))?;
     Ok(read_record(std::io::BufReader::new(file), Units::Dyke, &csv.display().to_string())?
         .decimate(cfg.decimate))
@@ -292,7 +292,7 @@ pub fn dyke_record(csv: &Path, cfg: &DykeConfig) -> Result<Record, Error> {
 ///
 /// # Errors
 /// As [`dyke_record`] and [`replay_on_split`].
-pub fn dyke_published(csv: &Path, cfg: &DykeConfig) -> Result<PublishedReplay, Error> {
+pub fn dyke_published(csv: &Path, cfg: &DykeIdentificationConfig) -> Result<PublishedReplay, Error> {
     let rec = dyke_record(csv, cfg)?;
     replay_on_split(
         "Spencer et al. 1997 Table 1, replayed on Dyke 1996",
@@ -324,7 +324,7 @@ pub const SOURCES: [&str; 3] = [
 ///
 /// # Errors
 /// The file cannot be read or parsed, or a fit fails.
-pub fn dyke(csv: &Path, cfg: &DykeConfig) -> Result<DykeResult, Error> {
+pub fn dyke(csv: &Path, cfg: &DykeIdentificationConfig) -> Result<DykeResult, Error> {
     let rec = dyke_record(csv, cfg)?;
     let published = ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::spencer_1997());
     let mut fits = Vec::new();
@@ -342,7 +342,7 @@ pub fn dyke(csv: &Path, cfg: &DykeConfig) -> Result<DykeResult, Error> {
         };
         let fit = identify(&rec, &c)?;
         // Only the modified model is the published one; with `A` held at 301 and `n` at 2
-        // its parameters are on the published scale (see `DykeConfig::a_gauge`).
+        // its parameters are on the published scale (see `DykeIdentificationConfig::a_gauge`).
         let reference = (model == ModelKind::ModifiedBoucWen && cfg.a_gauge == 301.0).then_some(&published);
         fits.push(FitSummary {
             label: format!("{label}, Dyke 1996"),

@@ -2,12 +2,12 @@
 //!
 //! - [`train_all`]: the direct/inverse FNN/RNN of §5.4–5.5 on the Table 5.1 record, the
 //!   cold/room/hot inverse RNNs of the scheduled controller (§5.6), and the direct RNN of the
-//!   Dyke 1996 real data; written to `fixtures/networks/` by `cargo xtask train-networks`.
+//!   Dyke 1996 real data (written to `fixtures/networks/` by `cargo xtask train-networks`).
 //! - [`validate`]: free-run and one-step errors on a record; [`two_step`]: the inverse
 //!   models' two-step test of §5.4.2 (predict `v̂` from the recorded `x`, `F`; replay `v̂` on
 //!   the rig under the same `x`; compare `F̃` with `F`).
-//! - [`temperature`]: the §5.6 study; [`dyke`]: the real data; [`figures`]: Figs 5.7, 5.9,
-//!   5.12, 5.14–5.16, 5.18.
+//! - [`temperature`]: the §5.6 study; [`dyke`]: the real data. The figures (Figs 5.7, 5.9,
+//!   5.12, 5.14–5.16, 5.18) and the written fixtures are `mrdamp-report`'s.
 //!
 //! Every "experimental" record here comes from the virtual rig (`mrdamp_rig`), a modified
 //! Bouc-Wen damper with load-cell noise, LVDT quantisation and actuator lag — not the
@@ -15,11 +15,10 @@
 //! each record (sample 0 is the zero initial condition).
 
 pub mod dyke;
-pub mod figures;
 pub mod records;
 pub mod temperature;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use mrdamp_core::{Error, Result};
 use mrdamp_nn::{DamperRecord, Direction, ModelKind, Narx, NarxSpec, TrainConfig};
@@ -420,83 +419,11 @@ fn record_sets(net: &mut Narx, sets: &[Validation]) {
     }
 }
 
-/// `fixtures/networks/NAME.json` under the repository root `root`.
-pub fn fixture_path(root: &Path, name: &str) -> PathBuf {
-    root.join("fixtures").join("networks").join(format!("{name}.json"))
-}
-
-/// Everything `cargo xtask train-networks` writes, as `(path under the repository root,
-/// contents)`: `fixtures/networks/NAME.json` for every network of [`train_all`], the
-/// scheduled set's manifest `scheduled-inverse-rnn.json`, `summary.json` (every validation
-/// error and the temperature study) and the SVG figures under `fixtures/networks/figures/`.
-///
-/// # Errors
-/// As [`train_all`], the validations and the figures.
-pub fn artifacts(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<(PathBuf, String)>> {
-    let nets = train_all(cfg, dyke_csv)?;
-    let get = |name: &str| {
-        nets.iter()
-            .find(|n| n.name == name)
-            .map(|n| &n.net)
-            .ok_or_else(|| Error::data("train_all", format!("no {name}")))
-    };
-    let dir = PathBuf::from("fixtures").join("networks");
-    let json = |v: &serde_json::Value| {
-        serde_json::to_string_pretty(v).map_err(|e| Error::data("json", e.to_string()))
-    };
-    let mut out = Vec::new();
-    for n in &nets {
-        out.push((dir.join(format!("{}.json", n.name)), n.net.to_json()? + "\n"));
-    }
-    let schedule = serde_json::json!({
-        "generated_by": "cargo xtask train-networks",
-        "switching": "nearest training temperature (thesis section 5.6: cold / room / hot)",
-        "networks": [
-            {"name": "inverse-rnn-cold", "temperature": cfg.schedule[0]},
-            {"name": "inverse-rnn", "temperature": cfg.schedule[1]},
-            {"name": "inverse-rnn-hot", "temperature": cfg.schedule[2]},
-        ],
-    });
-    out.push((dir.join("scheduled-inverse-rnn.json"), json(&schedule)? + "\n"));
-    let sched = temperature::Scheduled::new(vec![
-        (cfg.schedule[0], get("inverse-rnn-cold")?.clone()),
-        (cfg.schedule[1], get("inverse-rnn")?.clone()),
-        (cfg.schedule[2], get("inverse-rnn-hot")?.clone()),
-    ])?;
-    let study = temperature::study(cfg, get("inverse-rnn")?, &sched, &[0.0, 20.0, 40.0, 60.0])?;
-    let errors: serde_json::Map<String, serde_json::Value> =
-        nets.iter().map(|n| (n.name.clone(), serde_json::json!(n.net.provenance.errors))).collect();
-    let targets: serde_json::Map<String, serde_json::Value> = ModelKind::ALL
-        .into_iter()
-        .filter_map(|k| target(k).map(|t| (k.name().to_string(), serde_json::json!(t))))
-        .collect();
-    let rows = serde_json::to_value(&study.rows).map_err(|e| Error::data("json", e.to_string()))?;
-    let summary = serde_json::json!({
-        "generated_by": "cargo xtask train-networks",
-        "note": "virtual rig (modified Bouc-Wen + load-cell noise, LVDT quantisation, actuator lag), not the thesis's damper; NRMSE fractions",
-        "seed": cfg.seed,
-        "targets": targets,
-        "errors": errors,
-        "temperature_study_set_3": rows,
-    });
-    out.push((dir.join("summary.json"), json(&summary)? + "\n"));
-    let figs = dir.join("figures");
-    out.push((figs.join("fig-5.7.svg"), figures::direct_figure(cfg, get("direct-fnn")?, "5.7")?));
-    out.push((figs.join("fig-5.9.svg"), figures::inverse_figure(cfg, get("inverse-fnn")?, 2, "5.9")?));
-    out.push((figs.join("fig-5.12.svg"), figures::direct_figure(cfg, get("direct-rnn")?, "5.12")?));
-    for (set, fig) in [(1, "5.14"), (2, "5.15"), (3, "5.16")] {
-        out.push((
-            figs.join(format!("fig-{fig}.svg")),
-            figures::inverse_figure(cfg, get("inverse-rnn")?, set, fig)?,
-        ));
-    }
-    out.push((figs.join("fig-5.18.svg"), figures::fig_5_18(&study.cold_room_network)?));
-    Ok(out)
-}
-
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
+    use std::path::PathBuf;
+
     use super::*;
 
     fn root() -> PathBuf {
@@ -504,7 +431,7 @@ mod tests {
     }
 
     fn shipped(name: &str) -> Narx {
-        Narx::load(&fixture_path(&root(), name)).unwrap()
+        Narx::load(&root().join("fixtures/networks").join(format!("{name}.json"))).unwrap()
     }
 
     /// The shipped networks are up to date: re-running their Table 5.2 validation (rig

@@ -5,7 +5,7 @@ use mrdamp_road::{BumpParams, RoadSpec};
 use mrdamp_sim::SimConfig;
 use serde::{Deserialize, Serialize};
 
-use crate::scenario::{PlantKind, Scenario, Suspension, run};
+use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 
 /// Duration (s) of every bump run: the bump ends by 1.43 s at V₀; 5 s lets the body settle
 /// (the PTP values are reached in the first two seconds).
@@ -47,7 +47,7 @@ fn bump_scenario(
     )
 }
 
-fn metric(r: &crate::scenario::ScenarioResult, name: &str) -> Result<f64, Error> {
+fn metric(r: &ScenarioResult, name: &str) -> Result<f64, Error> {
     r.metrics.get(name).map(|m| m.ptp).ok_or_else(|| Error::data("scenario", format!("no signal `{name}`")))
 }
 

@@ -31,7 +31,7 @@
 //! RNN voltage.
 
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::str::FromStr;
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
@@ -50,15 +50,6 @@ use serde::{Deserialize, Serialize};
 
 /// The RD-1005-3 coil resistance (Ω), issue 5 ("≈ 5 Ω").
 pub const COIL_RESISTANCE: f64 = 5.0;
-
-/// Where the shipped inverse RNN lives, relative to the repository root.
-pub const DEFAULT_NETWORK: &str = "fixtures/networks/inverse-rnn.json";
-
-/// The shipped inverse RNN's path in this source tree ([`DEFAULT_NETWORK`] under the
-/// workspace root this crate was built in).
-pub fn default_network_path() -> PathBuf {
-    crate::controllers::default_inverse_network()
-}
 
 /// Reads and validates a network file.
 ///
@@ -472,9 +463,6 @@ pub fn study(
         .collect::<Result<Vec<_>, _>>()?;
     Ok(TrackingStudy { config: cfg.clone(), signals, runs })
 }
-
-mod plot;
-pub use plot::{PlotWindow, fig_5_22_svg};
 
 #[cfg(test)]
 mod tests;

@@ -18,8 +18,7 @@ use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::{Record, SimConfig};
 use serde::{Deserialize, Serialize};
 
-use crate::controllers::{Suspension, Target, default_inverse_network, networks_dir};
-use crate::scenario::run_plant;
+use mrdamp_scenario::{Suspension, Target, run_plant};
 
 /// The four systems of Tables 6.4–6.7: `(row key of fixtures/thesis, suspension)`.
 pub const SYSTEMS: [(&str, Suspension); 4] = [
@@ -50,15 +49,15 @@ pub struct VehicleConfig {
     /// The virtual rig standing in for the HILS test machine.
     pub rig: RigConfig,
     /// The inverse network of the `inverse-rnn` rows.
-    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub inverse_network: PathBuf,
     /// The direct network of Fig 6.11.
-    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub direct_network: PathBuf,
 }
 
-impl Default for VehicleConfig {
-    fn default() -> Self {
+impl VehicleConfig {
+    /// The settings of the reproduced tables, with the shipped networks of `networks_dir`
+    /// (`inverse-rnn.json`, `direct-rnn.json`; in the repository, `fixtures/networks/`).
+    pub fn standard(networks_dir: &Path) -> Self {
         Self {
             sim: SimConfig::default(),
             bump_duration: 5.0,
@@ -67,8 +66,8 @@ impl Default for VehicleConfig {
             hils_duration: 20.0,
             hils_seed: 1,
             rig: RigConfig::default(),
-            inverse_network: default_inverse_network(),
-            direct_network: networks_dir().join("direct-rnn.json"),
+            inverse_network: networks_dir.join("inverse-rnn.json"),
+            direct_network: networks_dir.join("direct-rnn.json"),
         }
     }
 }
@@ -100,7 +99,7 @@ pub fn run_quarter_car<R: mrdamp_core::Road>(
         LinearViscous::table_6_1(),
         ModifiedBoucWen::table_4_1(),
         Target::Vehicle,
-        network,
+        Some(network),
         sim,
     )
 }
@@ -223,7 +222,7 @@ pub fn hils_run(cfg: &VehicleConfig, s: Suspension) -> Result<Record, Error> {
         LinearViscous::table_6_1(),
         rig,
         Target::Vehicle,
-        &cfg.inverse_network,
+        Some(&cfg.inverse_network),
         &sim,
     )
 }
@@ -298,7 +297,7 @@ pub fn fig_6_11(cfg: &VehicleConfig) -> Result<(Fig611, Record, Record), Error> 
         LinearViscous::table_6_1(),
         neural,
         Target::Vehicle,
-        &cfg.inverse_network,
+        Some(&cfg.inverse_network),
         &sim,
     )?;
     let (a, b) = match (hils.column("body_displacement"), nn.column("body_displacement")) {

@@ -8,7 +8,9 @@
 use std::path::Path;
 
 use mrdamp_bouc_wen::{ModifiedBoucWenParams, ParametricModel};
-use mrdamp_experiments::identification::{DykeConfig, dyke_published, dyke_record, replay_on_split};
+use mrdamp_experiments::identification::{
+    DykeIdentificationConfig, dyke_published, dyke_record, replay_on_split,
+};
 
 /// NRMSE of the least-squares line `F ≈ c·ẋ + f0` through the samples: the best linear
 /// viscous damper with a preload, fitted to these very samples. Any model that describes
@@ -26,8 +28,10 @@ fn affine_viscous_nrmse(xdot: &[f64], force: &[f64]) -> f64 {
 
 #[test]
 fn published_parameters_describe_the_dyke_record() {
-    let csv = mrdamp_experiments::report_ch45::dyke_record().expect("fixtures/data/dyke-1996 ships the record");
-    let cfg = DykeConfig::default();
+    let csv =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/data/dyke-1996/ranran_50_converted.csv");
+    assert!(csv.exists(), "fixtures/data/dyke-1996 ships the record");
+    let cfg = DykeIdentificationConfig::default();
     let published = dyke_published(&csv, &cfg).unwrap();
     let rec = dyke_record(&csv, &cfg).unwrap();
     let split = rec.split_index(cfg.holdout).unwrap();

@@ -3,9 +3,9 @@
 //! The 2V₀ and 4V₀ columns are reported by `cargo xtask reproduce-tables`, not asserted.
 
 use mrdamp_experiments::passive::{passive_tables, quarter_car_bump};
-use mrdamp_experiments::scenario::Suspension;
 use mrdamp_experiments::thesis::printed;
 use mrdamp_road::BumpParams;
+use mrdamp_scenario::Suspension;
 use mrdamp_sim::SimConfig;
 
 const TOL: f64 = 0.02;
@@ -76,8 +76,8 @@ fn halving_the_substep_changes_every_metric_by_less_than_0_1_percent() {
 fn halving_the_substep_on_the_random_road_changes_rms_by_less_than_0_1_percent() {
     // The random road is rough (an AR(1) profile): stroke speeds reach ~2 m/s, where the
     // engine must cut samples finer than the 10-sub-step floor to stay stable.
-    use mrdamp_experiments::scenario::{PlantKind, Scenario, run};
     use mrdamp_road::RoadSpec;
+    use mrdamp_scenario::{PlantKind, Scenario, run};
     let road = RoadSpec::Random { seed: 7, speed: 20.0, duration: 5.0 };
     let rms = |substeps: usize| {
         let sim = SimConfig { substeps, duration: 5.0, ..SimConfig::default() };

@@ -6,7 +6,6 @@ pub mod de;
 mod fit;
 pub mod lm;
 pub mod model;
-pub mod plot;
 pub mod record;
 pub mod replay;
 pub mod synthetic;

@@ -4,10 +4,11 @@ use std::path::{Path, PathBuf};
 
 use clap::{Subcommand, ValueEnum};
 use comfy_table::Table;
-use mrdamp_experiments::chapter4::{
-    self, Chapter4Config, ChebyshevSeries, DykeConfig, FigureOfMerit, FitSpec, Source, StoredFit,
-    ValidationTrace, plots,
+use mrdamp_experiments::chebyshev::{
+    self, Chapter4Config, ChebyshevSeries, DykeChebyshevConfig, FigureOfMerit, FitSpec, Source, StoredFit,
+    ValidationTrace,
 };
+use mrdamp_report::chebyshev_plots as plots;
 use serde::{Deserialize, Serialize};
 
 use crate::error::CliError;
@@ -112,7 +113,7 @@ enum FitFile {
         /// The data file it was trained on.
         data: PathBuf,
         /// Its settings.
-        config: DykeConfig,
+        config: DykeChebyshevConfig,
         /// The series (displacement m, velocity m/s, voltage V → N).
         series: ChebyshevSeries,
     },
@@ -156,12 +157,12 @@ fn core(flags: &'static [&'static str]) -> impl Fn(mrdamp_core::Error) -> CliErr
 fn fit(a: FitArgs) -> Result<(), CliError> {
     let file = if a.set == "dyke" {
         let terms = a.terms.as_deref().map(|t| parse_terms(t, 3)).transpose()?;
-        let config = DykeConfig {
-            terms: terms.unwrap_or_else(|| DykeConfig::default().terms),
-            ..DykeConfig::default()
+        let config = DykeChebyshevConfig {
+            terms: terms.unwrap_or_else(|| DykeChebyshevConfig::default().terms),
+            ..DykeChebyshevConfig::default()
         };
         let rec = read_data(&a.data, config.decimate)?;
-        let f = chapter4::fit_dyke(&rec, &config).map_err(core(&[]))?;
+        let f = chebyshev::fit_dyke(&rec, &config).map_err(core(&[]))?;
         FitFile::Dyke { data: a.data.clone(), config, series: f.series }
     } else {
         if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
@@ -186,14 +187,14 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
         let mut config =
             Chapter4Config { set2_amplitude: a.set2_amplitude, seed: a.seed, ..Chapter4Config::default() };
         config.acquisition.rig = config.acquisition.rig.with_seed(a.seed);
-        let fit = chapter4::fit(&spec, &config).map_err(core(&["set", "set2-amplitude"]))?;
+        let fit = chebyshev::fit(&spec, &config).map_err(core(&["set", "set2-amplitude"]))?;
         FitFile::Surface { config, fit: Box::new(fit) }
     };
     let text = serde_json::to_string_pretty(&file).map_err(|e| CliError::Other(e.into()))?;
     write_atomic(&a.out, |w| w.write_all(text.as_bytes()))
 }
 
-fn read_data(path: &Path, decimate: usize) -> Result<chapter4::DykeRecord, CliError> {
+fn read_data(path: &Path, decimate: usize) -> Result<chebyshev::DykeRecord, CliError> {
     if !path.is_file() {
         return Err(CliError::usage(
             "--data",
@@ -201,7 +202,7 @@ fn read_data(path: &Path, decimate: usize) -> Result<chapter4::DykeRecord, CliEr
             "must be the Dyke 1996 CSV (ranran_50_converted.csv)",
         ));
     }
-    chapter4::read_dyke(path, decimate).map_err(core(&[]))
+    chebyshev::read_dyke(path, decimate).map_err(core(&[]))
 }
 
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
@@ -230,8 +231,8 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                     ),
                 ));
             }
-            let program = chapter4::thesis_program(fit.spec.source, set, config).map_err(core(&["set"]))?;
-            let (m, tr) = chapter4::validate(fit, &program, &config.acquisition).map_err(core(&["set"]))?;
+            let program = chebyshev::thesis_program(fit.spec.source, set, config).map_err(core(&["set"]))?;
+            let (m, tr) = chebyshev::validate(fit, &program, &config.acquisition).map_err(core(&["set"]))?;
             let title =
                 format!("{} fit of set {}, validation set {set}", fit.spec.source.name(), fit.spec.set());
             (m, tr, title, Some(fit))
@@ -245,8 +246,8 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                 ));
             }
             let rec = read_data(data, config.decimate)?;
-            let (_, val) = chapter4::split_dyke(&rec, config).map_err(core(&[]))?;
-            let predicted = chapter4::dyke::predict(series, &val);
+            let (_, val) = chebyshev::split_dyke(&rec, config).map_err(core(&[]))?;
+            let predicted = chebyshev::dyke::predict(series, &val);
             let m = FigureOfMerit::of(&val.force, &predicted).map_err(core(&[]))?;
             let dt = if val.t.len() > 1 {
                 (val.t[val.t.len() - 1] - val.t[0]) / (val.t.len() - 1) as f64

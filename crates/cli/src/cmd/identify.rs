@@ -179,7 +179,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         let (force, _) =
             mrdamp_identify::replay_model(&fit.model, &rec, mrdamp_identify::Substeps::Fixed(fit.substeps))
                 .map_err(|e| CliError::Other(e.into()))?;
-        let plots = mrdamp_identify::plot::fit_plots(
+        let plots = mrdamp_report::identify_plot::fit_plots(
             &rec,
             &force,
             0..rec.len(),

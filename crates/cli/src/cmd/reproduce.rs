@@ -4,9 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use mrdamp_experiments::reproduce::{all, report};
-use mrdamp_experiments::seat_study::SeatConfig;
-use mrdamp_experiments::vehicle::VehicleConfig;
+use mrdamp_report::reproduce::{Sources, all, report};
 
 use crate::error::CliError;
 use crate::output::write_atomic;
@@ -27,11 +25,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .unwrap_or_else(|_| ProgressStyle::default_spinner()),
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
-    let artifacts =
-        all(mrdamp_experiments::report_ch45::dyke_record(), &mut |study| bar.set_message(study.to_string()))
-            .map_err(|e| CliError::Other(e.into()))?;
+    let sources = Sources {
+        root: super::repository_root(),
+        networks_dir: super::shipped_networks_dir(),
+        dyke_record: super::shipped_dyke_record(),
+    };
+    let artifacts = all(&sources, &mut |study| bar.set_message(study.to_string()))
+        .map_err(|e| CliError::Other(e.into()))?;
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
-    let figs = mrdamp_experiments::figures_ch67::figures(&VehicleConfig::default(), &SeatConfig::default())
+    let figs = mrdamp_report::vehicle_figures::figures(&sources.vehicle(), &sources.seat())
         .map_err(|e| CliError::Other(e.into()))?;
     bar.finish_and_clear();
     for art in &artifacts {

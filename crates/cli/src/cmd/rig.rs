@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use mrdamp_experiments::rig_figures::{RigFiguresConfig, fig_5_4, fig_5_17};
+use mrdamp_report::rig_figures::{RigFiguresConfig, fig_5_4, fig_5_17};
 use mrdamp_rig::{Program, Rig, RigConfig, sidecar_path, write_record};
 use mrdamp_signal::{max_abs, rms};
 

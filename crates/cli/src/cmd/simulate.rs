@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_experiments::scenario::{self, MrDamper, PlantKind, Scenario, Suspension};
 use mrdamp_road::{BumpParams, RoadSpec, SampledProfile};
+use mrdamp_scenario::{self as scenario, MrDamper, PlantKind, Scenario, Suspension};
 use mrdamp_sim::SimConfig;
 
 use crate::error::CliError;
@@ -140,7 +140,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let (road, duration) = road_and_duration(&a)?;
     let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
     sim.validate().map_err(|e| CliError::from_core(e, FLAGS))?;
-    let mut scenario = Scenario::new(plant, road, suspension, base, sim);
+    let network = a.network.clone().unwrap_or_else(|| super::shipped_networks_dir().join("inverse-rnn.json"));
+    let mut scenario = Scenario::new(plant, road, suspension, base, sim).with_network(network);
     if let Some(p) = &a.damper_params {
         let model = mrdamp_bouc_wen::ParametricModel::load(p)
             .map_err(|e| CliError::Usage(format!("--damper-params {}: {e}", p.display())))?;

@@ -4,8 +4,9 @@ use std::path::PathBuf;
 
 use comfy_table::Table;
 use mrdamp_experiments::tracking::{
-    self, PlotWindow, TrackController, TrackingConfig, TrackingMetrics, TrackingRoad, TrackingStudy,
+    self, TrackController, TrackingConfig, TrackingMetrics, TrackingRoad, TrackingStudy,
 };
+use mrdamp_report::tracking_plot::{PlotWindow, fig_5_22_svg};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
@@ -80,7 +81,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 .map_err(|e| CliError::usage("--network", p.display(), e.to_string()))?,
         ),
         (None, true) => {
-            let p = tracking::default_network_path();
+            let p = super::shipped_networks_dir().join("inverse-rnn.json");
             if p.is_file() {
                 Some(
                     tracking::load_network(&p)
@@ -104,7 +105,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let study =
         tracking::study(&cfg, &wanted, network.as_ref()).map_err(|e| CliError::from_core(e, FLAGS))?;
     if let Some(path) = &a.plot {
-        let svg = tracking::fig_5_22_svg(&study, window).map_err(|e| CliError::from_core(e, FLAGS))?;
+        let svg = fig_5_22_svg(&study, window).map_err(|e| CliError::from_core(e, FLAGS))?;
         write_atomic(path, |w| w.write_all(svg.as_bytes()))?;
     }
     let metrics: Vec<&TrackingMetrics> = study.runs.iter().map(|r| &r.metrics).collect();

@@ -50,7 +50,7 @@ impl Scheduled {
 
 /// One row of the study: validation set 3's two-step force error at one temperature.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TemperatureRow {
+pub struct ForceErrorAtTemperature {
     /// Surface temperature (°C) of both steps.
     pub temperature: f64,
     /// Two-step force NRMSE of the room-temperature inverse RNN (fraction).
@@ -71,7 +71,7 @@ pub struct TemperatureStudy {
     /// Validation set used (3, as Fig 5.18).
     pub set: u8,
     /// One row per temperature.
-    pub rows: Vec<TemperatureRow>,
+    pub rows: Vec<ForceErrorAtTemperature>,
     /// Fig 5.18's data: the room network's two-step test at the coldest temperature.
     pub cold_room_network: TwoStep,
 }
@@ -96,7 +96,7 @@ pub fn study(
             let (e0, x, y) = rec.channels(Direction::Inverse);
             net.predict(e0, x, y)
         })?;
-        rows.push(TemperatureRow {
+        rows.push(ForceErrorAtTemperature {
             temperature: t,
             room_force_nrmse: r.force_nrmse,
             room_true_force_nrmse: r.true_force_nrmse,

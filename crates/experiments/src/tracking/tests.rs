@@ -86,12 +86,3 @@ fn bad_settings_are_named() {
     assert!(e.to_string().starts_with("controller = foo"), "{e}");
     assert_eq!("inverse-rnn".parse::<TrackController>().unwrap(), TrackController::InverseRnn);
 }
-
-#[test]
-fn fig_5_22_renders() {
-    let cfg = TrackingConfig { duration: 0.5, ..TrackingConfig::default() };
-    let s = study(&cfg, &[TrackController::Hsf, TrackController::Cs], None).unwrap();
-    let svg = fig_5_22_svg(&s, PlotWindow { start: 0.1, end: 0.4 }).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("voltage, hsf") && svg.trim_end().ends_with("</svg>"));
-    assert!(fig_5_22_svg(&s, PlotWindow { start: 0.4, end: 0.1 }).is_err());
-}

@@ -13,9 +13,8 @@ use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::SimConfig;
 use serde::{Deserialize, Serialize};
 
-use crate::controllers::Suspension;
-use crate::scenario::{PlantKind, Scenario, run};
 use crate::vehicle::{Rows, Spread, SpreadRows};
+use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 
 /// The four combinations: `(row key, vehicle suspension, seat suspension)`.
 pub const COMBINATIONS: [(&str, Suspension, Suspension); 4] = [
@@ -40,18 +39,19 @@ pub struct SeatConfig {
     /// Seeds of the random road (Table 7.3 reports the mean; the spread is recorded).
     pub random_seeds: Vec<u64>,
     /// The inverse network (vehicle and seat).
-    #[serde(serialize_with = "crate::controllers::portable_path")]
     pub network: std::path::PathBuf,
 }
 
-impl Default for SeatConfig {
-    fn default() -> Self {
+impl SeatConfig {
+    /// The settings of the reproduced tables, with the inverse network `network` (in the
+    /// repository, `fixtures/networks/inverse-rnn.json`).
+    pub fn standard(network: std::path::PathBuf) -> Self {
         Self {
             sim: SimConfig::default(),
             bump_duration: 5.0,
             random_duration: 10.0,
             random_seeds: (1..=10).collect(),
-            network: crate::controllers::default_inverse_network(),
+            network,
         }
     }
 }
@@ -62,12 +62,12 @@ fn one(
     vehicle: Suspension,
     seat: Suspension,
     duration: f64,
-) -> Result<crate::scenario::ScenarioResult, Error> {
+) -> Result<ScenarioResult, Error> {
     let sim = SimConfig { duration, ..cfg.sim };
     run(&Scenario::new(PlantKind::Seat, road, seat, Some(vehicle), sim).with_network(cfg.network.clone()))
 }
 
-fn column<'a>(r: &'a crate::scenario::ScenarioResult, s: &str) -> Result<&'a [f64], Error> {
+fn column<'a>(r: &'a ScenarioResult, s: &str) -> Result<&'a [f64], Error> {
     r.record.column(s).ok_or_else(|| Error::data("seat record", format!("no `{s}`")))
 }
 

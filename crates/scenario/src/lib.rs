@@ -1,4 +1,8 @@
-//! One closed-loop run: a plant on a road with a named suspension, and its metrics.
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+mod dispatch;
+mod suspension;
 
 use std::collections::BTreeMap;
 use std::str::FromStr;
@@ -13,8 +17,8 @@ use mrdamp_signal::Metrics;
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
-pub use crate::controllers::Suspension;
-use crate::controllers::{Target, controllers, default_inverse_network};
+pub use dispatch::{AnyDamperController, AnySystem, Target, controllers};
+pub use suspension::{DamperKind, Suspension, SystemKind};
 
 /// Which plant to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -61,13 +65,13 @@ pub struct Scenario {
     pub seat: Option<SeatParams>,
     /// The MR damper's model and parameters (Table 4.1 by default), when an MR damper is fitted.
     pub mr_damper: Option<MrDamper>,
-    /// The inverse network, when an inverse-RNN controller is used (default: the shipped
-    /// `fixtures/networks/inverse-rnn.json`).
+    /// The inverse network, when an inverse-RNN controller is used (the caller names it:
+    /// the shipped one is `fixtures/networks/inverse-rnn.json` of the repository).
     pub network: Option<PathBuf>,
 }
 
 impl Scenario {
-    /// A scenario with the thesis parameters.
+    /// A scenario with the thesis parameters and no network (see [`Scenario::with_network`]).
     pub fn new(
         plant: PlantKind,
         road: RoadSpec,
@@ -80,7 +84,6 @@ impl Scenario {
             PlantKind::Seat => Some(base.unwrap_or(Suspension::Passive)),
         };
         let uses_mr = suspension.uses_mr_damper() || base.is_some_and(|b| b.uses_mr_damper());
-        let uses_net = suspension.uses_network() || base.is_some_and(|b| b.uses_network());
         Self {
             plant,
             road,
@@ -90,15 +93,19 @@ impl Scenario {
             quarter_car: QuarterCarParams::table_6_1(),
             seat: (plant == PlantKind::Seat).then(SeatParams::section_7_2),
             mr_damper: uses_mr.then(|| MrDamper::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1())),
-            network: uses_net.then(default_inverse_network),
+            network: None,
         }
     }
 
-    /// The same scenario with another inverse network.
+    /// True when one of its suspensions needs the inverse network.
+    pub fn uses_network(&self) -> bool {
+        self.suspension.uses_network() || self.base.is_some_and(|b| b.uses_network())
+    }
+
+    /// The same scenario with the inverse network `network`, kept only when a suspension
+    /// uses it (so that the serialised scenario names no file it does not read).
     pub fn with_network(mut self, network: PathBuf) -> Self {
-        if self.network.is_some() {
-            self.network = Some(network);
-        }
+        self.network = self.uses_network().then_some(network);
         self
     }
 }
@@ -160,7 +167,7 @@ pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
     passive: LinearViscous,
     mr: D,
     target: Target,
-    network: &std::path::Path,
+    network: Option<&std::path::Path>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
     if suspension == Suspension::Passive {
@@ -205,7 +212,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
     let sim = &scenario.sim;
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;
-    let net = scenario.network.clone().unwrap_or_else(default_inverse_network);
+    let net = scenario.network.as_deref();
     let (record, names) = match scenario.plant {
         PlantKind::QuarterCar => {
             let r = run_plant(
@@ -215,7 +222,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
                 LinearViscous::table_6_1(),
                 mr,
                 Target::Vehicle,
-                &net,
+                net,
                 sim,
             )?;
             (r, quarter.output_names())
@@ -229,7 +236,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
                 LinearViscous::table_6_1(),
                 mr,
                 Target::Vehicle,
-                &net,
+                net,
                 sim,
             )?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
@@ -241,7 +248,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
                 LinearViscous::seat_section_7_2(),
                 mr,
                 Target::Seat,
-                &net,
+                net,
                 sim,
             )?;
             (r, seat.output_names())

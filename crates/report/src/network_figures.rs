@@ -5,7 +5,9 @@ use mrdamp_core::{Error, Result};
 use mrdamp_nn::Narx;
 use plotters::prelude::*;
 
-use super::{NetworksConfig, ROOM_TEMPERATURE, TwoStep, damper_record, two_step, validation_record};
+use mrdamp_experiments::networks::{
+    NetworksConfig, ROOM_TEMPERATURE, TwoStep, damper_record, two_step, validation_record,
+};
 
 type Series<'a> = (&'a str, Vec<(f64, f64)>, RGBColor);
 

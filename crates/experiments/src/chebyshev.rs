@@ -7,7 +7,6 @@
 //! the thesis leaves open are listed in [`NOTES`] and in `mrdamp-chebyshev`'s README.
 
 pub mod dyke;
-pub mod plots;
 pub mod programs;
 
 use std::path::PathBuf;
@@ -17,7 +16,7 @@ use mrdamp_core::{Error, Result};
 use mrdamp_signal::{nrmse, rms};
 use serde::{Deserialize, Serialize};
 
-pub use dyke::{DykeConfig, DykeFit, DykeRecord, fit_dyke, read_dyke, split_dyke};
+pub use dyke::{DykeChebyshevConfig, DykeFit, DykeRecord, fit_dyke, read_dyke, split_dyke};
 pub use mrdamp_chebyshev::{ChebyshevSeries, DataSet};
 pub use programs::{Acquisition, Sine, Source, ValidationProgram};
 
@@ -49,7 +48,7 @@ pub struct Chapter4Config {
     /// Path of `ranran_50_converted.csv` (Dyke 1996); `None` skips that study.
     pub dyke_path: Option<PathBuf>,
     /// The Dyke fit's settings.
-    pub dyke: DykeConfig,
+    pub dyke: DykeChebyshevConfig,
 }
 
 impl Default for Chapter4Config {
@@ -60,7 +59,7 @@ impl Default for Chapter4Config {
             set2_amplitude: 0.01,
             seed: 0,
             dyke_path: None,
-            dyke: DykeConfig::default(),
+            dyke: DykeChebyshevConfig::default(),
         }
     }
 }
@@ -325,7 +324,7 @@ pub struct FitSummary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DykeResult {
     /// Settings.
-    pub config: DykeConfig,
+    pub config: DykeChebyshevConfig,
     /// Samples in the training part.
     pub train_samples: usize,
     /// Samples in the validation part.
@@ -434,7 +433,7 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
 ///
 /// # Errors
 /// As [`fit_dyke`].
-pub fn dyke_study(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeResult> {
+pub fn dyke_study(rec: &DykeRecord, cfg: &DykeChebyshevConfig) -> Result<DykeResult> {
     let f = fit_dyke(rec, cfg)?;
     let train = FigureOfMerit::of(&f.train.force, &dyke::predict(&f.series, &f.train))?;
     let validation = FigureOfMerit::of(&f.validation.force, &dyke::predict(&f.series, &f.validation))?;

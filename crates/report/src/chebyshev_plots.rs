@@ -5,7 +5,7 @@
 use mrdamp_core::{Error, Result};
 use plotters::prelude::*;
 
-use super::{StoredFit, ValidationTrace};
+use mrdamp_experiments::chebyshev::{StoredFit, ValidationTrace};
 
 fn e<E: std::fmt::Display>(err: E) -> String {
     err.to_string()

@@ -93,7 +93,7 @@ pub fn read_dyke(path: &Path, decimate: usize) -> Result<DykeRecord> {
 
 /// Settings of the Dyke least-squares fit.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DykeConfig {
+pub struct DykeChebyshevConfig {
     /// Keep every n-th row of the ≈ 3005 Hz file (3 gives ≈ 1 kHz, the thesis's Δ = 1 ms).
     pub decimate: usize,
     /// Fraction of the record (from its start) used for training; the rest validates.
@@ -105,7 +105,7 @@ pub struct DykeConfig {
     pub margin: f64,
 }
 
-impl Default for DykeConfig {
+impl Default for DykeChebyshevConfig {
     fn default() -> Self {
         Self { decimate: 3, train_fraction: 2.0 / 3.0, terms: vec![10, 10, 3], margin: 0.05 }
     }
@@ -127,7 +127,7 @@ pub struct DykeFit {
 /// # Errors
 /// For a training fraction outside (0, 1), a split that leaves either part too small, or a
 /// failed fit.
-pub fn fit_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeFit> {
+pub fn fit_dyke(rec: &DykeRecord, cfg: &DykeChebyshevConfig) -> Result<DykeFit> {
     if !(cfg.train_fraction > 0.0 && cfg.train_fraction < 1.0) {
         return Err(Error::invalid("train_fraction", cfg.train_fraction, "must be within (0, 1)"));
     }
@@ -154,7 +154,7 @@ pub fn fit_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeFit> {
 ///
 /// # Errors
 /// For a fraction outside (0, 1) or a part with fewer than 10 samples.
-pub fn split_dyke(rec: &DykeRecord, cfg: &DykeConfig) -> Result<(DykeRecord, DykeRecord)> {
+pub fn split_dyke(rec: &DykeRecord, cfg: &DykeChebyshevConfig) -> Result<(DykeRecord, DykeRecord)> {
     if !(cfg.train_fraction > 0.0 && cfg.train_fraction < 1.0) {
         return Err(Error::invalid("train_fraction", cfg.train_fraction, "must be within (0, 1)"));
     }

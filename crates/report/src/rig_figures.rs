@@ -66,7 +66,7 @@ pub struct Fig54 {
 
 /// One temperature of Fig 5.17.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TemperatureRow {
+pub struct RigForceAtTemperature {
     /// Surface temperature (°C).
     pub temperature: f64,
     /// The temperature law's scale factor s(T).
@@ -84,7 +84,7 @@ pub struct TemperatureRow {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Fig517 {
     /// One row per temperature.
-    pub rows: Vec<TemperatureRow>,
+    pub rows: Vec<RigForceAtTemperature>,
     /// The figure: (a) force history, (b) zoom, (c) force–displacement and (d)
     /// force–velocity loops over the last cycle.
     #[serde(skip)]
@@ -173,7 +173,7 @@ pub fn fig_5_17(cfg: &RigFiguresConfig) -> Result<Fig517> {
     let reference = records.iter().find(|(t, _)| *t == law.reference).map(|(_, r)| rms(&r.force));
     let rows = records
         .iter()
-        .map(|(t, r)| TemperatureRow {
+        .map(|(t, r)| RigForceAtTemperature {
             temperature: *t,
             factor: law.factor(*t),
             force_rms: rms(&r.force),

@@ -5,8 +5,8 @@ use mrdamp_core::{Error, ensure_finite};
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::TrackingStudy;
 use crate::svg::{Line, line_panel};
+use mrdamp_experiments::tracking::TrackingStudy;
 
 /// The time window (s) plotted.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -91,4 +91,23 @@ pub fn fig_5_22_svg(study: &TrackingStudy, window: PlotWindow) -> Result<String,
         root.present().map_err(draw_err)?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use mrdamp_experiments::tracking::{TrackController, TrackingConfig, study};
+
+    use super::*;
+
+    #[test]
+    fn fig_5_22_renders() {
+        let cfg = TrackingConfig { duration: 0.5, ..TrackingConfig::default() };
+        let s = study(&cfg, &[TrackController::Hsf, TrackController::Cs], None).unwrap();
+        let svg = fig_5_22_svg(&s, PlotWindow { start: 0.1, end: 0.4 }).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("voltage, hsf") && svg.trim_end().ends_with("</svg>")
+        );
+        assert!(fig_5_22_svg(&s, PlotWindow { start: 0.4, end: 0.1 }).is_err());
+    }
 }

@@ -1,17 +1,17 @@
-//! The chapter-6 and chapter-7 artifacts: Tables 6.4–6.7, Fig 6.11, Tables 7.2–7.3.
+//! The vehicle artifacts (thesis chapter 6): Tables 6.4–6.7 and Fig 6.11.
 
 use mrdamp_core::Error;
+use mrdamp_experiments::vehicle::{self, Rows, SpreadRows, Values, VehicleConfig};
 use serde_json::json;
 
 use crate::reproduce::{Artifact, GENERATED};
-use crate::seat_study::{self, SeatConfig};
-use crate::tables::{Table, beats, build, lowest, markdown};
-use crate::vehicle::{self, Rows, SpreadRows, Values, VehicleConfig};
+use crate::tables::{Claim, Table, beats, build, lowest, markdown};
 
 const VEHICLE_REFS: [&str; 3] = ["conventional-passive", "mr-passive", "cs"];
-const SEAT_REFS: [&str; 3] = ["pas-pas", "pas-con", "con-pas"];
 
-fn artifact(
+/// One table's artifact: the fixture `file` (its number, title and `body`'s fields) and its
+/// report section (`md` and `note` under the table's heading).
+pub(crate) fn table_artifact(
     file: &str,
     number: &str,
     title: &str,
@@ -37,12 +37,13 @@ fn vehicle_claims(t: &mut Table, rows: &[(String, Values)]) {
     t.claims.push(beats(rows, "cs", "mr-passive", s, "CS control improves on MR passive on every criterion"));
 }
 
-fn means(rows: &SpreadRows) -> Rows {
+/// The means of rows over seeds.
+pub(crate) fn means(rows: &SpreadRows) -> Rows {
     rows.iter().map(|(n, m)| (n.clone(), m.iter().map(|(k, v)| (k.clone(), v.mean)).collect())).collect()
 }
 
 /// Tables 6.4 and 6.5 (bump), 6.6 (random road), 6.7 (HILS) and Fig 6.11.
-pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
+pub fn artifacts(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
     let mut out = Vec::new();
     let settings = serde_json::to_value(cfg).unwrap_or_default();
     progress("Tables 6.4, 6.5: the bump at V0, 2V0, 4V0");
@@ -54,7 +55,7 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
     }
     let mut t64 = build("6.4", &by_speed[0], &vehicle::SIGNALS, None, &VEHICLE_REFS);
     vehicle_claims(&mut t64, &by_speed[0]);
-    out.push(artifact(
+    out.push(table_artifact(
         "table-6.4.json",
         "6.4",
         "bump at V0 (0.856 m/s), peak-to-peak, Table 4.1 damper",
@@ -76,7 +77,7 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
         );
         t65.claims.push(c);
     }
-    out.push(artifact(
+    out.push(table_artifact(
         "table-6.5.json",
         "6.5",
         "bump at V0, 2V0, 4V0, peak-to-peak",
@@ -91,12 +92,12 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
     let mut t66 = build("6.6", &m66, &vehicle::SIGNALS, None, &VEHICLE_REFS);
     vehicle_claims(&mut t66, &m66);
     let n_win = wins.iter().filter(|w| **w).count();
-    t66.claims.push(crate::tables::Claim {
+    t66.claims.push(Claim {
         claim: "the inverse RNN beats CS on every criterion, seed by seed".to_string(),
         supported: n_win == wins.len(),
         detail: format!("{n_win} of {} seeds", wins.len()),
     });
-    out.push(artifact(
+    out.push(table_artifact(
         "table-6.6.json",
         "6.6",
         "random road (eq 6.23, 20 m/s), RMS, mean over seeds",
@@ -117,7 +118,7 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
     vehicle_claims(&mut t67, &rows67);
     progress("Fig 6.11: the direct RNN as a substitute for the rig");
     let (f611, _, _) = vehicle::fig_6_11(cfg)?;
-    t67.claims.push(crate::tables::Claim {
+    t67.claims.push(Claim {
         claim: "the forward RNN substitutes for HILS: body-displacement error below 0.4 % (Fig 6.11)"
             .to_string(),
         supported: f611.nrmse < 0.004,
@@ -127,7 +128,7 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
             100.0 * f611.peak_error
         ),
     });
-    out.push(artifact(
+    out.push(table_artifact(
         "table-6.7.json",
         "6.7",
         "band-limited road 0-3 Hz, ±0.02 m, virtual rig in the loop, RMS",
@@ -138,63 +139,4 @@ pub fn chapter_6(cfg: &VehicleConfig, progress: &mut dyn FnMut(&str)) -> Result<
          The conventional passive row is the ideal 980 N·s/m damper (the thesis scaled a real 1170 N·s/m shock absorber).",
     ));
     Ok(out)
-}
-
-/// The controller presets behind the "Con" rows: Table 6.2 for the vehicle, and the seat's
-/// values chosen in `mrdamp-system-control` (the thesis prints none), recorded in the fixtures.
-fn controllers_used() -> serde_json::Value {
-    use mrdamp_damper_control::InverseRnnParams;
-    use mrdamp_system_control::SlidingModeParams;
-    json!({
-        "vehicle_sliding_mode_table_6_2": SlidingModeParams::table_6_2(),
-        "seat_sliding_mode_chosen": SlidingModeParams::seat_chosen(),
-        "inverse_rnn": InverseRnnParams::vehicle(),
-    })
-}
-
-/// Tables 7.2 (bump) and 7.3 (random road).
-pub fn chapter_7(cfg: &SeatConfig, progress: &mut dyn FnMut(&str)) -> Result<Vec<Artifact>, Error> {
-    let s = &seat_study::SIGNALS;
-    progress("Table 7.2: the seat on the bump");
-    let rows72 = seat_study::bump_rows(cfg)?;
-    let mut t72 = build("7.2", &rows72, s, None, &SEAT_REFS);
-    t72.claims.push(lowest(
-        &rows72,
-        "con-con",
-        s,
-        "Con/Con is the best seat system (lowest seat travel and acceleration)",
-    ));
-    progress("Table 7.3: the seat on the random road over 10 seeds");
-    let rows73 = seat_study::random_rows(cfg)?;
-    let m73 = means(&rows73);
-    let mut t73 = build("7.3", &m73, s, None, &SEAT_REFS);
-    t73.claims.push(lowest(
-        &m73,
-        "con-con",
-        s,
-        "Con/Con is the best seat system (lowest RMS seat travel and acceleration)",
-    ));
-    let note = "Con = sliding mode + inverse RNN on the Table 4.1 damper (vehicle and seat); the seat's sliding-mode \
-                values are ours (the thesis prints none): see mrdamp-system-control.";
-    Ok(vec![
-        artifact(
-            "table-7.2.json",
-            "7.2",
-            "seat on the bump at V0, peak-to-peak",
-            json!({ "statistic": "ptp", "settings": cfg, "controllers": controllers_used(),
-                    "values": t72.values, "improvements": t72.improvements, "claims": t72.claims }),
-            markdown(&t72),
-            &format!("Pas/Pas is deterministic and asserted within 2 % by a test. {note}"),
-        ),
-        artifact(
-            "table-7.3.json",
-            "7.3",
-            "seat on the random road, RMS, mean over seeds",
-            json!({ "statistic": "rms", "settings": cfg, "controllers": controllers_used(),
-                    "spread": rows73.iter().map(|(n, m)| json!({"system": n, "signals": m})).collect::<Vec<_>>(),
-                    "values": t73.values, "improvements": t73.improvements, "claims": t73.claims }),
-            markdown(&t73),
-            note,
-        ),
-    ])
 }

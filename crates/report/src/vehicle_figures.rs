@@ -1,5 +1,6 @@
-//! The figures of chapters 6 and 7 as SVG, computed from the studies of [`crate::vehicle`] and
-//! [`crate::seat_study`]:
+//! The figures of the vehicle and seat studies as SVG, computed from the studies of
+//! `mrdamp_experiments::vehicle` and `mrdamp_experiments::seat` (the seat's figures are drawn
+//! in [`crate::seat_figures`] with the helpers here):
 //!
 //! - Fig 6.8, bump at V₀ (§6.5.1): (a) road displacement, (b) SWS, (c) BA, (d) DTL for the four
 //!   systems, (e) the input voltage of the two controlled ones;
@@ -25,17 +26,18 @@
 use std::ops::Range;
 
 use mrdamp_core::{Error, Road};
-use mrdamp_road::{Bump, BumpParams, RandomRoad, RandomRoadConfig, RoadSpec};
+use mrdamp_road::{Bump, BumpParams, RandomRoad, RandomRoadConfig};
 use mrdamp_signal::{fft_magnitude, mean};
 use mrdamp_sim::{Record, SimConfig};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::controllers::Suspension;
-use crate::scenario::{PlantKind, Scenario, run};
-use crate::seat_study::{COMBINATIONS, SeatConfig};
+use mrdamp_experiments::seat::SeatConfig;
+use mrdamp_experiments::vehicle::{SIGNALS, SYSTEMS, VehicleConfig, fig_6_11, hils_run, run_quarter_car};
+use mrdamp_scenario::Suspension;
+
+use crate::seat_figures::{fig_7_9_svg, fig_7_10_svg};
 use crate::svg::{Line, envelope, line_panel};
-use crate::vehicle::{SIGNALS, SYSTEMS, VehicleConfig, fig_6_11, hils_run, run_quarter_car};
 
 /// The frequency band of the spectra (Hz), as Figs 6.9 and 7.10.
 pub const SPECTRUM_BAND: (f64, f64) = (0.5, 20.0);
@@ -55,9 +57,6 @@ pub const ENVELOPE_BINS: usize = 1000;
 const WIDTH: u32 = 1000;
 const PANEL_HEIGHT: u32 = 250;
 
-/// The random road's speed of the seat study (m/s), as `seat_study::random_rows`.
-const SEAT_RANDOM_SPEED: f64 = 20.0;
-
 /// Every figure: `(file name, SVG document)`, in thesis order (6.8, 6.9, 6.10, 6.11, 7.9,
 /// 7.10). Runs the studies it needs on `vehicle` and `seat` (about 30 closed-loop runs).
 ///
@@ -75,8 +74,8 @@ pub fn figures(vehicle: &VehicleConfig, seat: &SeatConfig) -> Result<Vec<(String
     ])
 }
 
-/// Legend label of a row key of [`SYSTEMS`] or [`COMBINATIONS`].
-fn label(key: &str) -> &str {
+/// Legend label of a row key of [`SYSTEMS`] or of `mrdamp_experiments::seat::COMBINATIONS`.
+pub(crate) fn label(key: &str) -> &str {
     match key {
         "conventional-passive" => "conventional passive",
         "mr-passive" => "MR passive",
@@ -91,24 +90,24 @@ fn label(key: &str) -> &str {
 }
 
 /// Line colour of the `i`-th system or combination (black, green, blue, red).
-fn colour(i: usize) -> RGBColor {
+pub(crate) fn colour(i: usize) -> RGBColor {
     [BLACK, RGBColor(0, 150, 0), RGBColor(0, 90, 200), RGBColor(200, 0, 0)][i % 4]
 }
 
-fn column<'a>(r: &'a Record, name: &str) -> Result<&'a [f64], Error> {
+pub(crate) fn column<'a>(r: &'a Record, name: &str) -> Result<&'a [f64], Error> {
     r.column(name).ok_or_else(|| Error::data("record", format!("no `{name}` column")))
 }
 
 /// A run's record with its legend label and colour.
-struct Run<'a> {
-    label: &'a str,
-    colour: RGBColor,
-    record: Record,
+pub(crate) struct Run<'a> {
+    pub(crate) label: &'a str,
+    pub(crate) colour: RGBColor,
+    pub(crate) record: Record,
 }
 
 impl Run<'_> {
     /// The envelope of `signal` (see [`envelope`]) within `window` (s).
-    fn history(&self, signal: &[f64], window: &Range<f64>) -> Result<Vec<(f64, f64)>, Error> {
+    pub(crate) fn history(&self, signal: &[f64], window: &Range<f64>) -> Result<Vec<(f64, f64)>, Error> {
         let t = column(&self.record, "t")?;
         let k0 = t.partition_point(|&x| x < window.start);
         let k1 = t.partition_point(|&x| x <= window.end).min(signal.len());
@@ -116,12 +115,12 @@ impl Run<'_> {
     }
 
     /// The time history of a recorded column as a labelled line.
-    fn line(&self, name: &str, window: &Range<f64>) -> Result<Line<'_>, Error> {
+    pub(crate) fn line(&self, name: &str, window: &Range<f64>) -> Result<Line<'_>, Error> {
         Ok((self.history(column(&self.record, name)?, window)?, self.colour, self.label))
     }
 
     /// The smoothed spectrum of a recorded column as a labelled line.
-    fn spectrum_line(&self, name: &str) -> Result<Line<'_>, Error> {
+    pub(crate) fn spectrum_line(&self, name: &str) -> Result<Line<'_>, Error> {
         Ok((spectrum(column(&self.record, name)?, self.record.dt)?, self.colour, self.label))
     }
 }
@@ -161,15 +160,15 @@ pub fn spectrum(x: &[f64], dt: f64) -> Result<Vec<(f64, f64)>, Error> {
 }
 
 /// One panel to draw: caption, axis labels, x range and lines.
-struct Panel<'a> {
-    caption: String,
-    axes: (&'a str, &'a str),
-    x: Range<f64>,
-    lines: Vec<Line<'a>>,
+pub(crate) struct Panel<'a> {
+    pub(crate) caption: String,
+    pub(crate) axes: (&'a str, &'a str),
+    pub(crate) x: Range<f64>,
+    pub(crate) lines: Vec<Line<'a>>,
 }
 
 /// Draws the panels stacked vertically, as one SVG document.
-fn stack(figure: &str, panels: Vec<Panel<'_>>) -> Result<String, Error> {
+pub(crate) fn stack(figure: &str, panels: Vec<Panel<'_>>) -> Result<String, Error> {
     let err = |e: String| Error::data(figure, format!("drawing failed: {e}"));
     let mut svg = String::new();
     {
@@ -188,7 +187,7 @@ fn stack(figure: &str, panels: Vec<Panel<'_>>) -> Result<String, Error> {
 }
 
 /// The record's time span `[0, t_end]` (s).
-fn span(r: &Record) -> Result<Range<f64>, Error> {
+pub(crate) fn span(r: &Record) -> Result<Range<f64>, Error> {
     let t = column(r, "t")?;
     Ok(0.0..t.last().copied().filter(|&e| e > 0.0).unwrap_or(1.0))
 }
@@ -238,7 +237,7 @@ const VEHICLE_SIGNALS: [(&str, &str, &str); 3] = [
     (SIGNALS[2], "dynamic tyre load", "DTL (N)"),
 ];
 
-fn is_controlled(s: Suspension) -> bool {
+pub(crate) fn is_controlled(s: Suspension) -> bool {
     matches!(s, Suspension::Controlled(..))
 }
 
@@ -375,106 +374,6 @@ pub fn fig_6_11_svg(cfg: &VehicleConfig) -> Result<String, Error> {
     stack("fig-6.11", panels)
 }
 
-/// The four seat combinations on `road` for `duration` s, as `seat_study` runs them.
-fn seat_runs(cfg: &SeatConfig, road: RoadSpec, duration: f64) -> Result<Vec<Run<'static>>, Error> {
-    let sim = SimConfig { duration, ..cfg.sim };
-    COMBINATIONS
-        .iter()
-        .enumerate()
-        .map(|(i, (key, vehicle, seat))| {
-            let scenario = Scenario::new(PlantKind::Seat, road.clone(), *seat, Some(*vehicle), sim)
-                .with_network(cfg.network.clone());
-            Ok(Run { label: label(key), colour: colour(i), record: run(&scenario)?.record })
-        })
-        .collect()
-}
-
-/// The seat's base (body) displacement of a seat run: `seat_displacement − seat_travel` (m).
-fn body_displacement(r: &Record) -> Result<Vec<f64>, Error> {
-    let (x_s, travel) = (column(r, "seat_displacement")?, column(r, "seat_travel")?);
-    Ok(x_s.iter().zip(travel).map(|(s, d)| s - d).collect())
-}
-
-/// One run per distinct vehicle suspension of [`COMBINATIONS`]: `(index, legend label)`.
-fn base_runs() -> Vec<(usize, &'static str)> {
-    let mut out: Vec<(usize, &'static str)> = Vec::new();
-    for (i, (_, v, _)) in COMBINATIONS.iter().enumerate() {
-        if !out.iter().any(|(j, _)| COMBINATIONS[*j].1 == *v) {
-            out.push((i, if is_controlled(*v) { "controlled vehicle" } else { "passive vehicle" }));
-        }
-    }
-    out
-}
-
-const SEAT_SIGNALS: [(&str, &str, &str); 2] =
-    [("seat_travel", "seat travel", "travel (m)"), ("seat_acceleration", "seat acceleration", "a_s (m/s²)")];
-
-/// Fig 7.9: the seat on the bump at V₀ (`cfg.bump_duration` s).
-///
-/// # Errors
-/// As [`figures`].
-pub fn fig_7_9_svg(cfg: &SeatConfig) -> Result<String, Error> {
-    let runs = seat_runs(cfg, RoadSpec::Bump { speed: BumpParams::THESIS_SPEED }, cfg.bump_duration)?;
-    let window = span(&runs[0].record)?;
-    let mut body = Vec::new();
-    for (i, name) in base_runs() {
-        let r = &runs[i];
-        body.push((r.history(&body_displacement(&r.record)?, &window)?, r.colour, name));
-    }
-    let mut panels = vec![Panel {
-        caption: "Fig 7.9 (a) body displacement (seat base), bump at V0".to_string(),
-        axes: ("t (s)", "x_b (m)"),
-        x: window.clone(),
-        lines: body,
-    }];
-    for ((name, caption, unit), letter) in SEAT_SIGNALS.iter().zip('b'..) {
-        let lines = runs.iter().map(|r| r.line(name, &window)).collect::<Result<Vec<_>, Error>>()?;
-        panels.push(Panel {
-            caption: format!("Fig 7.9 ({letter}) {caption}"),
-            axes: ("t (s)", unit),
-            x: window.clone(),
-            lines,
-        });
-    }
-    stack("fig-7.9", panels)
-}
-
-/// Fig 7.10: the seat on the random road (first seed of `cfg.random_seeds`, 20 m/s,
-/// `cfg.random_duration` s), FFT magnitudes over [`SPECTRUM_BAND`].
-///
-/// # Errors
-/// As [`fig_6_9_svg`].
-pub fn fig_7_10_svg(cfg: &SeatConfig) -> Result<String, Error> {
-    let seed = *cfg
-        .random_seeds
-        .first()
-        .ok_or_else(|| Error::invalid("random_seeds", "[]", "must hold at least one seed"))?;
-    let road = RoadSpec::Random { seed, speed: SEAT_RANDOM_SPEED, duration: cfg.random_duration };
-    let runs = seat_runs(cfg, road, cfg.random_duration)?;
-    let mut body = Vec::new();
-    for (i, name) in base_runs() {
-        let r = &runs[i];
-        body.push((spectrum(&body_displacement(&r.record)?, r.record.dt)?, r.colour, name));
-    }
-    let band = SPECTRUM_BAND.0..SPECTRUM_BAND.1;
-    let mut panels = vec![Panel {
-        caption: format!("Fig 7.10 (a) FFT magnitude of body displacement, random road (seed {seed})"),
-        axes: ("f (Hz)", "x_b (m)"),
-        x: band.clone(),
-        lines: body,
-    }];
-    for ((name, caption, unit), letter) in SEAT_SIGNALS.iter().zip('b'..) {
-        let lines = runs.iter().map(|r| r.spectrum_line(name)).collect::<Result<Vec<_>, Error>>()?;
-        panels.push(Panel {
-            caption: format!("Fig 7.10 ({letter}) FFT magnitude of {caption}"),
-            axes: ("f (Hz)", unit),
-            x: band.clone(),
-            lines,
-        });
-    }
-    stack("fig-7.10", panels)
-}
-
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -510,14 +409,13 @@ mod tests {
             hils_duration: 1.0,
             inverse_network: inverse.clone(),
             direct_network: direct,
-            ..VehicleConfig::default()
+            ..VehicleConfig::standard(dir)
         };
         let seat = SeatConfig {
             bump_duration: 1.0,
             random_duration: 2.0,
             random_seeds: vec![3],
-            network: inverse,
-            ..SeatConfig::default()
+            ..SeatConfig::standard(inverse)
         };
         (vehicle, seat)
     }

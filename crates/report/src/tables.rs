@@ -1,11 +1,80 @@
 //! Printed-versus-reproduced tables with the thesis's improvement columns and its claims.
 
+use mrdamp_experiments::thesis::{printed, table};
+use mrdamp_experiments::vehicle::Values;
 use serde::Serialize;
 use serde_json::Value;
 
-use crate::reproduce::{Comparison, improvement, markdown_table};
-use crate::thesis::table;
-use crate::vehicle::Values;
+/// One printed-versus-reproduced cell.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Comparison {
+    /// Row key as in `fixtures/thesis` (e.g. `mr-passive`).
+    pub system: String,
+    /// Signal key (e.g. `sws`).
+    pub signal: String,
+    /// Column qualifier (e.g. `V0`, `2V0`), where the table has several.
+    pub column: Option<String>,
+    /// The printed value, where the thesis prints one.
+    pub printed: Option<f64>,
+    /// Our value (SI).
+    pub reproduced: f64,
+    /// `(reproduced − printed)/printed`, a fraction.
+    pub relative_difference: Option<f64>,
+}
+
+impl Comparison {
+    /// A cell; `printed` looked up in `fixtures/thesis` table `table`.
+    pub fn new(
+        table: &str,
+        system: &str,
+        signal: &str,
+        column: Option<(&str, usize)>,
+        reproduced: f64,
+    ) -> Self {
+        let printed = printed(table, system, signal, column.map(|c| c.1)).ok();
+        Self {
+            system: system.to_string(),
+            signal: signal.to_string(),
+            column: column.map(|c| c.0.to_string()),
+            printed,
+            reproduced,
+            relative_difference: printed.map(|p| (reproduced - p) / p),
+        }
+    }
+}
+
+/// A Markdown table of comparisons.
+pub fn markdown_table(rows: &[Comparison]) -> String {
+    let mut s = String::from(
+        "| system | signal | column | printed | reproduced | relative difference |\n|---|---|---|---:|---:|---:|\n",
+    );
+    for r in rows {
+        let p = r.printed.map_or("—".to_string(), |p| format!("{p}"));
+        let d = r.relative_difference.map_or("—".to_string(), |d| format!("{:+.2} %", 100.0 * d));
+        s.push_str(&format!(
+            "| {} | {} | {} | {p} | {} | {d} |\n",
+            r.system,
+            r.signal,
+            r.column.as_deref().unwrap_or(""),
+            significant(r.reproduced, 5)
+        ));
+    }
+    s
+}
+
+/// `x` with `digits` significant figures, in plain notation.
+pub fn significant(x: f64, digits: i32) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let decimals = (digits - 1 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+/// Improvement of `system` over `reference` as the thesis computes it: `(ref − sys)/ref`, a fraction.
+pub fn improvement(reference: f64, system: f64) -> f64 {
+    (reference - system) / reference
+}
 
 /// One improvement cell: `(reference − system)/reference`, as the thesis computes its
 /// "% Imp." columns, here as fractions.

@@ -4,7 +4,7 @@
 use mrdamp_core::Error;
 use plotters::prelude::*;
 
-use crate::record::Record;
+use mrdamp_identify::record::Record;
 
 /// The three plots of a fit, as SVG documents.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,44 +1,19 @@
-//! The chapter-4 and chapter-5 artifacts: Chebyshev fits (chapter-4.json) and the shipped
-//! networks' validation with the force-tracking study (chapter-5.json).
-
-use std::path::{Path, PathBuf};
+//! The networks artifact (thesis chapter 5): the shipped networks' validation and the
+//! force-tracking study with every damper controller (`chapter-5.json`).
 
 use mrdamp_core::Error;
+use mrdamp_experiments::networks::{self, NetworksConfig, ROOM_TEMPERATURE, target, validate_sets};
+use mrdamp_experiments::tracking::{TrackController, TrackingConfig, study};
 use mrdamp_nn::Narx;
 use serde_json::json;
 
-use crate::chapter4::{Chapter4Config, chapter_4, markdown as ch4_markdown};
-use crate::controllers::networks_dir;
-use crate::networks::{NetworksConfig, ROOM_TEMPERATURE, target, validate_sets};
-use crate::reproduce::{Artifact, GENERATED};
-use crate::tracking::{TrackController, TrackingConfig, study};
-
-/// The Dyke 1996 record shipped in this repository (`fixtures/data/dyke-1996/`), when present.
-pub fn dyke_record() -> Option<PathBuf> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/data/dyke-1996/ranran_50_converted.csv");
-    p.exists().then_some(p)
-}
-
-/// Chapter 4: every Chebyshev fit and validation case, and the Dyke least-squares fit.
-pub fn chapter_4_artifact(dyke: Option<PathBuf>, progress: &mut dyn FnMut(&str)) -> Result<Artifact, Error> {
-    let cfg = Chapter4Config { dyke_path: dyke, ..Chapter4Config::default() };
-    let r = chapter_4(&cfg, progress)?;
-    let mut json = serde_json::to_value(&r).map_err(|e| Error::data("chapter 4", e.to_string()))?;
-    if let Some(o) = json.as_object_mut() {
-        o.insert("_generated".to_string(), json!(GENERATED));
-    }
-    Ok(Artifact {
-        file: "chapter-4.json".to_string(),
-        json,
-        markdown: format!("## Chapter 4: Chebyshev restoring-force surfaces\n\n{}\n", ch4_markdown(&r)),
-    })
-}
+use crate::reproduce::{Artifact, GENERATED, Sources};
 
 const NETWORKS: [&str; 4] = ["direct-fnn", "direct-rnn", "inverse-fnn", "inverse-rnn"];
 
-/// Chapter 5: the shipped networks on the Table 5.2 sets (free run, one step, two-step force)
+/// `chapter-5.json`: the shipped networks of `sources` on the Table 5.2 sets (free run, one step, two-step force)
 /// against the issue's targets, and the §5.7.5 tracking study with every damper controller.
-pub fn chapter_5_artifact(progress: &mut dyn FnMut(&str)) -> Result<Artifact, Error> {
+pub fn artifact(sources: &Sources, progress: &mut dyn FnMut(&str)) -> Result<Artifact, Error> {
     let cfg = NetworksConfig::default();
     let mut rows = Vec::new();
     let mut md = String::from(
@@ -48,11 +23,11 @@ pub fn chapter_5_artifact(progress: &mut dyn FnMut(&str)) -> Result<Artifact, Er
     let mut direct = Vec::new();
     for name in NETWORKS {
         progress(&format!("chapter 5: validating {name}"));
-        let net = Narx::load(&networks_dir().join(format!("{name}.json")))?;
+        let net = Narx::load(&sources.network(name))?;
         let kind = net.spec.kind();
         let vals = validate_sets(&cfg, &net, ROOM_TEMPERATURE)?;
         for (i, v) in vals.iter().enumerate() {
-            let headline = crate::networks::headline(kind, v);
+            let headline = networks::headline(kind, v);
             let tgt = target(kind);
             let met = tgt.map(|t| headline <= t);
             md.push_str(&format!(
@@ -80,7 +55,7 @@ pub fn chapter_5_artifact(progress: &mut dyn FnMut(&str)) -> Result<Artifact, Er
     let mut noise_free = Vec::new();
     for (name, net) in &direct {
         for set in 1..=3u8 {
-            let e = crate::networks::noise_free_errors(&cfg, net, set, ROOM_TEMPERATURE)?;
+            let e = networks::noise_free_errors(&cfg, net, set, ROOM_TEMPERATURE)?;
             md.push_str(&format!(
                 "| {name} | {set} | {:.2} % | {:.2} % | {:.2} % |\n",
                 100.0 * e.noise_floor,
@@ -91,7 +66,7 @@ pub fn chapter_5_artifact(progress: &mut dyn FnMut(&str)) -> Result<Artifact, Er
         }
     }
     progress("chapter 5: force tracking (§5.7.5)");
-    let inverse = Narx::load(&networks_dir().join("inverse-rnn.json"))?;
+    let inverse = Narx::load(&sources.network("inverse-rnn"))?;
     let tcfg = TrackingConfig::default();
     let t = study(&tcfg, &TrackController::ALL, Some(&inverse))?;
     md.push_str("\n### §5.7.5 force tracking on the virtual rig (SMC desired force, random road)\n\n\

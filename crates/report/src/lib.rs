@@ -1,0 +1,18 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+pub mod chebyshev;
+pub mod chebyshev_plots;
+pub mod identify_plot;
+pub mod network_artifacts;
+pub mod network_figures;
+pub mod networks;
+pub mod reproduce;
+pub mod rig_figures;
+pub mod seat;
+pub mod seat_figures;
+mod svg;
+pub mod tables;
+pub mod tracking_plot;
+pub mod vehicle;
+pub mod vehicle_figures;

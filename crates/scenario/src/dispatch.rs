@@ -1,0 +1,173 @@
+//! The enum-dispatched controllers a [`Suspension`] builds, for the edge (CLI, scenarios).
+//! Hot benchmarks use the concrete types.
+
+use std::path::Path;
+
+use mrdamp_core::{
+    ConstantVoltage, DamperController, Error, NoController, Observation, SystemController, VoltageCommand,
+};
+use mrdamp_damper_control::{
+    ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, InverseRnnController,
+    InverseRnnParams, NarxInverse, Signum, SignumParams,
+};
+use mrdamp_system_control::{
+    Groundhook, GroundhookParams, Hybrid, HybridParams, Skyhook, SkyhookParams, SlidingMode,
+    SlidingModeParams,
+};
+
+use crate::suspension::{DamperKind, Suspension, SystemKind};
+
+/// Which plant a controller serves (the sliding mode's presets differ).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// The quarter car: Table 6.2.
+    Vehicle,
+    /// The seat: the values chosen in `mrdamp-system-control` (the thesis prints none).
+    Seat,
+}
+
+/// Any system controller (its state padded to the sliding mode's two).
+#[derive(Clone, Debug)]
+pub enum AnySystem {
+    /// None (passive suspensions).
+    None,
+    /// See [`SlidingMode`].
+    Smc(SlidingMode),
+    /// See [`Skyhook`].
+    Skyhook(Skyhook),
+    /// See [`Groundhook`].
+    Groundhook(Groundhook),
+    /// See [`Hybrid`].
+    Hybrid(Hybrid),
+}
+
+impl AnySystem {
+    /// The preset controller of a kind for a target.
+    pub fn build(kind: SystemKind, target: Target) -> Result<Self, Error> {
+        Ok(match kind {
+            SystemKind::Smc => Self::Smc(SlidingMode::new(match target {
+                Target::Vehicle => SlidingModeParams::table_6_2(),
+                Target::Seat => SlidingModeParams::seat_chosen(),
+            })?),
+            SystemKind::Skyhook => Self::Skyhook(Skyhook::new(SkyhookParams::quarter_car())?),
+            SystemKind::Groundhook => Self::Groundhook(Groundhook::new(GroundhookParams::quarter_car())?),
+            SystemKind::Hybrid => Self::Hybrid(Hybrid::new(HybridParams::quarter_car())?),
+        })
+    }
+}
+
+impl SystemController for AnySystem {
+    type State = [f64; 2];
+    fn state_names(&self) -> &'static [&'static str] {
+        match self {
+            Self::Smc(c) => c.state_names(),
+            _ => &["unused_0", "unused_1"],
+        }
+    }
+    fn initial_state(&self, obs: &Observation) -> [f64; 2] {
+        match self {
+            Self::Smc(c) => c.initial_state(obs),
+            _ => [0.0; 2],
+        }
+    }
+    #[inline]
+    fn derivative(&self, s: &[f64; 2], obs: &Observation) -> [f64; 2] {
+        match self {
+            Self::Smc(c) => c.derivative(s, obs),
+            _ => [0.0; 2],
+        }
+    }
+    #[inline]
+    fn desired_force(&mut self, s: &[f64; 2], obs: &Observation) -> f64 {
+        match self {
+            Self::None => NoController.desired_force(&[], obs),
+            Self::Smc(c) => c.desired_force(s, obs),
+            Self::Skyhook(c) => c.desired_force(&[], obs),
+            Self::Groundhook(c) => c.desired_force(&[], obs),
+            Self::Hybrid(c) => c.desired_force(&[], obs),
+        }
+    }
+}
+
+/// Any damper controller.
+#[derive(Clone, Debug)]
+pub enum AnyDamperController {
+    /// A constant voltage (MR passive at 0 V).
+    Constant(ConstantVoltage),
+    /// See [`ContinuousState`].
+    Cs(ContinuousState),
+    /// See [`Heaviside`].
+    Hsf(Heaviside),
+    /// See [`Signum`].
+    Sfm(Signum),
+    /// See [`InverseRnnController`].
+    InverseRnn(Box<InverseRnnController>),
+}
+
+impl AnyDamperController {
+    /// The preset controller of a kind; the inverse RNN is loaded from `network`, which it
+    /// needs (the others ignore it).
+    pub fn build(kind: DamperKind, network: Option<&Path>) -> Result<Self, Error> {
+        Ok(match kind {
+            DamperKind::Cs => Self::Cs(ContinuousState::new(ContinuousStateParams::section_6_3_2())?),
+            DamperKind::Hsf => Self::Hsf(Heaviside::new(HeavisideParams::vehicle())?),
+            DamperKind::Sfm => Self::Sfm(Signum::new(SignumParams::section_5_7_2())?),
+            DamperKind::InverseRnn => {
+                let network = network.ok_or_else(|| {
+                    Error::invalid(
+                        "network",
+                        "none",
+                        "an inverse network file for the inverse-rnn damper controller",
+                    )
+                })?;
+                let net = NarxInverse::load(network).map_err(|e| match e {
+                    Error::Data { source_name, message } => Error::data(
+                        source_name,
+                        format!("{message} (the inverse network; `cargo xtask train-networks` makes it)"),
+                    ),
+                    other => other,
+                })?;
+                Self::InverseRnn(Box::new(net.into_controller(InverseRnnParams::vehicle())?))
+            }
+        })
+    }
+}
+
+impl DamperController for AnyDamperController {
+    #[inline]
+    fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand {
+        match self {
+            Self::Constant(c) => c.command(desired, obs),
+            Self::Cs(c) => c.command(desired, obs),
+            Self::Hsf(c) => c.command(desired, obs),
+            Self::Sfm(c) => c.command(desired, obs),
+            Self::InverseRnn(c) => c.command(desired, obs),
+        }
+    }
+    fn v_max(&self) -> f64 {
+        match self {
+            Self::Constant(c) => c.v_max(),
+            Self::Cs(c) => c.v_max(),
+            Self::Hsf(c) => c.v_max(),
+            Self::Sfm(c) => c.v_max(),
+            Self::InverseRnn(c) => c.v_max(),
+        }
+    }
+}
+
+/// The controllers of a suspension for a target: `(system, damper controller)`; `network` is
+/// the inverse network, needed by `…+inverse-rnn` suspensions only.
+pub fn controllers(
+    s: Suspension,
+    target: Target,
+    network: Option<&Path>,
+) -> Result<(AnySystem, AnyDamperController), Error> {
+    Ok(match s {
+        Suspension::Passive | Suspension::MrPassive => {
+            (AnySystem::None, AnyDamperController::Constant(ConstantVoltage(0.0)))
+        }
+        Suspension::Controlled(sys, d) => {
+            (AnySystem::build(sys, target)?, AnyDamperController::build(d, network)?)
+        }
+    })
+}

@@ -7,7 +7,7 @@ use mrdamp_core::Error;
 use mrdamp_experiments::chebyshev::{Chapter4Config, chapter_4, markdown as chebyshev_markdown};
 use serde_json::json;
 
-use crate::reproduce::{Artifact, GENERATED};
+use crate::artifact::{Artifact, GENERATED};
 
 /// `chapter-4.json`: every Chebyshev fit and validation case, and the least-squares fit to
 /// the Dyke record `dyke` (skipped when `None`).

@@ -1,8 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+pub mod artifact;
 pub mod chebyshev;
 pub mod chebyshev_plots;
+pub mod figures;
 pub mod identify_plot;
 pub mod network_artifacts;
 pub mod network_figures;
@@ -11,6 +13,7 @@ pub mod reproduce;
 pub mod rig_figures;
 pub mod seat;
 pub mod seat_figures;
+pub mod sources;
 mod svg;
 pub mod tables;
 pub mod tracking_plot;

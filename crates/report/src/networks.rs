@@ -7,7 +7,8 @@ use mrdamp_experiments::tracking::{TrackController, TrackingConfig, study};
 use mrdamp_nn::Narx;
 use serde_json::json;
 
-use crate::reproduce::{Artifact, GENERATED, Sources};
+use crate::artifact::{Artifact, GENERATED};
+use crate::sources::Sources;
 
 const NETWORKS: [&str; 4] = ["direct-fnn", "direct-rnn", "inverse-fnn", "inverse-rnn"];
 

@@ -4,7 +4,7 @@ use mrdamp_core::Error;
 use mrdamp_experiments::seat::{self, SeatConfig};
 use serde_json::json;
 
-use crate::reproduce::Artifact;
+use crate::artifact::Artifact;
 use crate::tables::{build, lowest, markdown};
 use crate::vehicle::{means, table_artifact};
 

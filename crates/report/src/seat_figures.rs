@@ -51,7 +51,7 @@ const SEAT_SIGNALS: [(&str, &str, &str); 2] =
 /// Fig 7.9: the seat on the bump at V₀ (`cfg.bump_duration` s).
 ///
 /// # Errors
-/// As [`crate::vehicle_figures::figures`].
+/// As [`crate::figures::figures`].
 pub fn fig_7_9_svg(cfg: &SeatConfig) -> Result<String, Error> {
     let runs = seat_runs(cfg, RoadSpec::Bump { speed: BumpParams::THESIS_SPEED }, cfg.bump_duration)?;
     let window = span(&runs[0].record)?;

@@ -4,7 +4,7 @@ use mrdamp_core::Error;
 use mrdamp_experiments::vehicle::{self, Rows, SpreadRows, Values, VehicleConfig};
 use serde_json::json;
 
-use crate::reproduce::{Artifact, GENERATED};
+use crate::artifact::{Artifact, GENERATED};
 use crate::tables::{Claim, Table, beats, build, lowest, markdown};
 
 const VEHICLE_REFS: [&str; 3] = ["conventional-passive", "mr-passive", "cs"];

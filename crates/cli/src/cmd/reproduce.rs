@@ -33,7 +33,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let artifacts = all(&sources, &mut |study| bar.set_message(study.to_string()))
         .map_err(|e| CliError::Other(e.into()))?;
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
-    let figs = mrdamp_report::vehicle_figures::figures(&sources.vehicle(), &sources.seat())
+    let figs = mrdamp_report::figures::figures(&sources.vehicle(), &sources.seat())
         .map_err(|e| CliError::Other(e.into()))?;
     bar.finish_and_clear();
     for art in &artifacts {

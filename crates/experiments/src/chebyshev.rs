@@ -305,7 +305,7 @@ pub struct CaseResult {
 
 /// Summary of one fit.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct FitSummary {
+pub struct ChebyshevFitSummary {
     /// Source.
     pub source: Source,
     /// Table 4.2 set.
@@ -322,7 +322,7 @@ pub struct FitSummary {
 
 /// The Dyke 1996 study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DykeResult {
+pub struct DykeChebyshevResult {
     /// Settings.
     pub config: DykeChebyshevConfig,
     /// Samples in the training part.
@@ -347,12 +347,12 @@ pub struct Chapter4Results {
     /// Set 2's amplitude (m).
     pub set2_amplitude: f64,
     /// The fits.
-    pub fits: Vec<FitSummary>,
+    pub fits: Vec<ChebyshevFitSummary>,
     /// The validation cases, in the thesis's order (§4.5 Figs 4.5, 4.7, 4.9–4.11; §4.6 Figs
     /// 4.13, 4.15, 4.17–4.19).
     pub cases: Vec<CaseResult>,
     /// The Dyke 1996 least-squares study, when its file was given.
-    pub dyke: Option<DykeResult>,
+    pub dyke: Option<DykeChebyshevResult>,
 }
 
 /// The thesis figure of each (source, validation set).
@@ -387,7 +387,7 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
                 .grid_forces
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-            fits.push(FitSummary {
+            fits.push(ChebyshevFitSummary {
                 source,
                 set,
                 points: f.spec.points.clone(),
@@ -433,11 +433,11 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
 ///
 /// # Errors
 /// As [`fit_dyke`].
-pub fn dyke_study(rec: &DykeRecord, cfg: &DykeChebyshevConfig) -> Result<DykeResult> {
+pub fn dyke_study(rec: &DykeRecord, cfg: &DykeChebyshevConfig) -> Result<DykeChebyshevResult> {
     let f = fit_dyke(rec, cfg)?;
     let train = FigureOfMerit::of(&f.train.force, &dyke::predict(&f.series, &f.train))?;
     let validation = FigureOfMerit::of(&f.validation.force, &dyke::predict(&f.series, &f.validation))?;
-    Ok(DykeResult {
+    Ok(DykeChebyshevResult {
         config: cfg.clone(),
         train_samples: f.train.len(),
         validation_samples: f.validation.len(),

@@ -2,10 +2,9 @@
 
 use mrdamp_core::Error;
 use mrdamp_road::{BumpParams, RoadSpec};
+use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 use mrdamp_sim::SimConfig;
 use serde::{Deserialize, Serialize};
-
-use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 
 /// Duration (s) of every bump run: the bump ends by 1.43 s at V₀; 5 s lets the body settle
 /// (the PTP values are reached in the first two seconds).

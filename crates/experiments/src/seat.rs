@@ -9,12 +9,12 @@ use std::collections::BTreeMap;
 
 use mrdamp_core::Error;
 use mrdamp_road::{BumpParams, RoadSpec};
+use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::SimConfig;
 use serde::{Deserialize, Serialize};
 
 use crate::vehicle::{Rows, Spread, SpreadRows};
-use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 
 /// The four combinations: `(row key, vehicle suspension, seat suspension)`.
 pub const COMBINATIONS: [(&str, Suspension, Suspension); 4] = [

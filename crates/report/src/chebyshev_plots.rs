@@ -3,9 +3,8 @@
 //! force history, force–displacement and force–velocity loops).
 
 use mrdamp_core::{Error, Result};
-use plotters::prelude::*;
-
 use mrdamp_experiments::chebyshev::{StoredFit, ValidationTrace};
+use plotters::prelude::*;
 
 fn e<E: std::fmt::Display>(err: E) -> String {
     err.to_string()

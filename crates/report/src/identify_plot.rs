@@ -2,9 +2,8 @@
 //! force–velocity loops. Rendered to strings (the caller writes the files).
 
 use mrdamp_core::Error;
-use plotters::prelude::*;
-
 use mrdamp_identify::record::Record;
+use plotters::prelude::*;
 
 /// The three plots of a fit, as SVG documents.
 #[derive(Clone, Debug, PartialEq)]

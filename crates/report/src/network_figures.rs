@@ -2,21 +2,20 @@
 //! and 5.18 (the room-temperature inverse RNN at 0 °C, with loops).
 
 use mrdamp_core::{Error, Result};
-use mrdamp_nn::Narx;
-use plotters::prelude::*;
-
 use mrdamp_experiments::networks::{
     NetworksConfig, ROOM_TEMPERATURE, TwoStep, damper_record, two_step, validation_record,
 };
+use mrdamp_nn::Narx;
+use plotters::prelude::*;
 
-type Series<'a> = (&'a str, Vec<(f64, f64)>, RGBColor);
+type TraceSeries<'a> = (&'a str, Vec<(f64, f64)>, RGBColor);
 
 /// One panel: a title, axis labels and named series.
-struct Panel<'a> {
+struct TracePanel<'a> {
     title: String,
     x_label: &'a str,
     y_label: &'a str,
-    series: Vec<Series<'a>>,
+    series: Vec<TraceSeries<'a>>,
 }
 
 const MEASURED: RGBColor = RGBColor(0, 0, 0);
@@ -26,7 +25,7 @@ fn pts(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     x.iter().zip(y).map(|(a, b)| (*a, *b)).collect()
 }
 
-fn range(series: &[Series<'_>], pick: impl Fn(&(f64, f64)) -> f64) -> std::ops::Range<f64> {
+fn range(series: &[TraceSeries<'_>], pick: impl Fn(&(f64, f64)) -> f64) -> std::ops::Range<f64> {
     let (lo, hi) = series
         .iter()
         .flat_map(|s| s.1.iter().map(&pick))
@@ -39,7 +38,7 @@ fn range(series: &[Series<'_>], pick: impl Fn(&(f64, f64)) -> f64) -> std::ops::
     (lo - pad)..(hi + pad)
 }
 
-fn draw(panels: &[Panel<'_>], cols: usize, size: (u32, u32)) -> std::result::Result<String, String> {
+fn draw(panels: &[TracePanel<'_>], cols: usize, size: (u32, u32)) -> std::result::Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -89,7 +88,7 @@ pub fn direct_figure(cfg: &NetworksConfig, net: &Narx, figure: &'static str) -> 
     let d = damper_record(&rec);
     let (e0, x, y) = d.channels(net.spec.direction);
     let f_hat = net.predict(e0, x, y)?;
-    let panel = Panel {
+    let panel = TracePanel {
         title: format!(
             "Fig {figure}: {} on validation set 1 (A = 0.008 m, V = 3 V), virtual rig",
             net.spec.kind()
@@ -105,15 +104,15 @@ pub fn direct_figure(cfg: &NetworksConfig, net: &Narx, figure: &'static str) -> 
 }
 
 /// The two panels of an inverse figure: (a) `v` against `v̂`, (b) `F` against `F̃`.
-fn inverse_panels<'a>(figure: &str, what: &str, r: &TwoStep) -> Vec<Panel<'a>> {
+fn inverse_panels<'a>(figure: &str, what: &str, r: &TwoStep) -> Vec<TracePanel<'a>> {
     vec![
-        Panel {
+        TracePanel {
             title: format!("Fig {figure}(a) {what}: voltage"),
             x_label: "t (s)",
             y_label: "v (V)",
             series: vec![("v", pts(&r.t, &r.v), MEASURED), ("v^", pts(&r.t, &r.v_hat), NETWORK)],
         },
-        Panel {
+        TracePanel {
             title: format!("Fig {figure}(b) {what}: force"),
             x_label: "t (s)",
             y_label: "F (N)",
@@ -144,13 +143,13 @@ pub fn fig_5_18(r: &TwoStep) -> Result<String> {
     let what = format!("inverse RNN (20 degC) at {} degC, set 3", r.temperature);
     let mut panels = inverse_panels("5.18", &what, r);
     let mm: Vec<f64> = r.x.iter().map(|x| 1e3 * x).collect();
-    panels.push(Panel {
+    panels.push(TracePanel {
         title: "Fig 5.18(c) force-displacement".into(),
         x_label: "x (mm)",
         y_label: "F (N)",
         series: vec![("F", pts(&mm, &r.force), MEASURED), ("F~", pts(&mm, &r.force_tilde), NETWORK)],
     });
-    panels.push(Panel {
+    panels.push(TracePanel {
         title: "Fig 5.18(d) force-velocity".into(),
         x_label: "velocity (m/s)",
         y_label: "F (N)",

@@ -132,8 +132,8 @@ fn draw_5_4(
     let panels = root.split_evenly((3, 1));
     let t_end = rec.t.last().copied().unwrap_or(1.0);
     let mm: Vec<f64> = rec.x.iter().map(|x| 1e3 * x).collect();
-    type Series<'a> = (&'a str, &'a str, Vec<(f64, f64)>, std::ops::Range<f64>);
-    let series: [Series; 3] = [
+    type RigSeries<'a> = (&'a str, &'a str, Vec<(f64, f64)>, std::ops::Range<f64>);
+    let series: [RigSeries; 3] = [
         ("(a) Displacement", "x (mm)", envelope(&rec.t, &mm, 1000), padded(x, 1e3)),
         ("(b) Input voltage", "v (V)", envelope(&rec.t, &rec.v, 1000), padded(v, 1.0)),
         ("(c) Damping force", "F (N)", envelope(&rec.t, &rec.force, 1000), padded(f, 1.0)),
@@ -214,8 +214,8 @@ fn draw_5_17(svg: &mut String, records: &[(f64, RigRecord)]) -> std::result::Res
         .collect();
     let zs = SignalSummary::of(&zoom_f);
 
-    type Panel<'a> = (&'a str, &'a str, &'a str, std::ops::Range<f64>, std::ops::Range<f64>);
-    let specs: [Panel; 4] = [
+    type LoopPanel<'a> = (&'a str, &'a str, &'a str, std::ops::Range<f64>, std::ops::Range<f64>);
+    let specs: [LoopPanel; 4] = [
         ("(a) Force history, validation set 1", "t (s)", "F (N)", 0.0..2.0, -fmax..fmax),
         ("(b) Zoomed area", "t (s)", "F (N)", z0..z1, padded(&zs, 1.0)),
         ("(c) Force-displacement, last cycle", "x (mm)", "F (N)", -xmax..xmax, -fmax..fmax),

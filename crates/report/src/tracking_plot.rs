@@ -2,11 +2,11 @@
 //! (c) the desired and measured forces.
 
 use mrdamp_core::{Error, ensure_finite};
+use mrdamp_experiments::tracking::TrackingStudy;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::svg::{Line, line_panel};
-use mrdamp_experiments::tracking::TrackingStudy;
 
 /// The time window (s) plotted.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

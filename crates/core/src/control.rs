@@ -2,16 +2,17 @@
 
 use crate::{Observation, StateVector};
 
-/// A system controller: reads the sensors each sample and asks for a damper force.
+/// A system controller: reads the sensed observation each sample and asks for a damper force.
 ///
 /// It may carry continuous states (a reference model, eq 6.4) that the engine integrates with
-/// the plant; `derivative` is evaluated at every integrator stage.
+/// the plant; `derivative` is evaluated at every integrator stage, with the sensors' view
+/// between samples ([`crate::Sensors::between_samples`]).
 pub trait SystemController {
     /// Continuous states of the controller (`[f64; 0]` when it has none).
     type State: StateVector;
     /// Names of the states, in order.
     fn state_names(&self) -> &'static [&'static str];
-    /// Initial states, given the first observation.
+    /// Initial states, given the first sensed observation (at t = 0).
     fn initial_state(&self, obs: &Observation) -> Self::State;
     /// Derivative of the controller states.
     fn derivative(&self, s: &Self::State, obs: &Observation) -> Self::State;
@@ -30,7 +31,7 @@ pub struct VoltageCommand {
 
 /// A damper controller: turns a desired force into a command voltage each sample.
 pub trait DamperController {
-    /// The command voltage for the desired force `desired` (N) and the observation.
+    /// The command voltage for the desired force `desired` (N) and the sensed observation.
     fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand;
     /// The largest voltage it ever commands (V).
     fn v_max(&self) -> f64;

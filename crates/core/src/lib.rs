@@ -7,11 +7,13 @@ mod damper;
 mod error;
 mod plant;
 mod road;
+mod sensors;
 mod state;
 
 pub use control::{ConstantVoltage, DamperController, NoController, SystemController, VoltageCommand};
 pub use damper::{Damper, DamperEval, DamperKinematics};
 pub use error::{Error, Result, ensure_finite, ensure_non_negative, ensure_positive, ensure_range};
-pub use plant::{Excitation, Observation, Plant};
+pub use plant::{Excitation, Observation, Plant, PlantDynamics, PlantOutputs};
 pub use road::Road;
+pub use sensors::{IdealSensors, Sensors};
 pub use state::StateVector;

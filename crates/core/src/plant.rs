@@ -40,36 +40,58 @@ pub struct Observation {
     pub temperature: f64,
 }
 
-/// A mechanical system with one damper between an upper and a lower mass, excited by a
-/// prescribed motion (the road, or a seat's base).
-pub trait Plant {
+/// The dynamics of a mechanical system with one damper between an upper and a lower mass,
+/// excited by a prescribed motion (the road, or a seat's base): what the engine integrates.
+///
+/// Every method is called with the plant's state by reference and returns by value, so the
+/// engine's hot loop stays monomorphised and allocation-free.
+pub trait PlantDynamics {
     /// The mechanical continuous states.
     type State: StateVector;
-    /// Number of reported output signals.
-    const OUTPUTS: usize;
 
     /// Names of the states, in order.
     fn state_names(&self) -> &'static [&'static str];
-    /// Names of the reported output signals (`OUTPUTS` of them), in order.
-    fn output_names(&self) -> &'static [&'static str];
 
-    /// The damper's relative displacement and velocity.
-    fn damper_kinematics(&self, s: &Self::State, e: &Excitation) -> DamperKinematics;
+    /// The damper's relative displacement (m) and velocity (m/s) in the state `state` under the
+    /// excitation `excitation`.
+    fn damper_kinematics(&self, state: &Self::State, excitation: &Excitation) -> DamperKinematics;
 
-    /// State derivative for the excitation `e` and damper force `force` (N).
-    fn derivative(&self, s: &Self::State, e: &Excitation, force: f64) -> Self::State;
+    /// State derivative under the excitation `excitation` with the damper force `force` (N).
+    fn derivative(&self, state: &Self::State, excitation: &Excitation, force: f64) -> Self::State;
 
-    /// Static equilibrium under the excitation `e` (at rest) with a damper whose static force
-    /// at relative displacement `x` (m) is `static_force(x)` (N).
-    fn equilibrium(&self, e: &Excitation, static_force: &dyn Fn(f64) -> f64) -> Result<Self::State, Error>;
-
-    /// The sensors' view (the damper force is the true one; sensor models add noise).
-    fn observe(&self, s: &Self::State, e: &Excitation, force: f64, time: f64) -> Observation;
-
-    /// The reported signals, `OUTPUTS` of them, written into `out`.
-    fn outputs(&self, s: &Self::State, e: &Excitation, force: f64, out: &mut [f64]);
+    /// Static equilibrium under the excitation `excitation` (at rest) with a damper whose static
+    /// force at relative displacement `x` (m) is `static_force(x)` (N).
+    fn equilibrium(
+        &self,
+        excitation: &Excitation,
+        static_force: &dyn Fn(f64) -> f64,
+    ) -> Result<Self::State, Error>;
 
     /// A bound on the plant's fastest natural rate (rad/s) with a linear damper of
     /// coefficient `damping` (N·s/m), for choosing a stable sub-step.
     fn max_rate(&self, damping: f64) -> f64;
 }
+
+/// What a plant reports: the recorded output signals, and the true [`Observation`] that the
+/// sensor stage (`Sensors`) turns into what the controllers see.
+pub trait PlantOutputs: PlantDynamics {
+    /// Number of reported output signals.
+    const OUTPUTS: usize;
+
+    /// Names of the reported output signals (`OUTPUTS` of them), in order.
+    fn output_names(&self) -> &'static [&'static str];
+
+    /// The reported signals, `OUTPUTS` of them, written into `out`, for the state `state`, the
+    /// excitation `excitation` and the damper force `force` (N).
+    fn outputs(&self, state: &Self::State, excitation: &Excitation, force: f64, out: &mut [f64]);
+
+    /// The true observation at time `time` (s): every signal exactly as the plant has it, the
+    /// damper force `force` (N) included. Sensor models act on it afterwards.
+    fn observe(&self, state: &Self::State, excitation: &Excitation, force: f64, time: f64) -> Observation;
+}
+
+/// A complete plant: its dynamics and its outputs. Implemented for every type that has both;
+/// write bounds as `P: Plant`, implement [`PlantDynamics`] and [`PlantOutputs`].
+pub trait Plant: PlantDynamics + PlantOutputs {}
+
+impl<T: PlantDynamics + PlantOutputs> Plant for T {}

@@ -101,8 +101,8 @@ impl<M: InverseModel> InverseRnn<M> {
         if !(f_d.is_finite() && x.is_finite()) {
             return FAIL_SAFE;
         }
-        let v = self.model.step(f_d, x);
-        let cmd = if v.is_finite() { clamped(v, self.p.v_max) } else { FAIL_SAFE };
+        let voltage = self.model.step(f_d, x);
+        let cmd = if voltage.is_finite() { clamped(voltage, self.p.v_max) } else { FAIL_SAFE };
         self.model.applied(cmd.voltage);
         cmd
     }

@@ -30,11 +30,15 @@ pub fn thesis_sgn(z: f64) -> f64 {
 /// The fail-safe command: 0 V (the MR damper becomes a passive damper) with the flag set.
 pub const FAIL_SAFE: VoltageCommand = VoltageCommand { voltage: 0.0, fail_safe: true };
 
-/// A normal (not fail-safe) command, clamped to `[0, v_max]`. A NaN `v` (it cannot arise from
-/// finite inputs, but the guard costs nothing) gives the fail-safe.
+/// A normal (not fail-safe) command: `voltage` (V) clamped to `[0, v_max]`. A NaN `voltage`
+/// (it cannot arise from finite inputs, but the guard costs nothing) gives the fail-safe.
 #[inline]
-pub(crate) fn clamped(v: f64, v_max: f64) -> VoltageCommand {
-    if v.is_nan() { FAIL_SAFE } else { VoltageCommand { voltage: v.clamp(0.0, v_max), fail_safe: false } }
+pub(crate) fn clamped(voltage: f64, v_max: f64) -> VoltageCommand {
+    if voltage.is_nan() {
+        FAIL_SAFE
+    } else {
+        VoltageCommand { voltage: voltage.clamp(0.0, v_max), fail_safe: false }
+    }
 }
 
 /// Checks `V_max` (V): finite and > 0.

@@ -147,11 +147,11 @@ mod tests {
         // F_d << F_a: all off.
         assert_eq!(c.step(10.0, 100.0).voltage, 0.0);
         // F_d = 0.9975·F_a: thresholds 1, .999, .998, .997, .996, .995 → j = 3, 4, 5 on.
-        let v = c.step(99.75, 100.0).voltage;
-        assert!((v - 1.0).abs() < 1e-12, "{v}");
+        let voltage = c.step(99.75, 100.0).voltage;
+        assert!((voltage - 1.0).abs() < 1e-12, "{voltage}");
         // Negative forces: the same by symmetry.
-        let v = c.step(-99.75, -100.0).voltage;
-        assert!((v - 1.0).abs() < 1e-12, "{v}");
+        let voltage = c.step(-99.75, -100.0).voltage;
+        assert!((voltage - 1.0).abs() < 1e-12, "{voltage}");
     }
 
     #[test]
@@ -167,8 +167,8 @@ mod tests {
         // |F_a| rises: on again.
         assert_eq!(with.step(1000.0, 260.0).voltage, 2.0);
         // Below full voltage the factor does nothing even when |F_a| falls.
-        let v = with.step(259.35, 259.9).voltage;
-        assert!(v > 0.0 && v < 2.0, "{v}");
+        let voltage = with.step(259.35, 259.9).voltage;
+        assert!(voltage > 0.0 && voltage < 2.0, "{voltage}");
     }
 
     #[test]

@@ -77,9 +77,9 @@ proptest! {
     #[test]
     fn continuous_state_is_proportional_when_active(f_d in -5e3..5e3f64, f_a in -5e3..5e3f64) {
         let c = ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap();
-        let v = c.step(f_d, f_a).voltage;
+        let voltage = c.step(f_d, f_a).voltage;
         let raw = 0.0038 * (f_d - f_a) * if f_a >= 0.0 { 1.0 } else { -1.0 };
-        prop_assert!((v - raw.clamp(0.0, 2.0)).abs() < 1e-12);
+        prop_assert!((voltage - raw.clamp(0.0, 2.0)).abs() < 1e-12);
     }
 
     /// SFM without v_Sign2 takes only the N + 1 levels j·V_max/N, and never exceeds HSF's
@@ -88,11 +88,11 @@ proptest! {
     #[test]
     fn signum_levels(f_d in -5e3..5e3f64, f_a in -5e3..5e3f64) {
         let mut s = Signum::new(SignumParams::section_5_7_2_without_v_sign2()).unwrap();
-        let v = s.step(f_d, f_a).voltage;
-        let level = v / 2.0 * 6.0;
-        prop_assert!((level - level.round()).abs() < 1e-9, "{}", v);
+        let voltage = s.step(f_d, f_a).voltage;
+        let level = voltage / 2.0 * 6.0;
+        prop_assert!((level - level.round()).abs() < 1e-9, "{}", voltage);
         if (f_d - f_a) * f_a > 0.0 {
-            prop_assert_eq!(v, 2.0);
+            prop_assert_eq!(voltage, 2.0);
         }
     }
 }

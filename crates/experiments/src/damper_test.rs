@@ -77,6 +77,7 @@ fn run_with<D: Damper>(damper: D, test: &DamperTest) -> Result<Record, Error> {
         plant: Actuator,
         damper,
         road: test.motion,
+        sensors: mrdamp_core::IdealSensors,
         system: NoController,
         controller: ConstantVoltage(test.voltage),
     };

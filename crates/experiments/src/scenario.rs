@@ -6,7 +6,7 @@ use std::str::FromStr;
 use std::path::PathBuf;
 
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
-use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, Road};
+use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{PrescribedMotion, RoadSpec};
 use mrdamp_signal::Metrics;
@@ -168,13 +168,17 @@ pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
             plant,
             damper: passive,
             road,
+            sensors: mrdamp_core::IdealSensors,
             system: NoController,
             controller: ConstantVoltage(0.0),
         };
         return simulate(&mut lp, sim);
     }
     let (system, controller) = controllers(suspension, target, network)?;
-    simulate(&mut ClosedLoop { plant, damper: mr, road, system, controller }, sim)
+    simulate(
+        &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
+        sim,
+    )
 }
 
 /// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample.

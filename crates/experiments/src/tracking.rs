@@ -289,6 +289,7 @@ fn vehicle<R: mrdamp_core::Road>(cfg: &TrackingConfig, road: R, sim: &SimConfig)
         plant: QuarterCar::new(QuarterCarParams::table_6_1())?,
         damper: ModifiedBoucWen::table_4_1(),
         road,
+        sensors: mrdamp_core::IdealSensors,
         system: SlidingMode::new(cfg.smc)?,
         controller: ContinuousState::new(cfg.vehicle_cs)?,
     };

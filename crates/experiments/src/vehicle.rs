@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen};
-use mrdamp_core::{Damper, DamperEval, DamperKinematics, Error, Plant};
+use mrdamp_core::{Damper, DamperEval, DamperKinematics, Error, PlantDynamics};
 use mrdamp_nn::{Narx, NarxState};
 use mrdamp_plants::{QuarterCar, QuarterCarParams};
 use mrdamp_rig::{Rig, RigConfig};

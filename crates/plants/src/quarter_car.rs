@@ -1,6 +1,8 @@
 //! The two-degree-of-freedom quarter car of thesis eqs 6.1–6.3.
 
-use mrdamp_core::{DamperKinematics, Error, Excitation, Observation, Plant, ensure_positive};
+use mrdamp_core::{
+    DamperKinematics, Error, Excitation, Observation, PlantDynamics, PlantOutputs, ensure_positive,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::solve_scalar;
@@ -49,41 +51,61 @@ impl QuarterCar {
         &self.p
     }
     #[inline]
-    fn accelerations(&self, s: &[f64; 4], e: &Excitation, f: f64) -> (f64, f64) {
+    fn accelerations(&self, s: &[f64; 4], excitation: &Excitation, force: f64) -> (f64, f64) {
         let p = &self.p;
         let spring = p.k_s * (s[0] - s[2]);
-        let tyre = p.k_t * (s[2] - e.displacement);
-        ((-spring - f) / p.m_b, (spring - tyre + f) / p.m_w)
+        let tyre = p.k_t * (s[2] - excitation.displacement);
+        ((-spring - force) / p.m_b, (spring - tyre + force) / p.m_w)
     }
 }
 
-impl Plant for QuarterCar {
+impl PlantDynamics for QuarterCar {
     type State = [f64; 4];
-    const OUTPUTS: usize = 5;
 
     fn state_names(&self) -> &'static [&'static str] {
         &["x_b", "xdot_b", "x_w", "xdot_w"]
-    }
-    fn output_names(&self) -> &'static [&'static str] {
-        &["sws", "body_acceleration", "dynamic_tyre_load", "body_displacement", "damper_force"]
     }
     #[inline]
     fn damper_kinematics(&self, s: &[f64; 4], _: &Excitation) -> DamperKinematics {
         DamperKinematics { x: s[0] - s[2], xdot: s[1] - s[3] }
     }
     #[inline]
-    fn derivative(&self, s: &[f64; 4], e: &Excitation, f: f64) -> [f64; 4] {
-        let (ab, aw) = self.accelerations(s, e, f);
+    fn derivative(&self, s: &[f64; 4], excitation: &Excitation, force: f64) -> [f64; 4] {
+        let (ab, aw) = self.accelerations(s, excitation, force);
         [s[1], ab, s[3], aw]
     }
-    fn equilibrium(&self, e: &Excitation, static_force: &dyn Fn(f64) -> f64) -> Result<[f64; 4], Error> {
+    fn equilibrium(
+        &self,
+        excitation: &Excitation,
+        static_force: &dyn Fn(f64) -> f64,
+    ) -> Result<[f64; 4], Error> {
         // Body: k_s·x + f(x) = 0; wheel: k_t·(x_w − x_r) = k_s·x + f(x) = 0.
         let x = solve_scalar(|x| self.p.k_s * x + static_force(x), "quarter car")?;
-        let x_w = e.displacement;
+        let x_w = excitation.displacement;
         Ok([x_w + x, 0.0, x_w, 0.0])
     }
-    fn observe(&self, s: &[f64; 4], e: &Excitation, f: f64, time: f64) -> Observation {
-        let (ab, _) = self.accelerations(s, e, f);
+    fn max_rate(&self, damping: f64) -> f64 {
+        let p = &self.p;
+        ((p.k_s + p.k_t) / p.m_w).sqrt() + (p.k_s / p.m_b).sqrt() + damping * (1.0 / p.m_b + 1.0 / p.m_w)
+    }
+}
+
+impl PlantOutputs for QuarterCar {
+    const OUTPUTS: usize = 5;
+
+    fn output_names(&self) -> &'static [&'static str] {
+        &["sws", "body_acceleration", "dynamic_tyre_load", "body_displacement", "damper_force"]
+    }
+    #[inline]
+    fn outputs(&self, s: &[f64; 4], excitation: &Excitation, force: f64, out: &mut [f64]) {
+        let (ab, _) = self.accelerations(s, excitation, force);
+        let values = [s[0] - s[2], ab, self.p.k_t * (s[2] - excitation.displacement), s[0], force];
+        for (o, value) in out.iter_mut().zip(values) {
+            *o = value;
+        }
+    }
+    fn observe(&self, s: &[f64; 4], excitation: &Excitation, force: f64, time: f64) -> Observation {
+        let (ab, _) = self.accelerations(s, excitation, force);
         Observation {
             time,
             upper_displacement: s[0],
@@ -91,22 +113,10 @@ impl Plant for QuarterCar {
             upper_acceleration: ab,
             lower_displacement: s[2],
             lower_velocity: s[3],
-            damper: self.damper_kinematics(s, e),
-            damper_force: f,
+            damper: self.damper_kinematics(s, excitation),
+            damper_force: force,
             temperature: f64::NAN,
         }
-    }
-    #[inline]
-    fn outputs(&self, s: &[f64; 4], e: &Excitation, f: f64, out: &mut [f64]) {
-        let (ab, _) = self.accelerations(s, e, f);
-        let vals = [s[0] - s[2], ab, self.p.k_t * (s[2] - e.displacement), s[0], f];
-        for (o, v) in out.iter_mut().zip(vals) {
-            *o = v;
-        }
-    }
-    fn max_rate(&self, damping: f64) -> f64 {
-        let p = &self.p;
-        ((p.k_s + p.k_t) / p.m_w).sqrt() + (p.k_s / p.m_b).sqrt() + damping * (1.0 / p.m_b + 1.0 / p.m_w)
     }
 }
 

@@ -1,6 +1,8 @@
 //! The base-excited single-degree-of-freedom seat of thesis eqs 7.1–7.2.
 
-use mrdamp_core::{DamperKinematics, Error, Excitation, Observation, Plant, ensure_positive};
+use mrdamp_core::{
+    DamperKinematics, Error, Excitation, Observation, PlantDynamics, PlantOutputs, ensure_positive,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::solve_scalar;
@@ -43,54 +45,62 @@ impl Seat {
         &self.p
     }
     #[inline]
-    fn acceleration(&self, s: &[f64; 2], e: &Excitation, f: f64) -> f64 {
-        (-self.p.k_s * (s[0] - e.displacement) - f) / self.p.m_s
+    fn acceleration(&self, s: &[f64; 2], excitation: &Excitation, force: f64) -> f64 {
+        (-self.p.k_s * (s[0] - excitation.displacement) - force) / self.p.m_s
     }
 }
 
-impl Plant for Seat {
+impl PlantDynamics for Seat {
     type State = [f64; 2];
-    const OUTPUTS: usize = 3;
 
     fn state_names(&self) -> &'static [&'static str] {
         &["x_s", "xdot_s"]
     }
+    #[inline]
+    fn damper_kinematics(&self, s: &[f64; 2], excitation: &Excitation) -> DamperKinematics {
+        DamperKinematics { x: s[0] - excitation.displacement, xdot: s[1] - excitation.velocity }
+    }
+    #[inline]
+    fn derivative(&self, s: &[f64; 2], excitation: &Excitation, force: f64) -> [f64; 2] {
+        [s[1], self.acceleration(s, excitation, force)]
+    }
+    fn equilibrium(
+        &self,
+        excitation: &Excitation,
+        static_force: &dyn Fn(f64) -> f64,
+    ) -> Result<[f64; 2], Error> {
+        let x = solve_scalar(|x| self.p.k_s * x + static_force(x), "seat")?;
+        Ok([excitation.displacement + x, excitation.velocity])
+    }
+    fn max_rate(&self, damping: f64) -> f64 {
+        (self.p.k_s / self.p.m_s).sqrt() + damping / self.p.m_s
+    }
+}
+
+impl PlantOutputs for Seat {
+    const OUTPUTS: usize = 3;
+
     fn output_names(&self) -> &'static [&'static str] {
         &["seat_travel", "seat_acceleration", "seat_displacement"]
     }
     #[inline]
-    fn damper_kinematics(&self, s: &[f64; 2], e: &Excitation) -> DamperKinematics {
-        DamperKinematics { x: s[0] - e.displacement, xdot: s[1] - e.velocity }
+    fn outputs(&self, s: &[f64; 2], excitation: &Excitation, force: f64, out: &mut [f64]) {
+        let values = [s[0] - excitation.displacement, self.acceleration(s, excitation, force), s[0]];
+        for (o, value) in out.iter_mut().zip(values) {
+            *o = value;
+        }
     }
-    #[inline]
-    fn derivative(&self, s: &[f64; 2], e: &Excitation, f: f64) -> [f64; 2] {
-        [s[1], self.acceleration(s, e, f)]
-    }
-    fn equilibrium(&self, e: &Excitation, static_force: &dyn Fn(f64) -> f64) -> Result<[f64; 2], Error> {
-        let x = solve_scalar(|x| self.p.k_s * x + static_force(x), "seat")?;
-        Ok([e.displacement + x, e.velocity])
-    }
-    fn observe(&self, s: &[f64; 2], e: &Excitation, f: f64, time: f64) -> Observation {
+    fn observe(&self, s: &[f64; 2], excitation: &Excitation, force: f64, time: f64) -> Observation {
         Observation {
             time,
             upper_displacement: s[0],
             upper_velocity: s[1],
-            upper_acceleration: self.acceleration(s, e, f),
-            lower_displacement: e.displacement,
-            lower_velocity: e.velocity,
-            damper: self.damper_kinematics(s, e),
-            damper_force: f,
+            upper_acceleration: self.acceleration(s, excitation, force),
+            lower_displacement: excitation.displacement,
+            lower_velocity: excitation.velocity,
+            damper: self.damper_kinematics(s, excitation),
+            damper_force: force,
             temperature: f64::NAN,
         }
-    }
-    #[inline]
-    fn outputs(&self, s: &[f64; 2], e: &Excitation, f: f64, out: &mut [f64]) {
-        let vals = [s[0] - e.displacement, self.acceleration(s, e, f), s[0]];
-        for (o, v) in out.iter_mut().zip(vals) {
-            *o = v;
-        }
-    }
-    fn max_rate(&self, damping: f64) -> f64 {
-        (self.p.k_s / self.p.m_s).sqrt() + damping / self.p.m_s
     }
 }

@@ -36,6 +36,7 @@ fn run<D: mrdamp_core::Damper>(
         plant,
         damper,
         road: Sine(0.02, 1.5),
+        sensors: mrdamp_core::IdealSensors,
         system: NoController,
         controller: ConstantVoltage(v),
     };

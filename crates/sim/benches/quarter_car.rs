@@ -3,7 +3,7 @@
 //! control steps (elements) per second.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_core::{ConstantVoltage, NoController};
+use mrdamp_core::{ConstantVoltage, IdealSensors, NoController};
 use mrdamp_plants::{QuarterCar, QuarterCarParams};
 use mrdamp_road::Bump;
 use mrdamp_sim::{ClosedLoop, SimConfig, simulate};
@@ -20,6 +20,7 @@ fn bench(c: &mut Criterion) {
                 plant,
                 damper: ModifiedBoucWen::table_4_1(),
                 road,
+                sensors: IdealSensors,
                 system: NoController,
                 controller: ConstantVoltage(0.0),
             };

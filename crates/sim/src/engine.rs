@@ -1,8 +1,8 @@
 //! The sample-and-hold closed loop with fixed-step RK4.
 
 use mrdamp_core::{
-    Damper, DamperController, DamperKinematics, Error, Excitation, Observation, Plant, Road, StateVector,
-    SystemController,
+    Damper, DamperController, DamperKinematics, Error, Excitation, IdealSensors, Observation, Plant,
+    PlantDynamics, Road, Sensors, StateVector, SystemController,
 };
 
 use crate::config::RK4_STABILITY;
@@ -12,15 +12,22 @@ use crate::{Record, SimConfig};
 const MAX_SUBSTEPS: usize = 10_000;
 
 /// The parts of one closed-loop run: a plant excited by a road, a damper between its masses,
-/// a system controller asking for a force and a damper controller commanding the voltage.
+/// the sensors through which the controllers see the plant, a system controller asking for a
+/// force and a damper controller commanding the voltage.
+///
+/// Data flow at each sample: plant → true [`Observation`] → `sensors` → sensed observation →
+/// `system` (desired force) → `controller` (voltage, held until the next sample). The record
+/// holds the plant's true outputs. The sensors default to [`IdealSensors`] (the truth).
 #[derive(Clone, Debug)]
-pub struct ClosedLoop<P, D, R, S, C> {
+pub struct ClosedLoop<P, D, R, S, C, N = IdealSensors> {
     /// The mechanical system.
     pub plant: P,
     /// The damper model.
     pub damper: D,
     /// The excitation (road under the tyre, or the seat's base motion).
     pub road: R,
+    /// The sensor stage between the plant and both controllers ([`IdealSensors`] for none).
+    pub sensors: N,
     /// The system controller (desired force).
     pub system: S,
     /// The damper controller (voltage).
@@ -30,19 +37,22 @@ pub struct ClosedLoop<P, D, R, S, C> {
 /// Extra columns the engine records after the plant's outputs.
 pub const ENGINE_COLUMNS: [&str; 3] = ["voltage", "desired_force", "fail_safe"];
 
-type Full<P, D, S> = (<P as Plant>::State, (<D as Damper>::State, <S as SystemController>::State));
+type Full<P, D, S> = (<P as PlantDynamics>::State, (<D as Damper>::State, <S as SystemController>::State));
 
-impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> ClosedLoop<P, D, R, S, C> {
-    /// Derivative of the full state at time `t` under the excitation `e` and held voltage `v`.
+impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController, N: Sensors>
+    ClosedLoop<P, D, R, S, C, N>
+{
+    /// Derivative of the full state at time `t` under the excitation `excitation` and the held
+    /// voltage `voltage` (V).
     #[inline(always)]
-    fn derivative(&self, y: &Full<P, D, S>, e: &Excitation, t: f64, v: f64) -> Full<P, D, S> {
+    fn derivative(&self, y: &Full<P, D, S>, excitation: &Excitation, t: f64, voltage: f64) -> Full<P, D, S> {
         let (ps, (ds, cs)) = y;
-        let k = self.plant.damper_kinematics(ps, e);
-        let de = self.damper.evaluate(ds, k, v);
-        let dp = self.plant.derivative(ps, e, de.force);
+        let k = self.plant.damper_kinematics(ps, excitation);
+        let de = self.damper.evaluate(ds, k, voltage);
+        let dp = self.plant.derivative(ps, excitation, de.force);
         let dc = if S::State::LEN > 0 {
-            let obs = self.plant.observe(ps, e, de.force, t);
-            self.system.derivative(cs, &obs)
+            let truth = self.plant.observe(ps, excitation, de.force, t);
+            self.system.derivative(cs, &self.sensors.between_samples(&truth))
         } else {
             S::State::zeros()
         };
@@ -51,14 +61,14 @@ impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> Clo
 
     /// One classical RK4 step of length `h` from `t`.
     #[inline(always)]
-    fn rk4(&self, y: &Full<P, D, S>, t: f64, h: f64, v: f64) -> Full<P, D, S> {
+    fn rk4(&self, y: &Full<P, D, S>, t: f64, h: f64, voltage: f64) -> Full<P, D, S> {
         let e0 = self.road.excitation(t);
         let em = self.road.excitation(t + 0.5 * h);
         let e1 = self.road.excitation(t + h);
-        let k1 = self.derivative(y, &e0, t, v);
-        let k2 = self.derivative(&y.add_scaled(0.5 * h, &k1), &em, t + 0.5 * h, v);
-        let k3 = self.derivative(&y.add_scaled(0.5 * h, &k2), &em, t + 0.5 * h, v);
-        let k4 = self.derivative(&y.add_scaled(h, &k3), &e1, t + h, v);
+        let k1 = self.derivative(y, &e0, t, voltage);
+        let k2 = self.derivative(&y.add_scaled(0.5 * h, &k1), &em, t + 0.5 * h, voltage);
+        let k3 = self.derivative(&y.add_scaled(0.5 * h, &k2), &em, t + 0.5 * h, voltage);
+        let k4 = self.derivative(&y.add_scaled(h, &k3), &e1, t + h, voltage);
         y.add_scaled(h / 6.0, &k1).add_scaled(h / 3.0, &k2).add_scaled(h / 3.0, &k3).add_scaled(h / 6.0, &k4)
     }
 
@@ -70,9 +80,9 @@ impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> Clo
 
     fn check(&self, y: &Full<P, D, S>, t: f64, limit: f64) -> Result<(), Error> {
         for i in 0..<Full<P, D, S>>::LEN {
-            let v = y.get(i);
-            if !v.is_finite() || v.abs() > limit {
-                return Err(Error::Diverged { time: t, state: self.state_name(i), value: v });
+            let value = y.get(i);
+            if !value.is_finite() || value.abs() > limit {
+                return Err(Error::Diverged { time: t, state: self.state_name(i), value });
             }
         }
         Ok(())
@@ -81,14 +91,19 @@ impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> Clo
 
 /// Runs the closed loop over `cfg.duration` and returns every signal at every sample:
 /// the plant's outputs, then `voltage` (V), `desired_force` (N) and `fail_safe` (0 or 1),
-/// then the plant's states by name.
-pub fn simulate<P, D, R, S, C>(lp: &mut ClosedLoop<P, D, R, S, C>, cfg: &SimConfig) -> Result<Record, Error>
+/// then the plant's states by name. The controllers see the plant through `lp.sensors`, sampled
+/// once per sample; the record holds the plant's true signals.
+pub fn simulate<P, D, R, S, C, N>(
+    lp: &mut ClosedLoop<P, D, R, S, C, N>,
+    cfg: &SimConfig,
+) -> Result<Record, Error>
 where
     P: Plant,
     D: Damper,
     R: Road,
     S: SystemController,
     C: DamperController,
+    N: Sensors,
 {
     cfg.validate()?;
     let plant_rate = lp.plant.max_rate(0.0);
@@ -103,7 +118,10 @@ where
     let k0 = lp.plant.damper_kinematics(&ps, &e0);
     let ds = lp.damper.rest_state(k0.x, 0.0);
     let f0 = lp.damper.force(&ds, k0, 0.0);
-    let cs = lp.system.initial_state(&lp.plant.observe(&ps, &e0, f0, 0.0));
+    // The first sample's sensed observation: it gives the system controller's initial state
+    // and is what both controllers see at t = 0 (the sensors are sampled once per sample).
+    let first_sensed = lp.sensors.sample(&lp.plant.observe(&ps, &e0, f0, 0.0));
+    let cs = lp.system.initial_state(&first_sensed);
     let mut y: Full<P, D, S> = (ps, (ds, cs));
     lp.check(&y, 0.0, cfg.divergence_limit)?;
 
@@ -119,15 +137,16 @@ where
     let width = 1 + P::OUTPUTS + ENGINE_COLUMNS.len() + P::State::LEN;
     let mut row = vec![0.0; width];
 
-    let mut v_held = 0.0;
+    let mut held_voltage = 0.0;
     for k in 0..=n {
         let t = k as f64 * dt;
         let e = lp.road.excitation(t);
         let kin: DamperKinematics = lp.plant.damper_kinematics(&y.0, &e);
-        let force = lp.damper.force(&y.1.0, kin, v_held);
-        let obs: Observation = lp.plant.observe(&y.0, &e, force, t);
-        let f_d = lp.system.desired_force(&y.1.1, &obs);
-        let cmd = lp.controller.command(f_d, &obs);
+        let force = lp.damper.force(&y.1.0, kin, held_voltage);
+        let sensed: Observation =
+            if k == 0 { first_sensed } else { lp.sensors.sample(&lp.plant.observe(&y.0, &e, force, t)) };
+        let f_d = lp.system.desired_force(&y.1.1, &sensed);
+        let cmd = lp.controller.command(f_d, &sensed);
 
         row[0] = t;
         lp.plant.outputs(&y.0, &e, force, &mut row[1..=P::OUTPUTS]);
@@ -143,8 +162,8 @@ where
             break;
         }
 
-        v_held = cmd.voltage;
-        lp.damper.on_sample(&mut y.1.0, kin, v_held);
+        held_voltage = cmd.voltage;
+        lp.damper.on_sample(&mut y.1.0, kin, held_voltage);
         // `substeps` is a floor: where the damper is locally stiffer than at the nominal
         // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4
         // stays stable. The choice depends only on the state, so runs stay deterministic.
@@ -153,7 +172,7 @@ where
         let m = cfg.substeps.max(((dt * rate / RK4_STABILITY).ceil() as usize).min(MAX_SUBSTEPS));
         let hm = dt / m as f64;
         for j in 0..m {
-            y = lp.rk4(&y, t + j as f64 * hm, hm, v_held);
+            y = lp.rk4(&y, t + j as f64 * hm, hm, held_voltage);
         }
         lp.check(&y, t + dt, cfg.divergence_limit)?;
     }

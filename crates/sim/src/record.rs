@@ -24,8 +24,8 @@ impl Record {
     /// Appends one sample: `row[0]` is time, then one value per column.
     #[inline]
     pub(crate) fn push(&mut self, row: &[f64]) {
-        for (c, v) in self.columns.iter_mut().zip(row) {
-            c.push(*v);
+        for (column, value) in self.columns.iter_mut().zip(row) {
+            column.push(*value);
         }
     }
 

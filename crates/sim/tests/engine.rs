@@ -3,7 +3,8 @@
 
 use mrdamp_bouc_wen::LinearViscous;
 use mrdamp_core::{
-    ConstantVoltage, DamperController, Error, Excitation, NoController, Observation, Road, VoltageCommand,
+    ConstantVoltage, DamperController, Error, Excitation, IdealSensors, NoController, Observation, Road,
+    VoltageCommand,
 };
 use mrdamp_plants::{QuarterCar, QuarterCarParams};
 use mrdamp_sim::{ClosedLoop, SimConfig, simulate};
@@ -43,6 +44,7 @@ fn one_command_per_sample_and_recorded_as_held() {
         plant: plant(),
         damper: LinearViscous::table_6_1(),
         road: Step(0.0),
+        sensors: IdealSensors,
         system: NoController,
         controller: Counter(0),
     };
@@ -63,6 +65,7 @@ fn divergence_names_time_and_state() {
         plant: plant(),
         damper: LinearViscous { c: -20_000.0 },
         road: Step(0.01),
+        sensors: IdealSensors,
         system: NoController,
         controller: ConstantVoltage(0.0),
     };
@@ -100,6 +103,7 @@ proptest! {
             plant: QuarterCar::new(p).unwrap(),
             damper: LinearViscous::new(c).unwrap(),
             road: Step(r0),
+            sensors: IdealSensors,
             system: NoController,
             controller: ConstantVoltage(0.0),
         };

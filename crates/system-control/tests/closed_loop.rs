@@ -4,7 +4,7 @@
 //! MR-passive suspension (0 V).
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_core::ConstantVoltage;
+use mrdamp_core::{ConstantVoltage, IdealSensors, Observation, Sensors};
 use mrdamp_damper_control::{ContinuousState, ContinuousStateParams};
 use mrdamp_plants::{QuarterCar, QuarterCarParams};
 use mrdamp_road::{Bump, BumpParams};
@@ -17,10 +17,15 @@ fn cfg() -> SimConfig {
 }
 
 fn run_smc_cs() -> Record {
+    run_smc_cs_through(IdealSensors)
+}
+
+fn run_smc_cs_through<N: Sensors>(sensors: N) -> Record {
     let mut lp = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1()).unwrap(),
         damper: ModifiedBoucWen::table_4_1(),
         road: Bump::thesis(BumpParams::THESIS_SPEED).unwrap(),
+        sensors,
         system: SlidingMode::new(SlidingModeParams::table_6_2()).unwrap(),
         controller: ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap(),
     };
@@ -32,6 +37,7 @@ fn run_mr_passive() -> Record {
         plant: QuarterCar::new(QuarterCarParams::table_6_1()).unwrap(),
         damper: ModifiedBoucWen::table_4_1(),
         road: Bump::thesis(BumpParams::THESIS_SPEED).unwrap(),
+        sensors: IdealSensors,
         system: mrdamp_core::NoController,
         controller: ConstantVoltage(0.0),
     };
@@ -51,19 +57,19 @@ fn smc_cs_runs_stably_and_reduces_peak_to_peak_sws() {
         (peak_to_peak(col(&smc, "body_acceleration")), peak_to_peak(col(&pas, "body_acceleration")));
     let (dtl_c, dtl_p) =
         (peak_to_peak(col(&smc, "dynamic_tyre_load")), peak_to_peak(col(&pas, "dynamic_tyre_load")));
-    let v = col(&smc, "voltage");
+    let voltage = col(&smc, "voltage");
     eprintln!(
         "bump V0, 3 s: SWS ptp {sws_c:.5} m (SMC+CS) vs {sws_p:.5} m (MR-passive); \
          BA ptp {ba_c:.4} vs {ba_p:.4} m/s^2; DTL ptp {dtl_c:.2} vs {dtl_p:.2} N; \
          mean voltage {:.4} V, max {:.3} V",
-        v.iter().sum::<f64>() / v.len() as f64,
-        v.iter().cloned().fold(0.0, f64::max)
+        voltage.iter().sum::<f64>() / voltage.len() as f64,
+        voltage.iter().cloned().fold(0.0, f64::max)
     );
     // Stability: every recorded signal finite, the voltage within [0, 2] V, no fail-safe.
     for name in smc.names() {
         assert!(col(&smc, name).iter().all(|x| x.is_finite()), "{name} not finite");
     }
-    assert!(v.iter().all(|&x| (0.0..=2.0).contains(&x)));
+    assert!(voltage.iter().all(|&x| (0.0..=2.0).contains(&x)));
     assert!(col(&smc, "fail_safe").iter().all(|&f| f == 0.0));
     // Settling: the bump is over at 1.43 s. The skyhook reference has a slow pole
     // k_ref/c_ref = 0.39 1/s (τ = 2.6 s), so the body creeps back rather than coming to rest;
@@ -96,6 +102,7 @@ fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
         plant: seat(),
         damper: ModifiedBoucWen::table_4_1(),
         road: &base,
+        sensors: IdealSensors,
         system: SlidingMode::new(SlidingModeParams::seat_chosen()).unwrap(),
         controller: ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap(),
     };
@@ -104,6 +111,7 @@ fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
         plant: seat(),
         damper: ModifiedBoucWen::table_4_1(),
         road: &base,
+        sensors: IdealSensors,
         system: mrdamp_core::NoController,
         controller: ConstantVoltage(0.0),
     };
@@ -119,4 +127,87 @@ fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
         assert!(col(&c, name).iter().all(|x| x.is_finite()), "{name} not finite");
     }
     assert!(col(&c, "voltage").iter().all(|&x| (0.0..=2.0).contains(&x)));
+}
+
+/// FNV-1a over every recorded value's bits, column by column, names included.
+fn digest(r: &Record) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for b in bytes {
+            h = (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    for name in r.names() {
+        eat(name.as_bytes());
+        for x in col(r, name) {
+            eat(&x.to_bits().to_le_bytes());
+        }
+    }
+    h
+}
+
+/// The engine's output bit for bit: the SMC + CS quarter car over the bump (every column,
+/// 3 s) hashes to the value recorded before the plant split and the sensor stage were
+/// introduced (commit 7057c31). Any change to the arithmetic of the plant, the damper, the
+/// controllers or the integrator moves it; a refactoring that claims to be bit-identical must
+/// keep it.
+#[test]
+fn smc_cs_record_is_bit_identical_to_the_recorded_digest() {
+    let d = digest(&run_smc_cs());
+    eprintln!("digest {d:#018x}");
+    assert_eq!(d, GOLDEN_SMC_CS, "{d:#018x}");
+}
+
+const GOLDEN_SMC_CS: u64 = 0xf0ea_4c59_19bb_5aa6;
+
+/// Reports the damper force `force` (N) and the wheel displacement `wheel` (m) too high;
+/// `at_samples` false applies the biases only between samples (to the reference model).
+struct Bias {
+    force: f64,
+    wheel: f64,
+    at_samples: bool,
+}
+impl Sensors for Bias {
+    fn sample(&mut self, truth: &Observation) -> Observation {
+        if self.at_samples { self.between_samples(truth) } else { *truth }
+    }
+    fn between_samples(&self, truth: &Observation) -> Observation {
+        Observation {
+            damper_force: truth.damper_force + self.force,
+            lower_displacement: truth.lower_displacement + self.wheel,
+            ..*truth
+        }
+    }
+}
+
+#[test]
+fn a_zero_bias_sensor_reproduces_the_ideal_record_bit_for_bit() {
+    let zero = run_smc_cs_through(Bias { force: 0.0, wheel: 0.0, at_samples: true });
+    assert_eq!(digest(&zero), GOLDEN_SMC_CS);
+}
+
+#[test]
+fn a_force_bias_reaches_the_damper_controller_and_moves_the_voltage() {
+    let ideal = run_smc_cs();
+    let biased = run_smc_cs_through(Bias { force: 50.0, wheel: 0.0, at_samples: true });
+    // CS reads the measured force (eq 6.12): 50 N too high changes the command...
+    let (vi, vb) = (col(&ideal, "voltage"), col(&biased, "voltage"));
+    let changed = vi.iter().zip(vb).filter(|(a, b)| a != b).count();
+    eprintln!("force bias 50 N: {changed} of {} voltages changed", vi.len());
+    assert!(changed > vi.len() / 10, "{changed}");
+    // ...while the first row's plant signals, recorded before any command acts, are the truth.
+    for name in ["sws", "body_acceleration", "dynamic_tyre_load", "damper_force", "x_b", "x_w"] {
+        assert_eq!(col(&ideal, name)[0].to_bits(), col(&biased, name)[0].to_bits(), "{name}");
+    }
+}
+
+#[test]
+fn the_reference_model_integrates_the_sensors_view_between_samples() {
+    let ideal = run_smc_cs();
+    let biased = run_smc_cs_through(Bias { force: 0.0, wheel: 0.01, at_samples: false });
+    // Only the reference model (eq 6.4, driven by the wheel displacement) sees the bias: the
+    // first command is the ideal one, later ones follow the shifted reference.
+    let (fi, fb) = (col(&ideal, "desired_force"), col(&biased, "desired_force"));
+    assert_eq!(fi[0].to_bits(), fb[0].to_bits());
+    assert!(fi.iter().zip(fb).any(|(a, b)| (a - b).abs() > 1.0), "the reference model ignored the sensors");
 }

@@ -60,7 +60,7 @@ pub fn fit_least_squares(
     }
     let b = Mat::<f64>::from_fn(n, 1, |i, _| values[i]);
     let x = a.qr().solve_lstsq(&b);
-    mrdamp_core::cpu::clear_upper_simd_state();
+    mrdamp_optim::cpu::clear_upper_simd_state();
     let coeffs: Vec<f64> = (0..m).map(|j| x[(j, 0)]).collect();
     ChebyshevSeries::new(ranges, terms, coeffs)
         .map_err(|e| Error::data("least-squares fit", format!("the solution is not usable: {e}")))

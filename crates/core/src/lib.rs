@@ -2,7 +2,6 @@
 #![warn(missing_docs)]
 
 mod control;
-pub mod cpu;
 mod damper;
 mod error;
 mod plant;

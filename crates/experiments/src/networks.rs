@@ -85,13 +85,7 @@ impl NetworksConfig {
     }
 
     fn train_config(&self, kind: ModelKind) -> TrainConfig {
-        let mut c = if kind.feedback() == mrdamp_nn::Feedback::Parallel {
-            self.rnn.clone()
-        } else {
-            self.fnn.clone()
-        };
-        c.lm.progress = self.progress;
-        c
+        if kind.feedback() == mrdamp_nn::Feedback::Parallel { self.rnn.clone() } else { self.fnn.clone() }
     }
 }
 

@@ -7,12 +7,14 @@ use mrdamp_bouc_wen::ParametricModel;
 use mrdamp_core::{Error, ensure_positive};
 use serde::{Deserialize, Serialize};
 
-use crate::de::{self, DeConfig};
-use crate::lm::{self, LmConfig};
 use crate::model::{
     ModelKind, ParamSpec, Sign, Substeps, from_values, replay_model, specs, voltage_parameters,
 };
 use crate::record::Record;
+use mrdamp_optim::{
+    DeConfig, ForwardDifference, GenerationReport, IterationReport, LmConfig, LmResult, Strategy,
+    central_difference_jacobian, de, dense, lm,
+};
 
 /// Settings of one identification.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -40,6 +42,8 @@ pub struct FitConfig {
     pub de_duration: f64,
     /// Local stage settings.
     pub lm: LmConfig,
+    /// Relative forward-difference step of the local stage's Jacobian (θ units).
+    pub jacobian_step: f64,
     /// Local fits started from the best distinct global candidates (each polished on the
     /// global stage's segment; the best of them is then fitted on the whole fit part).
     pub starts: usize,
@@ -64,11 +68,12 @@ impl FitConfig {
             de: DeConfig {
                 population: 48,
                 generations: 100,
-                strategy: de::Strategy::CurrentToBest,
+                strategy: Strategy::CurrentToBest,
                 ..DeConfig::default()
             },
             de_duration: 4.0,
-            lm: LmConfig::default(),
+            lm: LmConfig::marquardt(),
+            jacobian_step: 1e-6,
             starts: 4,
             h_lambda: 0.5,
             max_substeps: 200,
@@ -83,6 +88,7 @@ impl FitConfig {
         ensure_positive("a_gauge", self.a_gauge, "dimensionless")?;
         ensure_positive("de_duration", self.de_duration, "s")?;
         ensure_positive("h_lambda", self.h_lambda, "dimensionless")?;
+        ensure_positive("jacobian_step", self.jacobian_step, "θ units")?;
         if !(self.warmup.is_finite() && self.warmup >= 0.0) {
             return Err(Error::invalid("warmup", self.warmup, "must be finite and >= 0 (s)"));
         }
@@ -221,6 +227,21 @@ fn distinct(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> bool {
     a.iter().zip(b).zip(lo.iter().zip(hi)).any(|((x, y), (l, h))| (x - y).abs() > 0.05 * (h - l))
 }
 
+/// What [`identify_with_observer`] reports while it works.
+#[derive(Clone, Copy, Debug)]
+pub enum FitProgress<'a> {
+    /// A generation of the global stage finished.
+    Global(&'a GenerationReport),
+    /// A Levenberg–Marquardt iteration of the local stage finished; `stage` says which fit
+    /// (`polish <start>` on the global stage's segment, or `fit` on the whole fit part).
+    Local {
+        /// Which local fit.
+        stage: &'a str,
+        /// The solver's report (costs in N²).
+        report: &'a IterationReport,
+    },
+}
+
 /// Fits `cfg.model` to `rec`: the first `1 − holdout` of the samples are fitted, the rest
 /// validate. See the crate documentation for the method.
 ///
@@ -228,6 +249,19 @@ fn distinct(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> bool {
 /// [`Error::InvalidParameter`] for bad settings or a record too short for the split;
 /// [`Error::Data`] when no candidate of the global stage can be replayed over the record.
 pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
+    identify_with_observer(rec, cfg, &mut |_| {})
+}
+
+/// [`identify`], calling `observer` after every generation and iteration (for progress
+/// display; the library itself prints nothing).
+///
+/// # Errors
+/// As [`identify`].
+pub fn identify_with_observer(
+    rec: &Record,
+    cfg: &FitConfig,
+    observer: &mut dyn FnMut(&FitProgress<'_>),
+) -> Result<FitResult, Error> {
     let start = Instant::now();
     cfg.validate()?;
     rec.validate()?;
@@ -255,7 +289,7 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
     let global = if codec.free.is_empty() {
         de::DeResult { members: vec![Vec::new()], costs: vec![cost(&[])], evaluations: 1 }
     } else {
-        de::minimise(cost, &lo, &hi, &cfg.de, &mut rng)
+        de::minimise_observed(cost, &lo, &hi, &cfg.de, &mut rng, &mut |g| observer(&FitProgress::Global(g)))
     };
     if !global.costs[0].is_finite() {
         return Err(Error::data(
@@ -275,7 +309,7 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         }
     }
     let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
-    let local = |data: &Record, theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
+    let mut local = |data: &Record, theta0: &[f64], stage: &str| -> Option<(LmResult, usize)> {
         let (_, mut sub) = replay_model(&codec.model(theta0), data, auto).ok()?;
         let mut theta = theta0.to_vec();
         let mut best = None;
@@ -284,7 +318,10 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
                 let (f, _) = replay_model(&codec.model(t), data, Substeps::Fixed(sub)).ok()?;
                 Some(f[warm..].iter().zip(&data.force[warm..]).map(|(a, b)| a - b).collect())
             };
-            let r = lm::minimise(resid, &theta, &cfg.lm)?;
+            let problem = ForwardDifference::new(resid, theta.len(), data.len() - warm, cfg.jacobian_step);
+            let r = lm::minimise(&problem, &theta, &cfg.lm, &mut |report| {
+                observer(&FitProgress::Local { stage, report })
+            })?;
             theta = r.theta.clone();
             best = Some((r, sub));
             // Re-fit once if the optimum is stiffer than the sub-steps chosen at the start.
@@ -301,8 +338,9 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
     let polished = if n_de < split {
         starts
             .iter()
-            .filter_map(|s| local(&seg, s))
-            .min_by(|a, b| a.0.ssr.total_cmp(&b.0.ssr))
+            .enumerate()
+            .filter_map(|(i, s)| local(&seg, s, &format!("polish {}", i + 1)))
+            .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
             .map(|(r, _)| r.theta)
             .into_iter()
             .collect::<Vec<_>>()
@@ -311,8 +349,8 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
     };
     let (best, sub) = polished
         .iter()
-        .filter_map(|s| local(&fit, s))
-        .min_by(|a, b| a.0.ssr.total_cmp(&b.0.ssr))
+        .filter_map(|s| local(&fit, s, "fit"))
+        .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
         .ok_or_else(|| Error::data("identify", "every local fit failed to replay the record"))?;
 
     // Standard errors from a central-difference Jacobian at the optimum.
@@ -325,17 +363,8 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
     };
     let n_res = split - warm;
     let dof = n_res.saturating_sub(codec.free.len()).max(1);
-    let sigma2 = best.ssr / dof as f64;
-    let cols: Option<Vec<Vec<f64>>> = (0..theta.len())
-        .map(|j| {
-            let h = 1e-5 * theta[j].abs().max(1.0);
-            let (mut a, mut b) = (theta.clone(), theta.clone());
-            a[j] += h;
-            b[j] -= h;
-            let (ra, rb) = (resid(&a)?, resid(&b)?);
-            Some(ra.iter().zip(&rb).map(|(p, q)| (p - q) / (2.0 * h)).collect())
-        })
-        .collect();
+    let sigma2 = best.cost / dof as f64;
+    let jacobian = central_difference_jacobian(&resid, theta, 1e-5);
     let phys = codec.phys(theta);
     // A positive parameter driven far below its search box (to ~0: the data want it absent)
     // has no influence and would make JᵀJ singular; it is reported in `at_zero` and left out
@@ -347,17 +376,16 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         })
         .collect();
     let kept: Vec<usize> = (0..theta.len()).filter(|j| !at_zero.contains(j)).collect();
-    let inv = cols.as_deref().and_then(|c| {
-        let sub: Vec<Vec<f64>> = kept.iter().map(|&j| c[j].clone()).collect();
-        lm::inverse_normal(&sub)
+    let inv = jacobian.as_ref().and_then(|j| {
+        let sub = faer::Mat::from_fn(j.nrows(), kept.len(), |r, c| j[(r, kept[c])]);
+        dense::inverse_normal(sub.as_ref())
     });
     let mut standard_errors = BTreeMap::new();
     for (i, s) in codec.specs.iter().enumerate() {
         let se = codec.free.iter().position(|&f| f == i).and_then(|j| {
             let inv = inv.as_ref()?;
             let k = kept.iter().position(|&q| q == j)?;
-            let d = kept.len();
-            Some(codec.dp_dtheta(i, phys[i]).abs() * (sigma2 * inv[k * d + k]).sqrt())
+            Some(codec.dp_dtheta(i, phys[i]).abs() * (sigma2 * inv[(k, k)]).sqrt())
         });
         standard_errors.insert(s.name.to_string(), se);
     }

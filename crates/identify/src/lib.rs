@@ -2,9 +2,7 @@
 #![warn(missing_docs)]
 
 pub mod csvio;
-pub mod de;
 mod fit;
-pub mod lm;
 pub mod model;
 pub mod plot;
 pub mod record;
@@ -12,6 +10,6 @@ pub mod replay;
 pub mod synthetic;
 
 pub use csvio::{Units, read_record};
-pub use fit::{FitConfig, FitResult, evaluate, identify};
+pub use fit::{FitConfig, FitProgress, FitResult, evaluate, identify, identify_with_observer};
 pub use model::{ModelKind, Substeps, replay_model};
 pub use record::{Motion, Record, VelocitySource};

@@ -6,7 +6,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use mrdamp_nn::{ModelKind, NarxSpec, TrainConfig, prediction_nrmse, train};
+use mrdamp_nn::{ModelKind, NarxSpec, TrainConfig, prediction_nrmse, train_with_observer};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -16,9 +16,11 @@ fn main() {
     let rec = common::training(50.0, 7);
     let mut cfg = TrainConfig::standard(seed);
     cfg.series_parallel_iterations = sp;
-    cfg.lm.progress = true;
     let t0 = std::time::Instant::now();
-    let net = train(NarxSpec::thesis(kind), &rec, "explore", &cfg).unwrap();
+    let net = train_with_observer(NarxSpec::thesis(kind), &rec, "explore", &cfg, &mut |p| {
+        eprintln!("{} it {:4} mse {:.4e} mu {:.0e}", p.stage, p.log.iteration, p.log.train_mse, p.log.mu)
+    })
+    .unwrap();
     println!("trained in {:.1} s: {:?}", t0.elapsed().as_secs_f64(), net.provenance.errors);
     for (name, val) in [("set1", common::sinusoid(0.008, 3.0)), ("set1b", common::sinusoid(0.003, 1.0))] {
         let (e0, x, y) = val.channels(net.spec.direction);

@@ -2,7 +2,6 @@
 #![warn(missing_docs)]
 
 mod data;
-mod lm;
 mod mlp;
 mod narx;
 mod network;
@@ -10,11 +9,11 @@ mod problem;
 mod train;
 
 pub use data::DamperRecord;
-pub use lm::{IterationLog, LmConfig, LmReport};
 pub use mlp::{Mlp, MlpScratch};
+pub use mrdamp_optim::LmConfig;
 pub use narx::{Direction, Feedback, ModelKind, NarxSpec, NarxState, Normalisation};
-pub use network::{Narx, Provenance, StageSummary};
-pub use train::{ParallelStage, TrainConfig, nguyen_widrow, train};
+pub use network::{IterationLog, Narx, Provenance, StageSummary};
+pub use train::{ParallelStage, TrainConfig, TrainProgress, nguyen_widrow, train, train_with_observer};
 
 /// NRMSE of a prediction against the reference over samples `1..` (sample 0 is the initial
 /// condition, not a prediction): `rms(ŷ − y)/rms(y)`, a fraction.

@@ -6,6 +6,8 @@ use std::path::Path;
 use mrdamp_core::Error;
 use serde::{Deserialize, Serialize};
 
+use mrdamp_optim::TerminationReason;
+
 use crate::mlp::Mlp;
 use crate::narx::{Feedback, NarxSpec, NarxState, Normalisation};
 
@@ -42,8 +44,10 @@ pub struct StageSummary {
     pub segment: usize,
     /// Iterations run.
     pub iterations: usize,
-    /// Why it stopped.
-    pub stop: String,
+    /// Why it stopped (files written before the reason was an enum hold prose such as
+    /// `"iteration cap"`; they still load).
+    #[serde(deserialize_with = "stop_reason")]
+    pub stop: TerminationReason,
     /// Mean squared error (normalised units) on the training part at the end.
     pub train_mse: f64,
     /// Best mean squared error (normalised units) on the early-stopping validation part
@@ -51,7 +55,48 @@ pub struct StageSummary {
     pub validation_mse: Option<f64>,
     /// The per-iteration log.
     #[serde(default)]
-    pub log: Vec<crate::lm::IterationLog>,
+    pub log: Vec<IterationLog>,
+}
+
+/// One Levenberg–Marquardt iteration of a training stage.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct IterationLog {
+    /// Iteration number, from 1.
+    pub iteration: usize,
+    /// μ of the accepted step (or the last tried, if none was accepted).
+    pub mu: f64,
+    /// Training mean squared error after the iteration (normalised units).
+    pub train_mse: f64,
+    /// Validation mean squared error after the iteration (normalised units; `None` without
+    /// a hold-out split).
+    pub validation_mse: Option<f64>,
+    /// Wall time of the iteration (s). Not serialised (it reads 0 from a file), so that
+    /// training the same data with the same seed writes the same bytes.
+    #[serde(skip)]
+    pub seconds: f64,
+}
+
+/// Reads a [`TerminationReason`] by its kebab-case name, or from the prose of older files
+/// (`"iteration cap"`, `"validation error rose 21 times (early stop)"`,
+/// `"mu 1.0e10 above mu_max"`, `"gradient … below min_grad"`, `"non-finite training error …"`).
+fn stop_reason<'de, D: serde::Deserializer<'de>>(d: D) -> Result<TerminationReason, D::Error> {
+    let text = String::deserialize(d)?;
+    let by_name = serde_json::from_value::<TerminationReason>(serde_json::Value::String(text.clone()));
+    if let Ok(r) = by_name {
+        return Ok(r);
+    }
+    let legacy = [
+        ("iteration cap", TerminationReason::IterationCap),
+        ("validation error rose", TerminationReason::EarlyStop),
+        ("mu ", TerminationReason::DampingLimit),
+        ("gradient ", TerminationReason::SmallGradient),
+        ("non-finite", TerminationReason::NonFiniteCost),
+    ];
+    legacy
+        .iter()
+        .find(|(prefix, _)| text.starts_with(prefix))
+        .map(|(_, r)| *r)
+        .ok_or_else(|| serde::de::Error::custom(format!("unknown stop reason `{text}`")))
 }
 
 /// A NARX network (thesis sections 5.4–5.5).

@@ -2,29 +2,11 @@
 //! (closed-loop) prediction over segments of a record, with the Jacobian by back-propagation
 //! and, in parallel mode, real-time recurrent derivatives through the output taps.
 
-use faer::linalg::matmul::triangular::{BlockStructure, matmul};
 use faer::reborrow::ReborrowMut;
-use faer::{Accum, MatMut, MatRef, Par};
+use faer::{MatMut, MatRef};
+use mrdamp_optim::dense::syrk_lower;
 
 use crate::mlp::{Mlp, MlpScratch};
-
-/// `dst += jt·jtᵀ` on the lower triangle (including the diagonal) of `dst`, sequential
-/// (deterministic).
-pub(crate) fn syrk_lower(dst: MatMut<'_, f64>, jt: MatRef<'_, f64>) {
-    matmul(
-        dst,
-        BlockStructure::TriangularLower,
-        Accum::Add,
-        jt,
-        BlockStructure::Rectangular,
-        jt.transpose(),
-        BlockStructure::Rectangular,
-        1.0,
-        Par::Seq,
-    );
-    // faer's micro-kernels return with the AVX upper state dirty (see mrdamp_core::cpu).
-    mrdamp_core::cpu::clear_upper_simd_state();
-}
 
 /// Splits `segs` at a segment boundary into two parts with about equal residual counts.
 fn halves(segs: &[Segment]) -> (&[Segment], &[Segment]) {

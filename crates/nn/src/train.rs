@@ -6,12 +6,63 @@ use mrdamp_core::Error;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
+use faer::MatMut;
+use mrdamp_optim::{IterationReport, LeastSquares, LmConfig};
+
 use crate::data::DamperRecord;
-use crate::lm::{LmConfig, levenberg_marquardt};
 use crate::mlp::Mlp;
 use crate::narx::{Feedback, NarxSpec, Normalisation};
-use crate::network::{Narx, Provenance, StageSummary};
+use crate::network::{IterationLog, Narx, Provenance, StageSummary};
 use crate::problem::{Mode, NormData, Problem, split};
+
+/// What [`train_with_observer`] reports after each Levenberg–Marquardt iteration.
+#[derive(Clone, Copy, Debug)]
+pub struct TrainProgress<'a> {
+    /// The stage: `series-parallel` or `parallel/<segment>`.
+    pub stage: &'a str,
+    /// The solver's report (costs are sums of squares in normalised units).
+    pub report: &'a IterationReport,
+    /// The iteration's log entry (mean squared errors).
+    pub log: &'a IterationLog,
+}
+
+/// The training problem over a network's weights, as the optimiser sees it: residuals
+/// `ŷ − y`, so `Jᵀr = −Jᵀe` with `e = y − ŷ`.
+struct Weights<'a> {
+    problem: &'a Problem<'a>,
+    sizes: &'a [usize],
+}
+
+impl Weights<'_> {
+    fn mlp(&self, theta: &[f64]) -> Mlp {
+        Mlp { sizes: self.sizes.to_vec(), weights: theta.to_vec() }
+    }
+}
+
+impl LeastSquares for Weights<'_> {
+    fn parameter_count(&self) -> usize {
+        Mlp::weight_count(self.sizes)
+    }
+
+    fn residual_count(&self) -> usize {
+        self.problem.n_train()
+    }
+
+    fn cost(&self, theta: &[f64]) -> Option<f64> {
+        Some(self.problem.sse(&self.mlp(theta), &self.problem.train))
+    }
+
+    fn normal_equations(&self, theta: &[f64], jtj: MatMut<'_, f64>, jtr: &mut [f64]) -> Option<f64> {
+        let sse = self.problem.normal_equations(&self.mlp(theta), jtj, jtr);
+        jtr.iter_mut().for_each(|g| *g = -*g);
+        Some(sse)
+    }
+
+    fn validation_cost(&self, theta: &[f64]) -> Option<f64> {
+        let n_val = self.problem.n_val();
+        (n_val > 0).then(|| self.problem.sse(&self.mlp(theta), &self.problem.val) / n_val as f64)
+    }
+}
 
 /// One closed-loop (parallel) training stage.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -101,6 +152,21 @@ impl TrainConfig {
 /// # Errors
 /// Invalid spec, config or record (too short, constant channel, wrong Δ).
 pub fn train(spec: NarxSpec, record: &DamperRecord, data: &str, cfg: &TrainConfig) -> Result<Narx, Error> {
+    train_with_observer(spec, record, data, cfg, &mut |_| {})
+}
+
+/// [`train`], calling `observer` after every Levenberg–Marquardt iteration (for progress
+/// display; the library itself prints nothing).
+///
+/// # Errors
+/// As [`train`].
+pub fn train_with_observer(
+    spec: NarxSpec,
+    record: &DamperRecord,
+    data: &str,
+    cfg: &TrainConfig,
+    observer: &mut dyn FnMut(&TrainProgress<'_>),
+) -> Result<Narx, Error> {
     spec.validate()?;
     cfg.validate()?;
     record.validate()?;
@@ -154,16 +220,33 @@ pub fn train(spec: NarxSpec, record: &DamperRecord, data: &str, cfg: &TrainConfi
                 Mode::SeriesParallel => "series-parallel".to_string(),
                 Mode::Parallel => format!("parallel/{seg}"),
             };
-            let r = levenberg_marquardt(&problem, mlp, &lm, &label);
-            iterations += r.iterations;
+            let n_train = problem.n_train().max(1) as f64;
+            let weights = Weights { problem: &problem, sizes: &mlp.sizes };
+            let mut log = Vec::new();
+            let result = mrdamp_optim::lm::minimise(&weights, &mlp.weights, &lm, &mut |rep| {
+                let entry = IterationLog {
+                    iteration: rep.iteration,
+                    mu: rep.damping,
+                    train_mse: rep.cost / n_train,
+                    validation_mse: rep.validation_cost.filter(|v| v.is_finite()),
+                    seconds: rep.seconds,
+                };
+                observer(&TrainProgress { stage: &label, report: rep, log: &entry });
+                log.push(entry);
+            });
+            // The problem is always evaluable (a non-finite error is a stop reason), so
+            // `None` cannot occur; keep the weights unchanged if it did.
+            let Some(r) = result else { return };
+            mlp.weights = r.theta;
+            iterations += log.len();
             stages.push(StageSummary {
                 mode: if mode == Mode::Parallel { "parallel".into() } else { "series-parallel".into() },
                 segment: if mode == Mode::Parallel { seg } else { 0 },
-                iterations: r.iterations,
-                stop: r.stop,
-                train_mse: r.train_mse,
-                validation_mse: r.validation_mse,
-                log: r.log,
+                iterations: log.len(),
+                stop: r.reason,
+                train_mse: r.cost / n_train,
+                validation_mse: r.validation_cost.filter(|v| v.is_finite()),
+                log,
             });
         };
     run(

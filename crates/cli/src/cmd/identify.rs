@@ -6,7 +6,9 @@ use clap::ValueEnum;
 use comfy_table::Table;
 use mrdamp_bouc_wen::{MODEL_NAMES, ParametricModel};
 use mrdamp_experiments::identification::{PublishedReplay, replay_on_split};
-use mrdamp_identify::{FitConfig, ModelKind, Record, Units, identify, read_record};
+use mrdamp_identify::{
+    FitConfig, FitProgress, ModelKind, Record, Units, identify_with_observer, read_record,
+};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
@@ -154,7 +156,23 @@ pub fn run(a: Args) -> Result<(), CliError> {
     cfg.fit_n = a.fit_n;
     cfg.de.generations = a.generations;
     cfg.de.population = a.population;
-    let fit = identify(&rec, &cfg).map_err(|e| {
+    let mut progress = |p: &FitProgress<'_>| match p {
+        FitProgress::Global(g) if g.generation % 10 == 0 || g.generation == g.generations => eprintln!(
+            "global generation {:4}/{} best NRMSE {:.4} ({} evaluations)",
+            g.generation,
+            g.generations,
+            g.best_cost.sqrt(),
+            g.evaluations
+        ),
+        FitProgress::Global(_) => {}
+        FitProgress::Local { stage, report } => {
+            eprintln!(
+                "local {stage} it {:3}/{} SSR {:.6e} N² damping {:.1e} {:.2} s",
+                report.iteration, report.max_iterations, report.cost, report.damping, report.seconds
+            );
+        }
+    };
+    let fit = identify_with_observer(&rec, &cfg, &mut progress).map_err(|e| {
         let e = match e {
             mrdamp_core::Error::InvalidParameter { field, value, expected } if field == "de.population" => {
                 mrdamp_core::Error::InvalidParameter { field: "population".into(), value, expected }

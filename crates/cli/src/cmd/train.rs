@@ -7,6 +7,9 @@ use mrdamp_experiments::networks::NetworksConfig;
 use mrdamp_experiments::networks::records::{Units, read_csv};
 use mrdamp_nn::{ModelKind, NarxSpec};
 
+use indicatif::{ProgressBar, ProgressStyle};
+use mrdamp_nn::TrainProgress;
+
 use crate::error::CliError;
 use crate::output::write_atomic;
 
@@ -121,9 +124,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         cfg.series_parallel_iterations = cfg.series_parallel_iterations.min(n);
         cfg.parallel_stages.iter_mut().for_each(|s| s.iterations = s.iterations.min(n));
     }
-    cfg.lm.progress = true;
     let data = format!("{} ({:?} units, columns {})", a.data.display(), a.units, cols.join(","));
-    let mut net = mrdamp_nn::train(spec, &rec, &data, &cfg).map_err(core)?;
+    let mut bar = StageBar::default();
+    let mut net =
+        mrdamp_nn::train_with_observer(spec, &rec, &data, &cfg, &mut |p| bar.update(p)).map_err(core)?;
+    bar.finish();
     net.provenance.generated_by = format!("mrdamp train --model {}", kind.name());
     let text = net.to_json().map_err(core)?;
     write_atomic(&a.out, |w| w.write_all(text.as_bytes()))?;
@@ -135,4 +140,48 @@ pub fn run(a: Args) -> Result<(), CliError> {
         net.provenance.errors.get("train_free_run_nrmse").copied().unwrap_or(f64::NAN),
     );
     Ok(())
+}
+
+/// One progress bar per training stage on stderr, with a log line per iteration (plain
+/// lines when stderr is not a terminal).
+#[derive(Default)]
+struct StageBar {
+    stage: String,
+    bar: Option<ProgressBar>,
+}
+
+impl StageBar {
+    fn update(&mut self, p: &TrainProgress<'_>) {
+        if self.bar.is_none() || self.stage != p.stage {
+            self.finish();
+            let pb = ProgressBar::new(p.report.max_iterations as u64);
+            if let Ok(style) =
+                ProgressStyle::with_template("{prefix} [{elapsed_precise}] {bar:30} {pos}/{len} {msg}")
+            {
+                pb.set_style(style);
+            }
+            pb.set_prefix(p.stage.to_string());
+            self.stage = p.stage.to_string();
+            self.bar = Some(pb);
+        }
+        let Some(pb) = &self.bar else { return };
+        let val = p.log.validation_mse.unwrap_or(f64::NAN);
+        let line = format!(
+            "{} it {:4} mse {:.4e} val {:.4e} mu {:.0e} {:.2} s",
+            p.stage, p.log.iteration, p.log.train_mse, val, p.log.mu, p.log.seconds
+        );
+        if pb.is_hidden() {
+            eprintln!("{line}");
+        } else {
+            pb.println(&line);
+        }
+        pb.set_message(format!("mse {:.3e} val {:.3e}", p.log.train_mse, val));
+        pb.inc(1);
+    }
+
+    fn finish(&mut self) {
+        if let Some(pb) = self.bar.take() {
+            pb.finish();
+        }
+    }
 }

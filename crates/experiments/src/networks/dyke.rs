@@ -68,8 +68,7 @@ pub fn parse(text: &str, name: &str, dt: f64) -> Result<DamperRecord> {
 pub fn train(cfg: &NetworksConfig, path: &Path) -> Result<Narx> {
     let spec = NarxSpec::thesis(ModelKind::DirectRnn);
     let (train_rec, val_rec) = split(&read(path, spec.dt)?, cfg.dyke_train_fraction)?;
-    let mut tc = cfg.rnn.clone();
-    tc.lm.progress = cfg.progress;
+    let tc = cfg.rnn.clone();
     let data = format!(
         "Dyke 1996 ranran_50 (NEES-2012-1158), resampled to 1 ms, first {:.0} % ({} samples)",
         100.0 * cfg.dyke_train_fraction,

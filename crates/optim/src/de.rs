@@ -1,4 +1,4 @@
-//! Differential evolution (DE/rand/1/bin with dither), seeded: the global first stage.
+//! Differential evolution (DE/rand/1/bin with dither), seeded.
 //!
 //! Storn & Price (1997): for each member `x_i`, a mutant `a + F·(b − c)` from three other
 //! distinct members, binomial crossover with rate `CR` (one coordinate always from the
@@ -49,6 +49,19 @@ impl Default for DeConfig {
     }
 }
 
+/// What [`minimise_observed`] reports after each generation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GenerationReport {
+    /// Generation number (0 for the initial population).
+    pub generation: usize,
+    /// The generation cap.
+    pub generations: usize,
+    /// The best cost so far.
+    pub best_cost: f64,
+    /// Cost evaluations so far.
+    pub evaluations: usize,
+}
+
 /// The final population, best first.
 #[derive(Clone, Debug)]
 pub struct DeResult {
@@ -74,6 +87,22 @@ where
     F: Fn(&[f64]) -> f64 + Sync,
     R: Rng + ?Sized,
 {
+    minimise_observed(cost, lo, hi, cfg, rng, &mut |_| {})
+}
+
+/// [`minimise`], calling `observer` after the initial population and after every generation.
+pub fn minimise_observed<F, R>(
+    cost: F,
+    lo: &[f64],
+    hi: &[f64],
+    cfg: &DeConfig,
+    rng: &mut R,
+    observer: &mut dyn FnMut(&GenerationReport),
+) -> DeResult
+where
+    F: Fn(&[f64]) -> f64 + Sync,
+    R: Rng + ?Sized,
+{
     let d = lo.len();
     let np = cfg.population.max(4);
     let eval = |pop: &[Vec<f64>]| -> Vec<f64> {
@@ -83,7 +112,14 @@ where
         (0..np).map(|_| (0..d).map(|j| lo[j] + uniform(rng) * (hi[j] - lo[j])).collect()).collect();
     let mut costs = eval(&pop);
     let mut evaluations = np;
-    for _ in 0..cfg.generations {
+    let report = |generation: usize, costs: &[f64], evaluations: usize| GenerationReport {
+        generation,
+        generations: cfg.generations,
+        best_cost: costs.iter().copied().fold(f64::INFINITY, f64::min),
+        evaluations,
+    };
+    observer(&report(0, &costs, evaluations));
+    for generation in 1..=cfg.generations {
         let f = cfg.f_range.0 + uniform(rng) * (cfg.f_range.1 - cfg.f_range.0);
         let best = (0..np).min_by(|&a, &b| costs[a].total_cmp(&costs[b])).unwrap_or(0);
         let trials: Vec<Vec<f64>> = (0..np)
@@ -129,6 +165,7 @@ where
                 costs[i] = c;
             }
         }
+        observer(&report(generation, &costs, evaluations));
     }
     let mut order: Vec<usize> = (0..np).collect();
     order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
@@ -151,6 +188,20 @@ mod tests {
             || minimise(rosen, &[-2.0, -2.0], &[2.0, 2.0], &cfg, &mut mrdamp_signal::stream(7, "de-test"));
         let (r1, r2) = (run(), run());
         assert_eq!(r1.members[0], r2.members[0]);
+        // The same on one thread as on the default pool.
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let r3 = pool.install(run);
+        assert_eq!(r1.members, r3.members);
+        let mut seen = Vec::new();
+        minimise_observed(
+            rosen,
+            &[-2.0, -2.0],
+            &[2.0, 2.0],
+            &cfg,
+            &mut mrdamp_signal::stream(7, "de-test"),
+            &mut |g| seen.push(g.generation),
+        );
+        assert_eq!(seen, (0..=200).collect::<Vec<_>>());
         assert!(r1.costs[0] < 1e-6, "{:?}", r1.costs[0]);
         assert!(r1.costs.windows(2).all(|w| w[0] <= w[1]));
     }

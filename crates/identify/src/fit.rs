@@ -55,7 +55,8 @@ pub struct FitConfig {
 
 impl FitConfig {
     /// The defaults for `model`: no hold-out, seed 1, `A = 58`, `n = 2`, no warm-up, a global
-    /// stage of 48 members × 100 generations on the first 4 s, four local starts, `h·λ ≤ 0.5`.
+    /// stage of 48 members × 100 generations on the first 4 s, four local starts, `h·λ ≤ 0.5`,
+    /// local fits ending at a relative cost decrease below 10⁻⁶.
     pub fn new(model: ModelKind) -> Self {
         Self {
             model,
@@ -72,7 +73,10 @@ impl FitConfig {
                 ..DeConfig::default()
             },
             de_duration: 4.0,
-            lm: LmConfig::marquardt(),
+            // A relative cost decrease below 10⁻⁶ ends a local fit: on the whole Dyke record
+            // the fit of the best start lowered its SSR by < 10⁻⁵ (relative) in 55 further
+            // iterations with 10⁻¹⁰, i.e. NRMSE changes below 5·10⁻⁶, at 13 replays each.
+            lm: LmConfig { ftol: 1e-6, ..LmConfig::marquardt() },
             jacobian_step: 1e-6,
             starts: 4,
             h_lambda: 0.5,

@@ -256,3 +256,39 @@ fn check_len(a: usize, b: usize, c: usize) -> Result<(), Error> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stop_reasons_load_by_name_and_from_older_prose() {
+        let stage = |stop: &str| {
+            let text = format!(
+                r#"{{"mode":"parallel","segment":20,"iterations":3,"stop":"{stop}","train_mse":0.1,"validation_mse":null}}"#
+            );
+            serde_json::from_str::<StageSummary>(&text).map(|s| s.stop)
+        };
+        assert_eq!(stage("iteration cap").unwrap(), TerminationReason::IterationCap);
+        assert_eq!(
+            stage("validation error rose 21 times (early stop)").unwrap(),
+            TerminationReason::EarlyStop
+        );
+        assert_eq!(stage("mu 1.0e10 above mu_max").unwrap(), TerminationReason::DampingLimit);
+        assert_eq!(stage("early-stop").unwrap(), TerminationReason::EarlyStop);
+        assert!(stage("gave up").is_err());
+        let s = StageSummary {
+            mode: "parallel".into(),
+            segment: 20,
+            iterations: 3,
+            stop: TerminationReason::SmallGradient,
+            train_mse: 0.1,
+            validation_mse: None,
+            log: vec![],
+        };
+        let json = serde_json::to_string(&s).unwrap();
+        assert!(json.contains(r#""stop":"small-gradient""#), "{json}");
+        assert_eq!(serde_json::from_str::<StageSummary>(&json).unwrap(), s);
+    }
+}

@@ -87,7 +87,7 @@ pub struct TrainConfig {
     /// It decides whether an RNN survives free run. With little noise (0.02) the
     /// teacher-forced fit leans on its own past outputs (a smooth signal is best predicted
     /// by extrapolating it), which is a marginally unstable recurrence: on the Table 5.1
-    /// record the inverse RNN's closed-loop stages then stalled (μ above `mu_max`) with a
+    /// record the inverse RNN's closed-loop stages then stalled (μ above `damping_max`) with a
     /// hold-out free-run MSE of 0.22, and its two-step force error was 15–55 %. With 0.3
     /// the fit must use the exogenous inputs, the closed-loop stages converge (hold-out
     /// MSE 0.0044) and the two-step force error is 2–8 %; the direct RNN's hold-out MSE

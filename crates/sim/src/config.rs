@@ -3,8 +3,7 @@
 use mrdamp_core::{Error, ensure_positive};
 use serde::{Deserialize, Serialize};
 
-/// The classical RK4 stability limit on the real axis is `h·λ ≈ 2.785`; we keep a margin.
-pub const RK4_STABILITY: f64 = 2.5;
+use crate::integrate;
 
 /// Settings of one simulation run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -63,21 +62,10 @@ impl SimConfig {
     }
 
     /// Checks that the sub-step is stable for a system whose fastest rate is `rate` (s⁻¹):
-    /// `(dt/substeps)·rate ≤ 2.5`. The error names `substeps` and the smallest valid value.
+    /// `(dt/substeps)·rate ≤` [`integrate::RK4_STABILITY`]. The error names `substeps` and
+    /// the smallest valid value.
     pub fn check_stability(&self, rate: f64) -> Result<(), Error> {
-        if rate.is_finite() && self.step() * rate > RK4_STABILITY {
-            let min = (self.dt * rate / RK4_STABILITY).ceil();
-            return Err(Error::invalid(
-                "substeps",
-                self.substeps,
-                format!(
-                    "the sub-step {:.3e} s is too coarse for stability (fastest rate {rate:.0} 1/s); with dt = {} s use substeps >= {min}",
-                    self.step(),
-                    self.dt
-                ),
-            ));
-        }
-        Ok(())
+        integrate::check_stability(self.dt, self.substeps, rate)
     }
 }
 

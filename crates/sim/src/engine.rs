@@ -5,7 +5,7 @@ use mrdamp_core::{
     SystemController,
 };
 
-use crate::config::RK4_STABILITY;
+use crate::integrate::{self, Node};
 use crate::{Record, SimConfig};
 
 /// The most sub-steps one sample is ever cut into.
@@ -55,11 +55,11 @@ impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController> Clo
         let e0 = self.road.excitation(t);
         let em = self.road.excitation(t + 0.5 * h);
         let e1 = self.road.excitation(t + h);
-        let k1 = self.derivative(y, &e0, t, v);
-        let k2 = self.derivative(&y.add_scaled(0.5 * h, &k1), &em, t + 0.5 * h, v);
-        let k3 = self.derivative(&y.add_scaled(0.5 * h, &k2), &em, t + 0.5 * h, v);
-        let k4 = self.derivative(&y.add_scaled(h, &k3), &e1, t + h, v);
-        y.add_scaled(h / 6.0, &k1).add_scaled(h / 3.0, &k2).add_scaled(h / 3.0, &k3).add_scaled(h / 6.0, &k4)
+        integrate::rk4(y, h, |node, y| match node {
+            Node::Start => self.derivative(y, &e0, t, v),
+            Node::Middle => self.derivative(y, &em, t + 0.5 * h, v),
+            Node::End => self.derivative(y, &e1, t + h, v),
+        })
     }
 
     fn state_name(&self, i: usize) -> String {
@@ -150,7 +150,7 @@ where
         // stays stable. The choice depends only on the state, so runs stay deterministic.
         let speed = 2.0 * kin.xdot.abs() + 0.1;
         let rate = plant_rate.max(lp.damper.max_rate(speed));
-        let m = cfg.substeps.max(((dt * rate / RK4_STABILITY).ceil() as usize).min(MAX_SUBSTEPS));
+        let m = integrate::stable_substeps(dt, rate, cfg.substeps, MAX_SUBSTEPS);
         let hm = dt / m as f64;
         for j in 0..m {
             y = lp.rk4(&y, t + j as f64 * hm, hm, v_held);

@@ -3,8 +3,11 @@
 
 mod config;
 mod engine;
+pub mod integrate;
+pub mod prescribed;
 mod record;
 
 pub use config::SimConfig;
 pub use engine::{ClosedLoop, simulate};
+pub use prescribed::Sine;
 pub use record::Record;

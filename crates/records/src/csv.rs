@@ -1,0 +1,273 @@
+//! Reading and writing records as CSV text.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use mrdamp_core::Error;
+
+use crate::record::{DamperRecord, differentiate};
+use crate::units::{ColumnMap, ColumnSpec};
+
+/// A channel of a record, as a CSV column written by [`to_csv`] (SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Channel {
+    /// `t` (s).
+    Time,
+    /// `x` (m).
+    Displacement,
+    /// `xdot` (m/s).
+    Velocity,
+    /// `voltage` (V).
+    Voltage,
+    /// `force` (N).
+    Force,
+    /// `temperature` (°C).
+    Temperature,
+}
+
+impl Channel {
+    /// The SI header name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Time => "t",
+            Self::Displacement => "x",
+            Self::Velocity => "xdot",
+            Self::Voltage => "voltage",
+            Self::Force => "force",
+            Self::Temperature => "temperature",
+        }
+    }
+
+    /// The SI unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Time => "s",
+            Self::Displacement => "m",
+            Self::Velocity => "m/s",
+            Self::Voltage => "V",
+            Self::Force => "N",
+            Self::Temperature => "degC",
+        }
+    }
+}
+
+/// The record's `channels` as CSV text (header of SI names, then one row per sample), with
+/// Rust's shortest round-trip number formatting: the bytes are a deterministic function of
+/// the values, and [`parse_csv`] reads every value back bit for bit.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] when [`Channel::Temperature`] is asked of a record without a
+/// temperature channel.
+pub fn to_csv(record: &DamperRecord, channels: &[Channel]) -> Result<String, Error> {
+    let temperature = record.temperature.as_deref();
+    if channels.contains(&Channel::Temperature) && temperature.is_none() {
+        return Err(Error::invalid("channels", "temperature", "the record has no temperature channel"));
+    }
+    let names: Vec<&str> = channels.iter().map(|c| c.name()).collect();
+    let mut s = String::with_capacity(16 * channels.len() * (record.len() + 1));
+    s.push_str(&names.join(","));
+    s.push('\n');
+    for k in 0..record.len() {
+        for (i, c) in channels.iter().enumerate() {
+            let v = match c {
+                Channel::Time => record.time(k),
+                Channel::Displacement => record.x[k],
+                Channel::Velocity => record.xdot[k],
+                Channel::Voltage => record.voltage[k],
+                Channel::Force => record.force[k],
+                Channel::Temperature => temperature.map_or(f64::NAN, |t| t[k]),
+            };
+            // Writing to a String cannot fail.
+            let _ = if i == 0 { write!(s, "{v}") } else { write!(s, ",{v}") };
+        }
+        s.push('\n');
+    }
+    Ok(s)
+}
+
+/// The columns of a parsed file, before the time base is settled.
+struct Table {
+    t: Vec<f64>,
+    channels: DamperRecord,
+    has_velocity: bool,
+    rate: Option<f64>,
+}
+
+/// The index of the first of `spec`'s names in the header.
+fn find(header: &[&str], spec: &ColumnSpec) -> Option<usize> {
+    spec.names.iter().find_map(|n| header.iter().position(|h| h == n))
+}
+
+/// Parses the header and rows; `uniform` asks that `t` be uniformly spaced (unless the map
+/// names a rate column present in the file).
+fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Result<Table, Error> {
+    let err = |line: usize, msg: String| Error::data(source, format!("line {line}: {msg}"));
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let Some((header_line, header_text)) = lines.next() else {
+        let names = map.required_names().join(",");
+        return Err(Error::data(source, format!("empty file: expected a header row such as `{names}`")));
+    };
+    let header: Vec<&str> = header_text.split(',').map(|h| h.trim().trim_matches('"')).collect();
+    let need = |spec: &ColumnSpec| {
+        find(&header, spec).ok_or_else(|| {
+            err(header_line, format!("header is `{header_text}`: missing column {}", spec.names.join(" or ")))
+        })
+    };
+    let (it, ix, iv, iforce) =
+        (need(&map.time)?, need(&map.displacement)?, need(&map.voltage)?, need(&map.force)?);
+    let ixd = map.velocity.as_ref().and_then(|s| find(&header, s));
+    let itemp = map.temperature.as_ref().and_then(|s| find(&header, s));
+    let irate = map.rate.as_ref().and_then(|r| header.iter().position(|h| h == r));
+    let scale = |s: &Option<ColumnSpec>| s.as_ref().map_or(1.0, |s| s.scale);
+    let columns: Vec<(usize, f64)> = [
+        (Some(it), map.time.scale),
+        (Some(ix), map.displacement.scale),
+        (ixd, scale(&map.velocity)),
+        (Some(iv), map.voltage.scale),
+        (Some(iforce), map.force.scale),
+        (itemp, scale(&map.temperature)),
+    ]
+    .into_iter()
+    .filter_map(|(i, s)| i.map(|i| (i, s)))
+    .collect();
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
+    let mut rate = None;
+    let mut first_row = true;
+    for (line, l) in lines {
+        let fields: Vec<&str> = l.split(',').map(|f| f.trim().trim_matches('"')).collect();
+        if fields.len() != header.len() {
+            return Err(err(
+                line,
+                format!("{} fields, expected {} (`{header_text}`)", fields.len(), header.len()),
+            ));
+        }
+        for (c, &(j, s)) in cols.iter_mut().zip(&columns) {
+            let f = fields[j];
+            let value: f64 = f.parse().map_err(|_| {
+                err(line, format!("column {} (`{}`): `{f}` is not a number", j + 1, header[j]))
+            })?;
+            if !value.is_finite() {
+                return Err(err(line, format!("column {} (`{}`): {value} is not finite", j + 1, header[j])));
+            }
+            c.push(value * s);
+        }
+        if let (Some(j), true) = (irate, first_row) {
+            rate = fields[j].parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
+        }
+        first_row = false;
+        check_time(&cols[0], uniform && rate.is_none())
+            .map_err(|m| err(line, format!("column {} (`{}`): {m}", it + 1, header[it])))?;
+    }
+    let n = cols[0].len();
+    if n < 2 {
+        return Err(Error::data(source, format!("{n} data rows, expected at least 2")));
+    }
+    let mut it = cols.into_iter();
+    let mut next = || it.next().unwrap_or_default();
+    let t = next();
+    let x = next();
+    let xdot = if ixd.is_some() { next() } else { vec![0.0; n] };
+    let (voltage, force) = (next(), next());
+    let temperature = itemp.map(|_| next());
+    let channels =
+        DamperRecord { dt: 1.0, t0: t[0], x, xdot, voltage, force, temperature, ..Default::default() };
+    Ok(Table { t, channels, has_velocity: ixd.is_some(), rate })
+}
+
+/// Checks the newest time: increasing, and with `uniform` on the spacing of the first two
+/// (within 0.1 % of the interval).
+fn check_time(t: &[f64], uniform: bool) -> Result<(), String> {
+    let k = t.len() - 1;
+    if k == 0 {
+        return Ok(());
+    }
+    if t[k] <= t[k - 1] {
+        return Err(format!("{} does not increase from {}", t[k], t[k - 1]));
+    }
+    let dt = t[1] - t[0];
+    let expected = t[0] + k as f64 * dt;
+    if uniform && (t[k] - expected).abs() > 1e-3 * dt {
+        return Err(format!("{} breaks the uniform spacing {dt} s (expected {expected})", t[k]));
+    }
+    Ok(())
+}
+
+/// Parses a record from CSV text in the layout `map`; `source` names it in errors.
+///
+/// Columns are found by header name (quotes around names and cells are ignored, a UTF-8 BOM,
+/// CRLF line ends, blank lines and `#` comment lines are accepted); every row must have as
+/// many fields as the header, and every used cell must be a finite number. The sample
+/// interval is `1/rate` when the map's rate column holds a value on the first row (then `t`
+/// need only increase), otherwise `t` must be uniformly spaced (within 0.1 % of the first
+/// interval) and the interval is its mean spacing (the first spacing when the two agree to
+/// 10⁻⁹, so that `t_k = k·dt` written by [`to_csv`] reads back exactly). Without a velocity
+/// column the velocity is [`differentiate`]d from `x`. At least 2 data rows.
+///
+/// # Errors
+/// [`Error::Data`] naming the source and the line (and the column, by number and name).
+pub fn parse_csv(text: &str, source: &str, map: &ColumnMap) -> Result<DamperRecord, Error> {
+    let Table { t, channels, has_velocity, rate } = parse_table(text, source, map, true)?;
+    let n = t.len();
+    let dt = match rate {
+        Some(r) => 1.0 / r,
+        None => {
+            let mean = (t[n - 1] - t[0]) / (n - 1) as f64;
+            let first = t[1] - t[0];
+            if (first - mean).abs() <= 1e-9 * mean { first } else { mean }
+        }
+    };
+    let xdot = has_velocity.then_some(channels.xdot);
+    let rec = DamperRecord::new(dt, t[0], channels.x, xdot, channels.voltage, channels.force)
+        .map_err(|e| Error::data(source, e.to_string()))?;
+    match channels.temperature {
+        Some(temp) => rec.with_temperature(temp).map_err(|e| Error::data(source, e.to_string())),
+        None => Ok(rec),
+    }
+}
+
+/// [`parse_csv`] for a file whose time stamps need not be uniform: the channels are
+/// resampled by linear interpolation onto `t[0] + k·dt` (`dt` in s) first. Without a
+/// velocity column the velocity is differentiated from the resampled `x`.
+///
+/// # Errors
+/// As [`parse_csv`], and [`Error::Data`] for a `dt` that is not positive.
+pub fn parse_csv_resampled(
+    text: &str,
+    source: &str,
+    map: &ColumnMap,
+    dt: f64,
+) -> Result<DamperRecord, Error> {
+    let Table { t, channels, has_velocity, .. } = parse_table(text, source, map, false)?;
+    let mut rec =
+        DamperRecord::resample(&t, &channels, dt).map_err(|e| Error::data(source, e.to_string()))?;
+    if !has_velocity {
+        rec.xdot = differentiate(&rec.x, dt);
+    }
+    Ok(rec)
+}
+
+fn read_text(path: &Path) -> Result<String, Error> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))
+}
+
+/// Reads a record file; see [`parse_csv`].
+///
+/// # Errors
+/// [`Error::Data`] naming the file when it cannot be read or is malformed.
+pub fn read_csv(path: &Path, map: &ColumnMap) -> Result<DamperRecord, Error> {
+    parse_csv(&read_text(path)?, &path.display().to_string(), map)
+}
+
+/// Reads a record file and resamples it; see [`parse_csv_resampled`].
+///
+/// # Errors
+/// [`Error::Data`] naming the file when it cannot be read or is malformed.
+pub fn read_csv_resampled(path: &Path, map: &ColumnMap, dt: f64) -> Result<DamperRecord, Error> {
+    parse_csv_resampled(&read_text(path)?, &path.display().to_string(), map, dt)
+}

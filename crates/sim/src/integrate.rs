@@ -1,0 +1,106 @@
+//! The one integrator of mrdamp: a classical Runge–Kutta (RK4) step and the one rule that
+//! cuts a sample interval into stable sub-steps.
+
+use mrdamp_core::{Error, StateVector};
+
+/// The `h·λ` every sub-step keeps below for stability: the classical RK4 stability limit on
+/// the real axis is `h·λ ≈ 2.785`; we keep a margin.
+pub const RK4_STABILITY: f64 = 2.5;
+
+/// Where in a step of length `h` a derivative is evaluated: the three distinct times of
+/// classical RK4 (`t`, `t + h/2` twice, `t + h`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Node {
+    /// The start of the step, `t`.
+    Start,
+    /// The middle, `t + h/2` (stages 2 and 3).
+    Middle,
+    /// The end, `t + h`.
+    End,
+}
+
+/// One classical RK4 step of length `h` (s) of the state `y`; `derivative(node, y)` gives
+/// `dy/dt` at the state `y` at the step's `node`. Inputs that vary with time (an
+/// excitation, a prescribed motion) are looked up by `node`; inputs held over the step (a
+/// command voltage) are captured by the closure.
+#[inline(always)]
+pub fn rk4<S: StateVector>(y: &S, h: f64, mut derivative: impl FnMut(Node, &S) -> S) -> S {
+    let k1 = derivative(Node::Start, y);
+    let k2 = derivative(Node::Middle, &y.add_scaled(0.5 * h, &k1));
+    let k3 = derivative(Node::Middle, &y.add_scaled(0.5 * h, &k2));
+    let k4 = derivative(Node::End, &y.add_scaled(h, &k3));
+    y.add_scaled(h / 6.0, &k1).add_scaled(h / 3.0, &k2).add_scaled(h / 3.0, &k3).add_scaled(h / 6.0, &k4)
+}
+
+/// The sub-steps per sample interval `dt` (s) that keep `h·rate ≤ h_lambda` for a system
+/// whose fastest linear rate is `rate` (s⁻¹): `⌈dt·rate/h_lambda⌉`, at least `min` (the
+/// floor wins over `max`) and at most `max`; `max` when the count is not finite.
+///
+/// [`RK4_STABILITY`] as `h_lambda` is the stability rule ([`stable_substeps`]); a smaller
+/// `h_lambda` is an accuracy target.
+pub fn substeps(dt: f64, rate: f64, h_lambda: f64, min: usize, max: usize) -> usize {
+    let n = (dt * rate / h_lambda).ceil();
+    let n = if n.is_finite() { n.max(0.0) as usize } else { max };
+    n.min(max).max(min)
+}
+
+/// [`substeps`] with the stability rule `h·rate ≤` [`RK4_STABILITY`].
+pub fn stable_substeps(dt: f64, rate: f64, min: usize, max: usize) -> usize {
+    substeps(dt, rate, RK4_STABILITY, min, max)
+}
+
+/// Checks that `substeps` sub-steps per interval `dt` (s) are stable for a system whose
+/// fastest rate is `rate` (s⁻¹): `(dt/substeps)·rate ≤` [`RK4_STABILITY`].
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming `substeps` and the smallest stable value.
+pub fn check_stability(dt: f64, substeps: usize, rate: f64) -> Result<(), Error> {
+    let step = dt / substeps as f64;
+    if rate.is_finite() && step * rate > RK4_STABILITY {
+        let min = stable_substeps(dt, rate, 1, usize::MAX);
+        return Err(Error::invalid(
+            "substeps",
+            substeps,
+            format!(
+                "the sub-step {step:.3e} s is too coarse for the fastest rate {rate:.0} 1/s \
+                 (h·rate <= {RK4_STABILITY}); with dt = {dt} s use substeps >= {min}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rk4_is_fourth_order_on_exponential_decay() {
+        // y' = −y: one step of h gives the Taylor series of e^{−h} to h⁴/24.
+        let h = 0.1;
+        let y = rk4(&[1.0], h, |_, y| [-y[0]]);
+        let taylor = 1.0 - h + h * h / 2.0 - h.powi(3) / 6.0 + h.powi(4) / 24.0;
+        assert!((y[0] - taylor).abs() < 1e-15, "{}", y[0]);
+        // A time-varying input by node: y' = t on [0, 1] integrates exactly to 1/2.
+        let y = rk4(&[0.0], 1.0, |n, _| match n {
+            Node::Start => [0.0],
+            Node::Middle => [0.5],
+            Node::End => [1.0],
+        });
+        assert!((y[0] - 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn substep_rule_has_floor_and_ceiling() {
+        assert_eq!(stable_substeps(1e-3, 20_000.0, 1, 100), 8);
+        assert_eq!(stable_substeps(1e-3, 20_000.0, 10, 100), 10);
+        assert_eq!(stable_substeps(1e-3, 2e9, 1, 100), 100);
+        assert_eq!(stable_substeps(1e-3, f64::INFINITY, 1, 100), 100);
+        assert_eq!(substeps(1e-3, 1000.0, 0.5, 4, 200), 4);
+        assert_eq!(substeps(1e-3, 10_000.0, 0.5, 4, 200), 20);
+        assert!(check_stability(1e-3, 8, 20_000.0).is_ok());
+        let e = check_stability(1e-3, 1, 20_000.0).unwrap_err().to_string();
+        assert!(e.starts_with("substeps = 1") && e.contains("substeps >= 8"), "{e}");
+    }
+}

@@ -2,6 +2,7 @@
 
 use mrdamp_bouc_wen::{ModifiedBoucWen, ModifiedBoucWenParams};
 use mrdamp_core::{Damper, DamperKinematics};
+use mrdamp_sim::prescribed::advance;
 use proptest::prelude::*;
 
 fn params() -> impl Strategy<Value = ModifiedBoucWenParams> {
@@ -49,7 +50,7 @@ proptest! {
         let mut s = [0.0, z0 * bound, 0.0];
         let mut t = 0.0;
         for _ in 0..20_000 {
-            s = d.rk4_step(&s, [kin(t), kin(t + 0.5 * h), kin(t + h)], v, h);
+            s = advance(&d, &s, v, h, 1, |theta| kin(t + theta));
             t += h;
             let f = d.force(&s, kin(t), v);
             prop_assert!(f.is_finite(), "force {f} at t = {t}");

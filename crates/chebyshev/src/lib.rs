@@ -14,7 +14,7 @@ pub use basis::{basis, chebyshev_t, clenshaw};
 pub use lsq::fit_least_squares;
 pub use quadrature::{Grid, gauss_chebyshev_nodes};
 pub use range::Range;
-pub use record::{SineTest, TestRecord, run_prescribed};
+pub use record::{SineTest, run_prescribed};
 pub use series::{ChebyshevSeries, Evaluator, MAX_TERMS};
 pub use surface::{Surface, SurfacePoint};
 pub use weave::{

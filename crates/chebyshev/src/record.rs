@@ -1,53 +1,12 @@
-//! Sampled test records and the ideal prescribed-motion test of a damper model.
+//! The ideal prescribed-motion test of a damper model (records are
+//! [`mrdamp_records::DamperRecord`]s).
 
-use std::f64::consts::PI;
-
-use mrdamp_core::{Damper, DamperKinematics, Error, Result, StateVector, ensure_positive};
+use mrdamp_core::{Damper, Error, Result, ensure_positive};
+use mrdamp_records::DamperRecord;
+use mrdamp_sim::Sine;
+use mrdamp_sim::integrate::stable_substeps;
+use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, Trajectory, drive};
 use serde::{Deserialize, Serialize};
-
-/// One sampled test at interval `dt`: displacement (m), velocity (m/s), command voltage (V)
-/// and force (N) at `t_k = k·dt`, `k = 0 … len − 1`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct TestRecord {
-    /// Sample interval (s).
-    pub dt: f64,
-    /// Displacement (m).
-    pub x: Vec<f64>,
-    /// Velocity (m/s).
-    pub v: Vec<f64>,
-    /// Command voltage (V).
-    pub voltage: Vec<f64>,
-    /// Force (N), positive resisting extension.
-    pub force: Vec<f64>,
-}
-
-impl TestRecord {
-    /// Number of samples.
-    pub fn len(&self) -> usize {
-        self.force.len()
-    }
-
-    /// True when the record holds no sample.
-    pub fn is_empty(&self) -> bool {
-        self.force.is_empty()
-    }
-
-    /// Checks that the four signals have one length and `dt > 0`.
-    pub fn validate(&self) -> Result<()> {
-        ensure_positive("dt", self.dt, "s")?;
-        let n = self.force.len();
-        for (name, len) in [("x", self.x.len()), ("v", self.v.len()), ("voltage", self.voltage.len())] {
-            if len != n {
-                return Err(Error::invalid(
-                    format!("{name}.len"),
-                    len,
-                    format!("must equal force.len = {n}"),
-                ));
-            }
-        }
-        Ok(())
-    }
-}
 
 /// A prescribed sinusoidal test at constant voltage (a row of Table 4.2 or 4.3):
 /// `x(t) = A·sin(2π f t)`, `v = const`, over `duration`.
@@ -72,16 +31,20 @@ impl SineTest {
         mrdamp_core::ensure_non_negative("voltage", self.voltage, "V")
     }
 
+    /// The prescribed displacement `A·sin(2π f t)`.
+    pub fn sine(&self) -> Sine {
+        Sine { amplitude: self.amplitude, frequency: self.frequency }
+    }
+
     /// Displacement (m) and velocity (m/s) at time `t` (s).
     #[inline]
     pub fn motion(&self, t: f64) -> (f64, f64) {
-        let w = 2.0 * PI * self.frequency;
-        (self.amplitude * (w * t).sin(), self.amplitude * w * (w * t).cos())
+        self.sine().at(t)
     }
 
     /// Peak velocity `2π f A` (m/s).
     pub fn peak_velocity(&self) -> f64 {
-        2.0 * PI * self.frequency * self.amplitude
+        self.sine().peak_velocity()
     }
 
     /// Number of samples at interval `dt` (s): `round(duration/dt) + 1`, both ends included.
@@ -91,33 +54,34 @@ impl SineTest {
 
     /// The ideal (noise-free) test of `damper` at sample interval `dt` (s); see
     /// [`run_prescribed`].
-    pub fn run<D: Damper>(&self, damper: &D, dt: f64) -> Result<TestRecord> {
+    pub fn run<D: Damper>(&self, damper: &D, dt: f64) -> Result<DamperRecord> {
         self.validate()?;
         ensure_positive("dt", dt, "s")?;
         let voltage = vec![self.voltage; self.samples(dt)];
-        run_prescribed(damper, |t| self.motion(t), &voltage, dt, self.peak_velocity())
+        run_prescribed(damper, self.sine(), &voltage, dt, self.peak_velocity())
     }
 }
 
 /// The ideal prescribed-motion test: the damper's ends follow `motion(t) = (x, ẋ)` exactly
 /// (m, m/s), the command voltage `voltage[k]` (V) is held over `[t_k, t_{k+1})` (zero-order
-/// hold, as the rig's driver), and the force is sampled without noise at `t_k = k·dt`.
+/// hold, as the rig's driver), and the force is sampled without noise at `t_k = k·dt`
+/// ([`mrdamp_sim::prescribed::drive`]).
 ///
 /// The damper starts at rest at `x(0)` with its voltage filter settled at `voltage[0]`
 /// (the coil is energised before the motion starts). States are integrated by classical RK4
-/// with `max(10, ⌈dt·rate/2⌉)` sub-steps per sample, `rate` being the damper's
-/// [`Damper::max_rate`] at `max_speed` (m/s), so each step stays inside RK4's stability limit.
+/// with the stability rule [`mrdamp_sim::integrate::stable_substeps`] (at least 10 sub-steps
+/// per sample) for the damper's [`Damper::max_rate`] at `max_speed` (m/s).
 ///
 /// # Errors
-/// When `dt` or `max_speed` is not positive, `voltage` is empty or not finite, or a state
-/// becomes non-finite.
+/// When `dt` or `max_speed` is not positive, `voltage` has fewer than 2 samples or is not
+/// finite, or the force or a state becomes non-finite.
 pub fn run_prescribed<D: Damper>(
     damper: &D,
-    motion: impl Fn(f64) -> (f64, f64),
+    motion: impl Trajectory,
     voltage: &[f64],
     dt: f64,
     max_speed: f64,
-) -> Result<TestRecord> {
+) -> Result<DamperRecord> {
     ensure_positive("dt", dt, "s")?;
     ensure_positive("max_speed", max_speed, "m/s")?;
     if voltage.is_empty() {
@@ -126,46 +90,13 @@ pub fn run_prescribed<D: Damper>(
     if let Some(i) = voltage.iter().position(|v| !v.is_finite()) {
         return Err(Error::invalid(format!("voltage[{i}]"), voltage[i], "must be finite (V)"));
     }
-    let rate = damper.max_rate(max_speed);
-    let substeps = ((dt * rate / 2.0).ceil() as usize).clamp(10, 100_000);
-    let h = dt / substeps as f64;
-    let n = voltage.len();
-    let kin = |t: f64| {
-        let (x, xdot) = motion(t);
-        DamperKinematics { x, xdot }
-    };
-    let mut s = damper.rest_state(motion(0.0).0, voltage[0]);
-    let mut rec = TestRecord {
-        dt,
-        x: Vec::with_capacity(n),
-        v: Vec::with_capacity(n),
-        voltage: voltage.to_vec(),
-        force: Vec::with_capacity(n),
-    };
-    for (k, &u) in voltage.iter().enumerate() {
-        let t = k as f64 * dt;
-        let kt = kin(t);
-        rec.x.push(kt.x);
-        rec.v.push(kt.xdot);
-        let f = damper.force(&s, kt, u);
-        if !f.is_finite() {
-            return Err(Error::Diverged { time: t, state: "force".into(), value: f });
-        }
-        rec.force.push(f);
-        if k + 1 == n {
-            break;
-        }
-        for j in 0..substeps {
-            let t0 = t + j as f64 * h;
-            s = damper.rk4_step(&s, [kin(t0), kin(t0 + 0.5 * h), kin(t0 + h)], u, h);
-        }
-        if let Some(i) = (0..D::State::LEN).find(|&i| !s.get(i).is_finite()) {
-            let name =
-                damper.state_names().get(i).map_or_else(|| format!("state[{i}]"), |n| (*n).to_string());
-            return Err(Error::Diverged { time: t + dt, state: name, value: s.get(i) });
-        }
-    }
-    Ok(rec)
+    let substeps = stable_substeps(dt, damper.max_rate(max_speed), 10, 100_000);
+    let motion = Analytic { trajectory: motion, t0: 0.0, dt };
+    let s0 = damper.rest_state(motion.sample(0).x, voltage[0]);
+    let settings = DriveSettings { t0: 0.0, dt, substeps, divergence_limit: f64::INFINITY };
+    let force = drive(damper, &motion, voltage, settings, s0)?.force;
+    let (x, xdot) = (0..voltage.len()).map(|k| motion.sample(k)).map(|q| (q.x, q.xdot)).unzip();
+    DamperRecord::new(dt, 0.0, x, Some(xdot), voltage.to_vec(), force)
 }
 
 #[cfg(test)]

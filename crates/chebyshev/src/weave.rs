@@ -4,7 +4,9 @@
 use mrdamp_core::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::{ChebyshevSeries, Grid, Range, SineTest, Surface, SurfacePoint, TestRecord};
+use mrdamp_records::DamperRecord;
+
+use crate::{ChebyshevSeries, Grid, Range, SineTest, Surface, SurfacePoint};
 
 /// Frequency of the amplitude families, `A sin(4πt)` (Hz).
 pub const FAMILY_FREQUENCY: f64 = 2.0;
@@ -120,7 +122,7 @@ pub struct WovenFit {
 
 /// Builds one constant-voltage surface from every sample after `settle` of `records`.
 pub fn weave_surface(
-    records: &[&TestRecord],
+    records: &[&DamperRecord],
     x_range: Range,
     v_range: Range,
     settle: f64,
@@ -129,7 +131,7 @@ pub fn weave_surface(
     for r in records {
         r.validate()?;
         let skip = (settle / r.dt).round() as usize;
-        pts.extend((skip..r.len()).map(|k| SurfacePoint { x: r.x[k], v: r.v[k], force: r.force[k] }));
+        pts.extend((skip..r.len()).map(|k| SurfacePoint { x: r.x[k], v: r.xdot[k], force: r.force[k] }));
     }
     Surface::new(&pts, x_range, v_range)
 }
@@ -144,7 +146,7 @@ pub fn weave_surface(
 /// # Errors
 /// When a record is inconsistent or not at constant voltage, a surface is degenerate, 3-D
 /// has fewer than two voltages, or `terms` exceeds the grid.
-pub fn weave_fit(records: &[TestRecord], cfg: &WeaveConfig, terms: &[usize]) -> Result<WovenFit> {
+pub fn weave_fit(records: &[DamperRecord], cfg: &WeaveConfig, terms: &[usize]) -> Result<WovenFit> {
     let grid = Grid::new(cfg.ranges.clone(), cfg.points.clone())?;
     mrdamp_core::ensure_non_negative("settle", cfg.settle, "s")?;
     let (xs, vs) = (grid.physical_nodes(0), grid.physical_nodes(1));
@@ -190,10 +192,10 @@ pub fn weave_fit(records: &[TestRecord], cfg: &WeaveConfig, terms: &[usize]) -> 
     Ok(WovenFit { grid, grid_forces, outside_hull, series })
 }
 
-type Levels<'a> = Vec<(f64, Vec<&'a TestRecord>)>;
+type Levels<'a> = Vec<(f64, Vec<&'a DamperRecord>)>;
 
 /// The records grouped by their (constant) voltage, ascending.
-fn voltage_levels(records: &[TestRecord]) -> Result<Levels<'_>> {
+fn voltage_levels(records: &[DamperRecord]) -> Result<Levels<'_>> {
     let mut levels: Levels<'_> = Vec::new();
     for (i, r) in records.iter().enumerate() {
         r.validate()?;
@@ -257,14 +259,14 @@ mod tests {
         assert!(DataSet::Set2 { amplitude: -1.0 }.validate().is_err());
     }
 
-    fn planar_record(voltage: f64, a: f64) -> TestRecord {
+    fn planar_record(voltage: f64, a: f64) -> DamperRecord {
         // A loop x = a sin θ, v = 10 a cos θ with the planar force 1000 x + 50 v + 100 voltage.
         let n = 400;
         let th: Vec<f64> = (0..n).map(|k| k as f64 * std::f64::consts::TAU / n as f64).collect();
         let x: Vec<f64> = th.iter().map(|t| a * t.sin()).collect();
         let v: Vec<f64> = th.iter().map(|t| 10.0 * a * t.cos()).collect();
         let force = x.iter().zip(&v).map(|(x, v)| 1000.0 * x + 50.0 * v + 100.0 * voltage).collect();
-        TestRecord { dt: 1e-3, x, v, voltage: vec![voltage; n], force }
+        DamperRecord::new(1e-3, 0.0, x, Some(v), vec![voltage; n], force).unwrap()
     }
 
     #[test]
@@ -272,7 +274,7 @@ mod tests {
         // A force linear in x, v and voltage is reproduced exactly by linear interpolation in
         // (x, v) and in voltage, inside the hull; the corners outside the hull break linearity,
         // so only hull-interior points are compared, to round-off.
-        let recs: Vec<TestRecord> = [1.0, 2.0, 4.0]
+        let recs: Vec<DamperRecord> = [1.0, 2.0, 4.0]
             .iter()
             .flat_map(|&u| (1..=10).map(move |i| planar_record(u, 0.001 * f64::from(i))))
             .collect();

@@ -58,19 +58,6 @@ pub trait Damper {
         0.0
     }
 
-    /// One classical Runge–Kutta (RK4) step of length `h` (s) of the internal state `s` under
-    /// prescribed motion: `k` holds the kinematics at the start, the middle and the end of the
-    /// step, `v` (V) is held. Used wherever a damper is driven by a known displacement (rig,
-    /// record generation, replay) rather than by a plant.
-    #[inline]
-    fn rk4_step(&self, s: &Self::State, k: [DamperKinematics; 3], v: f64, h: f64) -> Self::State {
-        let d1 = self.evaluate(s, k[0], v).derivative;
-        let d2 = self.evaluate(&s.add_scaled(0.5 * h, &d1), k[1], v).derivative;
-        let d3 = self.evaluate(&s.add_scaled(0.5 * h, &d2), k[1], v).derivative;
-        let d4 = self.evaluate(&s.add_scaled(h, &d3), k[2], v).derivative;
-        s.add_scaled(h / 6.0, &d1).add_scaled(h / 3.0, &d2).add_scaled(h / 3.0, &d3).add_scaled(h / 6.0, &d4)
-    }
-
     /// Called once per controller sample with the sampled kinematics and the held voltage;
     /// discrete-time models update here. The default does nothing.
     fn on_sample(&mut self, s: &mut Self::State, k: DamperKinematics, v: f64) {

@@ -17,7 +17,7 @@ use mrdamp_core::{Error, Result};
 use mrdamp_signal::{nrmse, rms};
 use serde::{Deserialize, Serialize};
 
-pub use dyke::{DykeConfig, DykeFit, DykeRecord, fit_dyke, read_dyke, split_dyke};
+pub use dyke::{DykeConfig, DykeFit, fit_dyke, read_dyke, split_dyke};
 pub use mrdamp_chebyshev::{ChebyshevSeries, DataSet};
 pub use programs::{Acquisition, Sine, Source, ValidationProgram};
 
@@ -217,9 +217,9 @@ pub fn validate(
     let predicted: Vec<f64> = (0..rec.len())
         .map(|k| {
             if fit.series.dim() == 2 {
-                e.eval2(rec.x[k], rec.v[k])
+                e.eval2(rec.x[k], rec.xdot[k])
             } else {
-                e.eval3(rec.x[k], rec.v[k], rec.voltage[k])
+                e.eval3(rec.x[k], rec.xdot[k], rec.voltage[k])
             }
         })
         .collect();
@@ -229,7 +229,7 @@ pub fn validate(
         ValidationTrace {
             dt: rec.dt,
             x: rec.x,
-            v: rec.v,
+            v: rec.xdot,
             voltage: rec.voltage,
             reference: rec.force,
             predicted,
@@ -434,7 +434,7 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
 ///
 /// # Errors
 /// As [`fit_dyke`].
-pub fn dyke_study(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeResult> {
+pub fn dyke_study(rec: &mrdamp_records::DamperRecord, cfg: &DykeConfig) -> Result<DykeResult> {
     let f = fit_dyke(rec, cfg)?;
     let train = FigureOfMerit::of(&f.train.force, &dyke::predict(&f.series, &f.train))?;
     let validation = FigureOfMerit::of(&f.validation.force, &dyke::predict(&f.series, &f.validation))?;
@@ -442,7 +442,7 @@ pub fn dyke_study(rec: &DykeRecord, cfg: &DykeConfig) -> Result<DykeResult> {
         config: cfg.clone(),
         train_samples: f.train.len(),
         validation_samples: f.validation.len(),
-        split_time: f.validation.t.first().copied().unwrap_or(f64::NAN),
+        split_time: f.validation.t0,
         train,
         validation,
     })

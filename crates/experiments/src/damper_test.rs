@@ -3,38 +3,14 @@
 use std::collections::BTreeMap;
 
 use mrdamp_bouc_wen::{BinghamParams, BoucWenParams, MODEL_NAMES, ModifiedBoucWenParams, ParametricModel};
-use mrdamp_core::{
-    ConstantVoltage, Damper, Error, Excitation, NoController, Road, ensure_non_negative, ensure_positive,
-};
-use mrdamp_plants::Actuator;
+use mrdamp_core::{Damper, Error, ensure_non_negative, ensure_positive};
+use mrdamp_records::DamperRecord;
 use mrdamp_signal::Metrics;
-use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
+use mrdamp_sim::SimConfig;
+pub use mrdamp_sim::Sine;
+use mrdamp_sim::integrate::stable_substeps;
+use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, drive};
 use serde::{Deserialize, Serialize};
-
-/// A sinusoidal displacement `x = A·sin(2πft)` (m), from rest at `x = 0`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Sine {
-    /// Amplitude `A` (m).
-    pub amplitude: f64,
-    /// Frequency `f` (Hz).
-    pub frequency: f64,
-}
-
-impl Road for Sine {
-    #[inline]
-    fn excitation(&self, t: f64) -> Excitation {
-        let w = 2.0 * std::f64::consts::PI * self.frequency;
-        let (s, c) = (w * t).sin_cos();
-        Excitation {
-            displacement: self.amplitude * s,
-            velocity: self.amplitude * w * c,
-            acceleration: -self.amplitude * w * w * s,
-        }
-    }
-    fn name(&self) -> &str {
-        "sine"
-    }
-}
 
 /// The preset of a model by name: Table 4.1 for the modified Bouc-Wen model, derived from
 /// it for the others (see `mrdamp-bouc-wen`).
@@ -69,18 +45,28 @@ pub struct DamperTestResult {
     pub metrics: BTreeMap<String, Metrics>,
     /// The time series.
     #[serde(skip)]
-    pub record: Record,
+    pub record: DamperRecord,
 }
 
-fn run_with<D: Damper>(damper: D, test: &DamperTest) -> Result<Record, Error> {
-    let mut lp = ClosedLoop {
-        plant: Actuator,
-        damper,
-        road: test.motion,
-        system: NoController,
-        controller: ConstantVoltage(test.voltage),
-    };
-    simulate(&mut lp, &test.sim)
+/// The most sub-steps one sample is cut into.
+const MAX_SUBSTEPS: usize = 10_000;
+
+/// Drives the damper along the sine ([`mrdamp_sim::prescribed::drive`]) from rest at
+/// `x(0)` with the coil unpowered, the voltage applied from `t = 0`; sub-steps by the
+/// stability rule at twice the peak speed, at least `test.sim.substeps`.
+fn run_with<D: Damper>(damper: D, test: &DamperTest) -> Result<DamperRecord, Error> {
+    test.sim.validate()?;
+    let dt = test.sim.dt;
+    let n = test.sim.samples() + 1;
+    let motion = Analytic { trajectory: test.motion, t0: 0.0, dt };
+    let rate = damper.max_rate(2.0 * test.motion.peak_velocity() + 0.1);
+    let substeps = stable_substeps(dt, rate, test.sim.substeps, MAX_SUBSTEPS);
+    let settings = DriveSettings { t0: 0.0, dt, substeps, divergence_limit: test.sim.divergence_limit };
+    let voltage = vec![test.voltage; n];
+    let s0 = damper.rest_state(motion.sample(0).x, 0.0);
+    let force = drive(&damper, &motion, &voltage, settings, s0)?.force;
+    let (x, xdot) = (0..n).map(|k| motion.sample(k)).map(|q| (q.x, q.xdot)).unzip();
+    DamperRecord::new(dt, 0.0, x, Some(xdot), voltage, force)
 }
 
 /// Runs the test. Amplitude ≥ 0 m, frequency > 0 Hz, voltage within [0, 10] V.
@@ -90,10 +76,8 @@ pub fn run(test: &DamperTest) -> Result<DamperTestResult, Error> {
     mrdamp_core::ensure_range("voltage", test.voltage, 0.0, 10.0, "V")?;
     let record = run_with(test.damper.damper()?, test)?;
     let mut metrics = BTreeMap::new();
-    for name in ["x", "xdot", "force"] {
-        if let Some(c) = record.column(name) {
-            metrics.insert(name.to_string(), Metrics::of(c));
-        }
+    for (name, c) in [("x", &record.x), ("xdot", &record.xdot), ("force", &record.force)] {
+        metrics.insert(name.to_string(), Metrics::of(c));
     }
     Ok(DamperTestResult { scenario: test.clone(), metrics, record })
 }

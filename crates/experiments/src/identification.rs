@@ -6,9 +6,8 @@ use std::path::Path;
 
 use mrdamp_bouc_wen::{ModifiedBoucWenParams, ParametricModel};
 use mrdamp_core::Error;
-use mrdamp_identify::{
-    FitConfig, FitResult, ModelKind, Record, Substeps, Units, identify, read_record, replay_model,
-};
+use mrdamp_identify::{FitConfig, FitResult, ModelKind, Substeps, identify, replay_model};
+use mrdamp_records::{ColumnMap, DamperRecord, Units, read_csv};
 use mrdamp_rig::{Program, Rig, RigConfig};
 use serde::{Deserialize, Serialize};
 
@@ -103,13 +102,13 @@ pub struct RigRecoveryResult {
     pub noisy_within_se: [f64; 3],
 }
 
-fn rig_record(config: RigConfig, program: &Program, n: usize) -> Result<Record, Error> {
+fn rig_record(config: RigConfig, program: &Program, n: usize) -> Result<DamperRecord, Error> {
     let short = Program::new(program.dt(), program.x()[..n].to_vec(), program.v()[..n].to_vec())?;
-    let r = Rig::new(config)?.run(&short)?;
+    let r = Rig::new(config)?.run(&short)?.into_record();
     if config.actuator_tau == 0.0 {
-        Record::from_ramps(r.dt, r.t[0], r.x, r.v, r.force)
+        DamperRecord::from_ramps(r.dt, r.t0, r.x, r.voltage, r.force)
     } else {
-        Record::new(r.dt, r.t[0], r.x, None, r.v, r.force)
+        DamperRecord::new(r.dt, r.t0, r.x, None, r.voltage, r.force)
     }
 }
 
@@ -123,7 +122,7 @@ pub fn rig_recovery(cfg: &RigRecoveryConfig) -> Result<RigRecoveryResult, Error>
     let truth = ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1());
     let fit_cfg =
         |model: ModelKind, fit_n: bool| FitConfig { model, fit_n, holdout: cfg.holdout, ..cfg.fit.clone() };
-    let summary = |label: &str, rec: &Record, c: FitConfig, reference: Option<&ParametricModel>| {
+    let summary = |label: &str, rec: &DamperRecord, c: FitConfig, reference: Option<&ParametricModel>| {
         identify(rec, &c).map(|fit| FitSummary {
             label: label.into(),
             parameters: rows(&fit, reference),
@@ -253,7 +252,7 @@ pub struct PublishedReplay {
 pub fn replay_on_split(
     label: &str,
     model: &ParametricModel,
-    rec: &Record,
+    rec: &DamperRecord,
     holdout: f64,
     warmup: f64,
 ) -> Result<PublishedReplay, Error> {
@@ -281,10 +280,8 @@ pub fn replay_on_split(
 ///
 /// # Errors
 /// The file cannot be read or parsed.
-pub fn dyke_record(csv: &Path, cfg: &DykeConfig) -> Result<Record, Error> {
-    let file = std::fs::File::open(csv).map_err(|e| Error::data(csv.display().to_string(), e.to_string()))?;
-    Ok(read_record(std::io::BufReader::new(file), Units::Dyke, &csv.display().to_string())?
-        .decimate(cfg.decimate))
+pub fn dyke_record(csv: &Path, cfg: &DykeConfig) -> Result<DamperRecord, Error> {
+    Ok(read_csv(csv, &ColumnMap::of(Units::Dyke))?.decimate(cfg.decimate))
 }
 
 /// The published parameters of the damper ([`ModifiedBoucWenParams::spencer_1997`]) replayed

@@ -120,7 +120,7 @@ pub fn validation_record(cfg: &NetworksConfig, set: u8, temperature: f64) -> Res
 
 /// The measured channels of a rig record as a network record.
 pub fn damper_record(rec: &RigRecord) -> DamperRecord {
-    DamperRecord { dt: rec.dt, x: rec.x.clone(), v: rec.v.clone(), force: rec.force.clone() }
+    rec.record.clone()
 }
 
 /// Trains a thesis-size network of `kind` on the Table 5.1 record at `temperature` (°C).
@@ -168,7 +168,7 @@ pub fn validate(net: &Narx, rec: &DamperRecord) -> Result<Validation> {
             format!("must equal the network's dt = {} s", net.spec.dt),
         ));
     }
-    let (e0, x, y) = rec.channels(net.spec.direction);
+    let (e0, x, y) = net.spec.direction.channels(rec);
     let free = net.free_run(e0, x)?;
     let one = net.one_step(e0, x, y)?;
     Ok(Validation {
@@ -224,7 +224,7 @@ pub fn two_step(cfg: &NetworksConfig, net: &Narx, set: u8, temperature: f64) -> 
         ));
     }
     two_step_with(cfg, set, temperature, |rec| {
-        let (e0, x, y) = rec.channels(Direction::Inverse);
+        let (e0, x, y) = Direction::Inverse.channels(rec);
         net.predict(e0, x, y)
     })
 }
@@ -257,14 +257,14 @@ pub fn two_step_with(
     Ok(TwoStep {
         set,
         temperature,
-        t: rec.t.clone(),
-        voltage_nrmse: mrdamp_nn::prediction_nrmse(&v_hat, &rec.v)?,
+        t: rec.times(),
+        voltage_nrmse: mrdamp_nn::prediction_nrmse(&v_hat, &rec.voltage)?,
         force_nrmse: mrdamp_nn::prediction_nrmse(&replay.force, &rec.force)?,
         true_force_nrmse,
-        v: rec.v.clone(),
+        v: rec.voltage.clone(),
         v_hat,
         force: rec.force.clone(),
-        force_tilde: replay.force,
+        force_tilde: replay.record.force,
         x: if tr.x.len() == rec.len() { tr.x } else { rec.x.clone() },
         velocity: tr.velocity,
     })
@@ -364,8 +364,8 @@ pub fn noise_free_errors(
         set,
         // Over samples 1.., like every NRMSE here (sample 0 is the initial condition).
         noise_floor: mrdamp_signal::rms(&noise[1..]) / mrdamp_signal::rms(&rec.force[1..]),
-        one_step_nrmse: mrdamp_nn::prediction_nrmse(&net.one_step(&d.v, &d.x, &d.force)?, &truth)?,
-        free_run_nrmse: mrdamp_nn::prediction_nrmse(&net.free_run(&d.v, &d.x)?, &truth)?,
+        one_step_nrmse: mrdamp_nn::prediction_nrmse(&net.one_step(&d.voltage, &d.x, &d.force)?, &truth)?,
+        free_run_nrmse: mrdamp_nn::prediction_nrmse(&net.free_run(&d.voltage, &d.x)?, &truth)?,
     })
 }
 
@@ -580,7 +580,7 @@ mod tests {
         // displacement must stay within ±1 cm (a missed cm → m conversion gives ±0.67 m).
         assert!((rec.len() as i64 - 24_650).abs() <= 2, "{}", rec.len());
         assert!(mrdamp_signal::max_abs(&rec.x) < 0.01);
-        assert!(rec.v.iter().all(|v| (-0.5..2.7).contains(v)));
+        assert!(rec.voltage.iter().all(|v| (-0.5..2.7).contains(v)));
         let (a, b) = dyke::split(&rec, 0.7).unwrap();
         assert_eq!(a.len() + b.len(), rec.len());
         assert!(dyke::split(&rec, 0.01).is_err());

@@ -15,7 +15,8 @@ use crate::tracking::{TrackController, TrackingConfig, study};
 
 /// The Dyke 1996 record shipped in this repository (`fixtures/data/dyke-1996/`), when present.
 pub fn dyke_record() -> Option<PathBuf> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/data/dyke-1996/ranran_50_converted.csv");
+    let p =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/data/dyke-1996/ranran_50_converted.csv");
     p.exists().then_some(p)
 }
 

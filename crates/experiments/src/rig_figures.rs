@@ -114,7 +114,8 @@ fn padded(s: &SignalSummary, unit_scale: f64) -> std::ops::Range<f64> {
 pub fn fig_5_4(cfg: &RigFiguresConfig) -> Result<Fig54> {
     let program = Program::table_5_1(cfg.seed)?;
     let rec = Rig::new(cfg.rig)?.run(&program)?;
-    let (x, v, force) = (SignalSummary::of(&rec.x), SignalSummary::of(&rec.v), SignalSummary::of(&rec.force));
+    let (x, v, force) =
+        (SignalSummary::of(&rec.x), SignalSummary::of(&rec.voltage), SignalSummary::of(&rec.force));
     let mut svg = String::new();
     draw_5_4(&mut svg, &rec, &x, &v, &force).map_err(plot_err("fig-5.4"))?;
     Ok(Fig54 { samples: rec.len(), x, v, force, svg })
@@ -130,13 +131,13 @@ fn draw_5_4(
     let root = SVGBackend::with_string(svg, (1000, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(e)?;
     let panels = root.split_evenly((3, 1));
-    let t_end = rec.t.last().copied().unwrap_or(1.0);
+    let t_end = rec.time(rec.len().saturating_sub(1));
     let mm: Vec<f64> = rec.x.iter().map(|x| 1e3 * x).collect();
     type Series<'a> = (&'a str, &'a str, Vec<(f64, f64)>, std::ops::Range<f64>);
     let series: [Series; 3] = [
-        ("(a) Displacement", "x (mm)", envelope(&rec.t, &mm, 1000), padded(x, 1e3)),
-        ("(b) Input voltage", "v (V)", envelope(&rec.t, &rec.v, 1000), padded(v, 1.0)),
-        ("(c) Damping force", "F (N)", envelope(&rec.t, &rec.force, 1000), padded(f, 1.0)),
+        ("(a) Displacement", "x (mm)", envelope(&rec.times(), &mm, 1000), padded(x, 1e3)),
+        ("(b) Input voltage", "v (V)", envelope(&rec.times(), &rec.voltage, 1000), padded(v, 1.0)),
+        ("(c) Damping force", "F (N)", envelope(&rec.times(), &rec.force, 1000), padded(f, 1.0)),
     ];
     for (area, (title, label, pts, yr)) in panels.iter().zip(series) {
         let mut chart = ChartBuilder::on(area)
@@ -192,7 +193,7 @@ fn draw_5_17(svg: &mut String, records: &[(f64, RigRecord)]) -> std::result::Res
     let panels = root.split_evenly((2, 2));
     let fmax = records.iter().map(|(_, r)| max_abs(&r.force)).fold(1.0, f64::max) * 1.08;
     let empty = RigTruth::default();
-    let last_cycle = |r: &RigRecord| r.t.iter().position(|&t| t >= 1.5).unwrap_or(0);
+    let last_cycle = |r: &RigRecord| r.times().iter().position(|&t| t >= 1.5).unwrap_or(0);
     let xmax = records.iter().map(|(_, r)| max_abs(&r.x)).fold(1e-6, f64::max) * 1e3 * 1.1;
     let vmax = records
         .iter()
@@ -204,13 +205,13 @@ fn draw_5_17(svg: &mut String, records: &[(f64, RigRecord)]) -> std::result::Res
         .first()
         .map(|(_, r)| {
             let k = (0..r.len()).max_by(|&a, &b| r.force[a].abs().total_cmp(&r.force[b].abs())).unwrap_or(0);
-            r.t[k]
+            r.time(k)
         })
         .unwrap_or(0.0);
     let (z0, z1) = ((tz - 0.03).max(0.0), tz + 0.03);
     let zoom_f: Vec<f64> = records
         .iter()
-        .flat_map(|(_, r)| r.t.iter().zip(&r.force).filter(|(t, _)| **t >= z0 && **t <= z1).map(|(_, f)| *f))
+        .flat_map(|(_, r)| (0..r.len()).filter(|&k| (z0..=z1).contains(&r.time(k))).map(|k| r.force[k]))
         .collect();
     let zs = SignalSummary::of(&zoom_f);
 
@@ -234,14 +235,14 @@ fn draw_5_17(svg: &mut String, records: &[(f64, RigRecord)]) -> std::result::Res
             let truth = r.truth.as_ref().unwrap_or(&empty);
             let k0 = last_cycle(r);
             let pts: Vec<(f64, f64)> = match p {
-                0 => r.t.iter().zip(&r.force).map(|(a, b)| (*a, *b)).collect(),
-                1 => {
-                    r.t.iter()
-                        .zip(&r.force)
-                        .filter(|(t, _)| **t >= z0 && **t <= z1)
-                        .map(|(a, b)| (*a, *b))
-                        .collect()
-                }
+                0 => r.times().iter().zip(&r.force).map(|(a, b)| (*a, *b)).collect(),
+                1 => r
+                    .times()
+                    .iter()
+                    .zip(&r.force)
+                    .filter(|(t, _)| **t >= z0 && **t <= z1)
+                    .map(|(a, b)| (*a, *b))
+                    .collect(),
                 2 => r.x[k0..].iter().zip(&r.force[k0..]).map(|(x, f)| (1e3 * x, *f)).collect(),
                 _ => truth
                     .velocity

@@ -26,7 +26,8 @@ fn affine_viscous_nrmse(xdot: &[f64], force: &[f64]) -> f64 {
 
 #[test]
 fn published_parameters_describe_the_dyke_record() {
-    let csv = mrdamp_experiments::report_ch45::dyke_record().expect("fixtures/data/dyke-1996 ships the record");
+    let csv =
+        mrdamp_experiments::report_ch45::dyke_record().expect("fixtures/data/dyke-1996 ships the record");
     let cfg = DykeConfig::default();
     let published = dyke_published(&csv, &cfg).unwrap();
     let rec = dyke_record(&csv, &cfg).unwrap();

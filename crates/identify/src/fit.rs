@@ -12,7 +12,7 @@ use crate::lm::{self, LmConfig};
 use crate::model::{
     ModelKind, ParamSpec, Sign, Substeps, from_values, replay_model, specs, voltage_parameters,
 };
-use crate::record::Record;
+use mrdamp_records::DamperRecord;
 
 /// Settings of one identification.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -179,7 +179,7 @@ impl Codec {
     }
 }
 
-fn codec(cfg: &FitConfig, fit: &Record) -> Result<Codec, Error> {
+fn codec(cfg: &FitConfig, fit: &DamperRecord) -> Result<Codec, Error> {
     let sp = specs(cfg.model, fit, cfg.a_gauge);
     let mut base: Vec<f64> = sp.iter().map(|s| (s.lo * s.hi).abs().sqrt()).collect();
     let mut held: Vec<(String, f64)> = Vec::new();
@@ -227,7 +227,7 @@ fn distinct(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> bool {
 /// # Errors
 /// [`Error::InvalidParameter`] for bad settings or a record too short for the split;
 /// [`Error::Data`] when no candidate of the global stage can be replayed over the record.
-pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
+pub fn identify(rec: &DamperRecord, cfg: &FitConfig) -> Result<FitResult, Error> {
     let start = Instant::now();
     cfg.validate()?;
     rec.validate()?;
@@ -275,7 +275,7 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
         }
     }
     let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
-    let local = |data: &Record, theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
+    let local = |data: &DamperRecord, theta0: &[f64]| -> Option<(lm::LmResult, usize)> {
         let (_, mut sub) = replay_model(&codec.model(theta0), data, auto).ok()?;
         let mut theta = theta0.to_vec();
         let mut best = None;
@@ -400,7 +400,7 @@ pub fn identify(rec: &Record, cfg: &FitConfig) -> Result<FitResult, Error> {
 /// # Errors
 /// The model's validation error, [`Error::Diverged`], or [`Error::InvalidParameter`] when
 /// the warm-up leaves fewer than 1 sample or the measured force is identically zero.
-pub fn evaluate(model: &ParametricModel, rec: &Record, warmup: f64) -> Result<(f64, usize), Error> {
+pub fn evaluate(model: &ParametricModel, rec: &DamperRecord, warmup: f64) -> Result<(f64, usize), Error> {
     model.validate()?;
     let warm = (warmup / rec.dt).round() as usize;
     if !(warmup.is_finite() && warmup >= 0.0) || warm >= rec.len() {

@@ -6,8 +6,8 @@ use mrdamp_bouc_wen::{
 use mrdamp_core::{Damper, Error};
 use serde::{Deserialize, Serialize};
 
-use crate::record::Record;
 use crate::replay::{replay_from, substeps_for};
+use mrdamp_records::DamperRecord;
 
 /// Which parametric model to fit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -82,13 +82,13 @@ fn pos(name: &'static str, lo: f64, hi: f64) -> ParamSpec {
 
 /// The parameters of `kind` in the order of the Params struct's `named()`, with search
 /// boxes scaled to the record: `x_s`, `v_s`, `f_s` its displacement, speed and force scales
-/// and `u_s = max(max voltage, 0.5 V)` ([`Record::scales`]); `a` is the hysteresis scale `A`
+/// and `u_s = max(max voltage, 0.5 V)` ([`DamperRecord::scales`]); `a` is the hysteresis scale `A`
 /// (the gauge, see [`crate::FitConfig::a_gauge`]) that sets the unit of `z`.
 ///
 /// The boxes span 3–5 decades around the magnitudes a damper with these scales can have
 /// (e.g. a viscous coefficient between 10⁻³ and 10 times `f_s/v_s`); the Table 4.1 values on
 /// the Table 5.1 record sit inside every box, at least a decade from both ends.
-pub fn specs(kind: ModelKind, rec: &Record, a: f64) -> Vec<ParamSpec> {
+pub fn specs(kind: ModelKind, rec: &DamperRecord, a: f64) -> Vec<ParamSpec> {
     let (xs, vs, fs, us) = rec.scales();
     let us = us.max(0.5);
     let c = fs / vs;
@@ -206,7 +206,7 @@ pub enum Substeps {
     },
 }
 
-fn run<D: Damper>(d: &D, rec: &Record, sub: Substeps) -> Result<(Vec<f64>, usize), Error> {
+fn run<D: Damper>(d: &D, rec: &DamperRecord, sub: Substeps) -> Result<(Vec<f64>, usize), Error> {
     let n = match sub {
         Substeps::Fixed(n) => n,
         Substeps::Auto { h_lambda, min, max } => substeps_for(d, rec, h_lambda, min, max),
@@ -222,7 +222,7 @@ fn run<D: Damper>(d: &D, rec: &Record, sub: Substeps) -> Result<(Vec<f64>, usize
 /// The model's validation error, or [`Error::Diverged`].
 pub fn replay_model(
     model: &ParametricModel,
-    rec: &Record,
+    rec: &DamperRecord,
     sub: Substeps,
 ) -> Result<(Vec<f64>, usize), Error> {
     match model {
@@ -238,7 +238,8 @@ mod tests {
 
     #[test]
     fn from_values_matches_named_order() {
-        let rec = Record::new(1e-3, 0.0, vec![0.0, 0.01, 0.0], None, vec![1.0; 3], vec![1.0; 3]).unwrap();
+        let rec =
+            DamperRecord::new(1e-3, 0.0, vec![0.0, 0.01, 0.0], None, vec![1.0; 3], vec![1.0; 3]).unwrap();
         for m in [
             ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()),
             ParametricModel::BoucWen(BoucWenParams::equivalent_to_table_4_1()),

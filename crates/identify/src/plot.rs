@@ -4,7 +4,7 @@
 use mrdamp_core::Error;
 use plotters::prelude::*;
 
-use crate::record::Record;
+use mrdamp_records::DamperRecord;
 
 /// The three plots of a fit, as SVG documents.
 #[derive(Clone, Debug, PartialEq)]
@@ -67,7 +67,7 @@ fn chart(title: &str, xl: &str, x: &[f64], x2: &[f64], y: &[f64], y2: &[f64]) ->
 /// # Errors
 /// [`Error::InvalidParameter`] when the lengths differ or the range is empty.
 pub fn fit_plots(
-    rec: &Record,
+    rec: &DamperRecord,
     model_force: &[f64],
     range: std::ops::Range<usize>,
     title: &str,
@@ -112,7 +112,8 @@ mod tests {
     fn renders_three_svgs() {
         let n = 50;
         let x: Vec<f64> = (0..n).map(|k| (k as f64 * 0.1).sin() * 0.01).collect();
-        let rec = Record::new(1e-3, 0.0, x, None, vec![1.0; n], (0..n).map(|k| k as f64).collect()).unwrap();
+        let rec =
+            DamperRecord::new(1e-3, 0.0, x, None, vec![1.0; n], (0..n).map(|k| k as f64).collect()).unwrap();
         let p = fit_plots(&rec, &rec.force.clone(), 0..n, "test").unwrap();
         for s in [&p.force_time, &p.force_displacement, &p.force_velocity] {
             assert!(s.starts_with("<svg") && s.contains("measured"));

@@ -3,17 +3,17 @@
 //!
 //! The displacement is a sum of five sinusoids between 0.3 and 3 Hz with seeded phases,
 //! scaled to a peak of `amplitude`; the voltage is piecewise constant with seeded levels in
-//! [0, 5] V held 0.2–0.8 s each. The model is integrated by RK4 with `substeps` steps per
-//! sample evaluated at the *exact* `x(t)`, `ẋ(t)` (not the Hermite interpolant the fit
+//! [0, 5] V held 0.2–0.8 s each. The model is driven by [`mrdamp_sim::prescribed::drive`]
+//! (RK4 with `substeps` steps per sample) at the *exact* `x(t)`, `ẋ(t)` (not the Hermite interpolant the fit
 //! uses), so a fit to these records is not an inverse crime. Optional white Gaussian force
 //! noise of standard deviation `noise` (N) comes from the stream `identify/synthetic-noise`.
 
 use std::f64::consts::PI;
 
-use mrdamp_core::{Damper, DamperKinematics, Error, StateVector};
+use mrdamp_core::{Damper, DamperKinematics, Error};
+use mrdamp_records::DamperRecord;
+use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, drive};
 use rand::Rng;
-
-use crate::record::Record;
 
 fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
@@ -47,7 +47,7 @@ impl Default for SyntheticConfig {
 /// # Errors
 /// [`Error::InvalidParameter`] for a non-positive duration, interval, amplitude or sub-step
 /// count; [`Error::Diverged`] if the model diverges.
-pub fn synthetic_record<D: Damper>(d: &D, cfg: &SyntheticConfig) -> Result<Record, Error> {
+pub fn synthetic_record<D: Damper>(d: &D, cfg: &SyntheticConfig) -> Result<DamperRecord, Error> {
     mrdamp_core::ensure_positive("duration", cfg.duration, "s")?;
     mrdamp_core::ensure_positive("dt", cfg.dt, "s")?;
     mrdamp_core::ensure_positive("amplitude", cfg.amplitude, "m")?;
@@ -80,26 +80,21 @@ pub fn synthetic_record<D: Damper>(d: &D, cfg: &SyntheticConfig) -> Result<Recor
     }
     voltage.truncate(n);
     let mut noise = mrdamp_signal::stream(cfg.seed, "identify/synthetic-noise");
-    let h = cfg.dt / cfg.substeps as f64;
-    let mut s = d.rest_state(kin(0.0).x, voltage[0]);
-    let (mut x, mut xdot, mut force) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
-    for (k, &v) in voltage.iter().enumerate() {
-        let t = k as f64 * cfg.dt;
-        let q = kin(t);
-        x.push(q.x);
-        xdot.push(q.xdot);
-        force.push(d.force(&s, q, v) + cfg.noise * mrdamp_signal::standard_normal(&mut noise));
-        for j in 0..cfg.substeps {
-            let ta = t + j as f64 * h;
-            s = d.rk4_step(&s, [kin(ta), kin(ta + 0.5 * h), kin(ta + h)], v, h);
-        }
-        if let Some(i) = (0..D::State::LEN).find(|&i| !s.get(i).is_finite()) {
-            return Err(Error::Diverged {
-                time: t,
-                state: d.state_names().get(i).copied().unwrap_or("state").into(),
-                value: s.get(i),
-            });
-        }
+    let motion = Analytic {
+        trajectory: |t: f64| {
+            let q = kin(t);
+            (q.x, q.xdot)
+        },
+        t0: 0.0,
+        dt: cfg.dt,
+    };
+    let s0 = d.rest_state(kin(0.0).x, voltage[0]);
+    let settings =
+        DriveSettings { t0: 0.0, dt: cfg.dt, substeps: cfg.substeps, divergence_limit: f64::INFINITY };
+    let mut force = drive(d, &motion, &voltage, settings, s0)?.force;
+    for f in &mut force {
+        *f += cfg.noise * mrdamp_signal::standard_normal(&mut noise);
     }
-    Record::new(cfg.dt, 0.0, x, Some(xdot), voltage, force)
+    let (x, xdot) = (0..n).map(|k| motion.sample(k)).map(|q| (q.x, q.xdot)).unzip();
+    DamperRecord::new(cfg.dt, 0.0, x, Some(xdot), voltage, force)
 }

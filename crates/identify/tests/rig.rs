@@ -5,24 +5,24 @@
 //! differentiates the measured displacement, as it would for a real rig file.
 
 use mrdamp_bouc_wen::{ModifiedBoucWenParams, ParametricModel};
-use mrdamp_identify::{FitConfig, FitResult, ModelKind, Record, identify};
+use mrdamp_identify::{DamperRecord, FitConfig, FitResult, ModelKind, identify};
 use mrdamp_rig::{Program, Rig, RigConfig};
 
 /// The rig's record; with the actuator lag off the head ramps linearly between samples, and
-/// the replay is told so ([`Record::from_ramps`]).
-fn rig_record(config: RigConfig, seconds: f64) -> Record {
+/// the replay is told so ([`DamperRecord::from_ramps`]).
+fn rig_record(config: RigConfig, seconds: f64) -> DamperRecord {
     let p = Program::table_5_1(3).unwrap();
     let n = (seconds / p.dt()).round() as usize + 1;
     let short = Program::new(p.dt(), p.x()[..n].to_vec(), p.v()[..n].to_vec()).unwrap();
-    let r = Rig::new(config).unwrap().run(&short).unwrap();
+    let r = Rig::new(config).unwrap().run(&short).unwrap().into_record();
     if config.actuator_tau == 0.0 {
-        Record::from_ramps(r.dt, r.t[0], r.x, r.v, r.force).unwrap()
+        DamperRecord::from_ramps(r.dt, r.t0, r.x, r.voltage, r.force).unwrap()
     } else {
-        Record::new(r.dt, r.t[0], r.x, None, r.v, r.force).unwrap()
+        DamperRecord::new(r.dt, r.t0, r.x, None, r.voltage, r.force).unwrap()
     }
 }
 
-fn fit(rec: &Record) -> FitResult {
+fn fit(rec: &DamperRecord) -> FitResult {
     let mut c = FitConfig::new(ModelKind::ModifiedBoucWen);
     c.de.population = 32;
     c.de.generations = 60;

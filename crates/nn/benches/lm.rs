@@ -46,7 +46,7 @@ fn step(c: &mut Criterion) {
     c.bench_function("free_run_step_595", |b| {
         b.iter(|| {
             k = (k + 1) % rec.len();
-            black_box(net.step(&mut st, [rec.v[k], rec.x[k]]))
+            black_box(net.step(&mut st, [rec.voltage[k], rec.x[k]]))
         })
     });
 }

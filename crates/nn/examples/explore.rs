@@ -21,7 +21,7 @@ fn main() {
     let net = train(NarxSpec::thesis(kind), &rec, "explore", &cfg).unwrap();
     println!("trained in {:.1} s: {:?}", t0.elapsed().as_secs_f64(), net.provenance.errors);
     for (name, val) in [("set1", common::sinusoid(0.008, 3.0)), ("set1b", common::sinusoid(0.003, 1.0))] {
-        let (e0, x, y) = val.channels(net.spec.direction);
+        let (e0, x, y) = net.spec.direction.channels(&val);
         let one = net.one_step(e0, x, y).unwrap();
         let free = net.free_run(e0, x).unwrap();
         println!(

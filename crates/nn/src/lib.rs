@@ -9,9 +9,9 @@ mod network;
 mod problem;
 mod train;
 
-pub use data::DamperRecord;
 pub use lm::{IterationLog, LmConfig, LmReport};
 pub use mlp::{Mlp, MlpScratch};
+pub use mrdamp_records::DamperRecord;
 pub use narx::{Direction, Feedback, ModelKind, NarxSpec, NarxState, Normalisation};
 pub use network::{Narx, Provenance, StageSummary};
 pub use train::{ParallelStage, TrainConfig, nguyen_widrow, train};

@@ -6,12 +6,12 @@ use mrdamp_core::Error;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
-use crate::data::DamperRecord;
 use crate::lm::{LmConfig, levenberg_marquardt};
 use crate::mlp::Mlp;
 use crate::narx::{Feedback, NarxSpec, Normalisation};
 use crate::network::{Narx, Provenance, StageSummary};
 use crate::problem::{Mode, NormData, Problem, split};
+use mrdamp_records::DamperRecord;
 
 /// One closed-loop (parallel) training stage.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -115,7 +115,7 @@ pub fn train(spec: NarxSpec, record: &DamperRecord, data: &str, cfg: &TrainConfi
     if record.len() < min_len {
         return Err(Error::invalid("record.len", record.len(), format!("must be >= {min_len} samples")));
     }
-    let (e0, x, y) = record.channels(spec.direction);
+    let (e0, x, y) = spec.direction.channels(record);
     let norm = Normalisation::fit(e0, x, y)?;
     let mut net = Narx::zeros(spec, norm)?;
     nguyen_widrow(&mut net.mlp, cfg.seed);

@@ -21,7 +21,7 @@ fn quick(seed: u64, sp: usize, stages: Vec<ParallelStage>) -> TrainConfig {
 }
 
 fn errors(net: &Narx, rec: &mrdamp_nn::DamperRecord) -> (f64, f64) {
-    let (e0, x, y) = rec.channels(net.spec.direction);
+    let (e0, x, y) = net.spec.direction.channels(&rec);
     let one = prediction_nrmse(&net.one_step(e0, x, y).unwrap(), y).unwrap();
     let free = prediction_nrmse(&net.free_run(e0, x).unwrap(), y).unwrap();
     (one, free)
@@ -68,7 +68,7 @@ fn deterministic_and_json_round_trip() {
     assert_eq!(back.provenance.seed, 5);
     assert_eq!(back.provenance.iterations, a.provenance.stages.iter().map(|s| s.iterations).sum::<usize>());
     // The step API reproduces free_run sample for sample.
-    let (e0, x, _) = rec.channels(a.spec.direction);
+    let (e0, x, _) = a.spec.direction.channels(&rec);
     let free = a.free_run(e0, x).unwrap();
     let mut st = a.state();
     for k in 0..50 {
@@ -79,7 +79,7 @@ fn deterministic_and_json_round_trip() {
 #[test]
 fn bad_input_is_an_error_naming_the_field() {
     let rec = common::training(5.0, 14);
-    let mut short = rec.slice(0, 20).unwrap();
+    let mut short = rec.slice(0..20);
     let e = train(small(ModelKind::DirectFnn), &short, "t", &quick(1, 1, vec![])).unwrap_err();
     assert!(e.to_string().contains("record.len"), "{e}");
     short = rec.clone();

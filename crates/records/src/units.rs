@@ -94,10 +94,14 @@ impl ColumnMap {
     }
 
     /// The layout of `units` with the time, displacement, voltage and force columns renamed
-    /// to `[t, x, voltage, force]` (a user's own file; the units' scales are kept).
+    /// to `[t, x, voltage, force]` (a user's own file; the units' scales are kept, and a name
+    /// the layout already accepts keeps its aliases).
     pub fn with_names(units: Units, names: [&str; 4]) -> Self {
         let base = Self::of(units);
-        let spec = |name: &str, s: &ColumnSpec| ColumnSpec::new(&[name], s.scale);
+        // A name the layout already accepts keeps the layout's aliases (`v` or `voltage`).
+        let spec = |name: &str, s: &ColumnSpec| {
+            if s.names.iter().any(|n| n == name) { s.clone() } else { ColumnSpec::new(&[name], s.scale) }
+        };
         Self {
             time: spec(names[0], &base.time),
             displacement: spec(names[1], &base.displacement),
@@ -137,5 +141,10 @@ mod tests {
         assert_eq!(m.required_names(), ["time", "disp", "u", "f"]);
         assert_eq!(m.displacement.scale, 0.01);
         assert_eq!(ColumnMap::from(Units::Si).required_names(), ["t", "x", "v", "force"]);
+        let si = ColumnMap::with_names(Units::Si, ["t", "x", "v", "F"]);
+        assert_eq!(
+            (si.voltage.names.len(), si.force.names.clone()),
+            (2, vec!["force".to_string(), "F".into()])
+        );
     }
 }

@@ -130,26 +130,13 @@ impl RigConfig {
     }
 
     /// Checks that the RK4 sub-step is stable for a damper whose fastest linear rate is
-    /// `rate` (s⁻¹): `(dt/substeps)·rate ≤ 2.5` (the real-axis limit of RK4 is ≈ 2.785).
+    /// `rate` (s⁻¹): `(dt/substeps)·rate ≤` [`mrdamp_sim::integrate::RK4_STABILITY`] (the
+    /// real-axis limit of RK4 is ≈ 2.785).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] naming `substeps` and the smallest stable value.
     pub fn check_stability(&self, rate: f64) -> Result<()> {
-        const RK4_STABILITY: f64 = 2.5;
-        if rate.is_finite() && self.step() * rate > RK4_STABILITY {
-            let min = (self.dt * rate / RK4_STABILITY).ceil();
-            return Err(Error::invalid(
-                "substeps",
-                self.substeps,
-                format!(
-                    "the sub-step {:.3e} s is too coarse for the damper's fastest rate {rate:.0} 1/s; \
-                     with dt = {} s use substeps >= {min}",
-                    self.step(),
-                    self.dt
-                ),
-            ));
-        }
-        Ok(())
+        mrdamp_sim::integrate::check_stability(self.dt, self.substeps, rate)
     }
 }
 

@@ -1,20 +1,25 @@
-//! Record files: `FILE.csv` (header `t,x,v,force,temperature`) and the generator settings
+//! Record files: `FILE.csv` (header `t,x,voltage,force,temperature`) and the generator settings
 //! beside it in `FILE.json`.
 
-use std::fmt::Write as _;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use mrdamp_core::{Error, Result};
+use mrdamp_records::{Channel, ColumnMap, Units};
 use serde::{Deserialize, Serialize};
 
 use crate::{DamperInfo, ProgramSpec, RigConfig, RigRecord};
 
-/// The CSV header of a record file, in order.
-pub const CSV_COLUMNS: [&str; 5] = ["t", "x", "v", "force", "temperature"];
+/// The CSV header of a record file, in order. Files written before the voltage column was
+/// renamed call it `v`; they read as well.
+pub const CSV_COLUMNS: [&str; 5] = ["t", "x", "voltage", "force", "temperature"];
 
 /// The unit of each CSV column, in order.
 pub const CSV_UNITS: [&str; 5] = ["s", "m", "V", "N", "degC"];
+
+/// The channels of a record file, in order.
+const CHANNELS: [Channel; 5] =
+    [Channel::Time, Channel::Displacement, Channel::Voltage, Channel::Force, Channel::Temperature];
 
 /// A column of a record file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -65,103 +70,29 @@ pub fn sidecar_path(csv: &Path) -> PathBuf {
     csv.with_extension("json")
 }
 
-/// The record as CSV text, with Rust's shortest round-trip number formatting (the bytes are
-/// a deterministic function of the values).
-pub fn to_csv(record: &RigRecord) -> String {
-    let mut s = String::with_capacity(64 * (record.len() + 1));
-    s.push_str(&CSV_COLUMNS.join(","));
-    s.push('\n');
-    for k in 0..record.len() {
-        // Writing to a String cannot fail.
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{}",
-            record.t[k], record.x[k], record.v[k], record.force[k], record.temperature[k]
-        );
-    }
-    s
+/// The record as CSV text (header [`CSV_COLUMNS`]), with Rust's shortest round-trip number
+/// formatting (the bytes are a deterministic function of the values).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] when the record has no temperature channel.
+pub fn to_csv(record: &RigRecord) -> Result<String> {
+    mrdamp_records::to_csv(record, &CHANNELS)
 }
 
 /// Parses a record from CSV text; `source` names it in errors.
 ///
-/// The header must be `t,x,v,force,temperature`; every row needs five finite numbers; `t`
-/// must be uniformly spaced (within 0.1 % of the interval) and increasing; at least two
-/// rows. Blank lines are skipped and `\r\n` line ends accepted.
+/// The columns `t,x,voltage,force,temperature` (SI, found by name; the voltage may be called
+/// `v`, as in older files) are read by [`mrdamp_records::parse_csv`] with
+/// [`Units::Si`]: every row needs as many fields as the header and finite numbers, `t` must
+/// be uniformly spaced (within 0.1 % of the interval) and increasing, at least two rows.
+/// Blank lines are skipped and `\r\n` line ends accepted.
 ///
 /// # Errors
 /// [`Error::Data`] naming the source, the line (1-based), the column (1-based, with its
 /// name) and what is wrong.
 pub fn parse_csv(text: &str, source: &str) -> Result<RigRecord> {
-    let err = |line: usize, msg: String| Error::data(source, format!("line {line}: {msg}"));
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
-    let Some((_, header)) = lines.by_ref().find(|(_, l)| !l.trim().is_empty()) else {
-        return Err(Error::data(source, "empty file: expected the header `t,x,v,force,temperature`"));
-    };
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    if names != CSV_COLUMNS {
-        return Err(err(1, format!("header is `{header}`, expected `{}`", CSV_COLUMNS.join(","))));
-    }
-    let mut rec = RigRecord::default();
-    for (line, l) in lines {
-        if l.trim().is_empty() {
-            continue;
-        }
-        let mut row = [0.0; 5];
-        let mut count = 0;
-        for (j, field) in l.split(',').enumerate() {
-            if j >= 5 {
-                count = j + 1;
-                continue;
-            }
-            let f = field.trim();
-            let value: f64 = f.parse().map_err(|_| {
-                err(line, format!("column {} (`{}`): `{f}` is not a number", j + 1, CSV_COLUMNS[j]))
-            })?;
-            if !value.is_finite() {
-                return Err(err(
-                    line,
-                    format!("column {} (`{}`): {value} is not finite", j + 1, CSV_COLUMNS[j]),
-                ));
-            }
-            row[j] = value;
-            count = j + 1;
-        }
-        if count != 5 {
-            return Err(err(line, format!("{count} fields, expected 5 (`{}`)", CSV_COLUMNS.join(","))));
-        }
-        rec.t.push(row[0]);
-        rec.x.push(row[1]);
-        rec.v.push(row[2]);
-        rec.force.push(row[3]);
-        rec.temperature.push(row[4]);
-        check_time(&rec.t, line).map_err(|m| err(line, m))?;
-    }
-    let n = rec.len();
-    if n < 2 {
-        return Err(Error::data(source, format!("{n} data rows, expected at least 2")));
-    }
-    rec.dt = (rec.t[n - 1] - rec.t[0]) / (n - 1) as f64;
-    Ok(rec)
-}
-
-/// Checks the newest time against the spacing of the first two.
-fn check_time(t: &[f64], _line: usize) -> std::result::Result<(), String> {
-    let k = t.len() - 1;
-    if k == 0 {
-        return Ok(());
-    }
-    let dt = t[1] - t[0];
-    if dt <= 0.0 {
-        return Err(format!("column 1 (`t`): {} does not increase from {}", t[1], t[0]));
-    }
-    let expected = t[0] + k as f64 * dt;
-    if (t[k] - expected).abs() > 1e-3 * dt {
-        return Err(format!(
-            "column 1 (`t`): {} breaks the uniform spacing {dt} s (expected {expected})",
-            t[k]
-        ));
-    }
-    Ok(())
+    let record = mrdamp_records::parse_csv(text, source, &ColumnMap::of(Units::Si))?;
+    Ok(RigRecord { record, truth: None })
 }
 
 /// Reads a record file (CSV).
@@ -204,7 +135,7 @@ pub fn write_record(csv: &Path, record: &RigRecord, settings: &RecordSettings) -
     let csv_tmp = tmp_path(csv);
     let json_tmp = tmp_path(&json_path);
     let result = (|| {
-        write_file(&csv_tmp, to_csv(record).as_bytes())?;
+        write_file(&csv_tmp, to_csv(record)?.as_bytes())?;
         write_file(&json_tmp, format!("{json}\n").as_bytes())?;
         rename(&json_tmp, &json_path)?;
         rename(&csv_tmp, csv)

@@ -1,5 +1,8 @@
-//! Records of rig runs.
+//! Records of rig runs: the measured [`DamperRecord`] and, for simulated runs, the truth.
 
+use std::ops::{Deref, DerefMut};
+
+use mrdamp_records::DamperRecord;
 use serde::{Deserialize, Serialize};
 
 /// What truly happened during a simulated run (absent from records read back from CSV).
@@ -15,64 +18,40 @@ pub struct RigTruth {
     pub force: Vec<f64>,
 }
 
-/// A test record: every signal at `t_k = k·dt`. Row `k` holds the measured displacement and
-/// force at `t_k` and the voltage commanded at `t_k` (held over `[t_k, t_{k+1}]`), as in
-/// `mrdamp_sim` records.
+/// A rig test record: the measured signals at `t_k = k·dt` as a [`DamperRecord`] (row `k`
+/// holds the measured displacement and force at `t_k`, the voltage commanded at `t_k` and
+/// held over `[t_k, t_{k+1}]`, the surface temperature, and the velocity differentiated from
+/// the measured displacement), plus the true signals when the record comes from a simulated
+/// run. It dereferences to its [`DamperRecord`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RigRecord {
-    /// Sample interval (s).
-    pub dt: f64,
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Measured displacement (m).
-    pub x: Vec<f64>,
-    /// Command voltage (V).
-    pub v: Vec<f64>,
-    /// Measured force (N), positive resisting extension.
-    pub force: Vec<f64>,
-    /// Surface temperature (°C).
-    pub temperature: Vec<f64>,
+    /// The measured record.
+    pub record: DamperRecord,
     /// The true signals, when the record comes from a simulated run.
     pub truth: Option<RigTruth>,
 }
 
+impl Deref for RigRecord {
+    type Target = DamperRecord;
+    fn deref(&self) -> &DamperRecord {
+        &self.record
+    }
+}
+
+impl DerefMut for RigRecord {
+    fn deref_mut(&mut self) -> &mut DamperRecord {
+        &mut self.record
+    }
+}
+
 impl RigRecord {
-    /// An empty record reserving `capacity` samples.
-    pub(crate) fn with_capacity(dt: f64, capacity: usize) -> Self {
-        let c = || Vec::with_capacity(capacity);
-        Self {
-            dt,
-            t: c(),
-            x: c(),
-            v: c(),
-            force: c(),
-            temperature: c(),
-            truth: Some(RigTruth { x_command: c(), x: c(), velocity: c(), force: c() }),
-        }
-    }
-
-    /// Number of samples.
-    pub fn len(&self) -> usize {
-        self.t.len()
-    }
-
-    /// True when the record holds no sample.
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
-    }
-
-    /// The samples `[start, end)` as a new record.
+    /// The samples `[start, end)` as a new record (the truth with them).
     pub fn slice(&self, start: usize, end: usize) -> Self {
         let end = end.min(self.len());
         let start = start.min(end);
         let s = |v: &Vec<f64>| v[start..end].to_vec();
         Self {
-            dt: self.dt,
-            t: s(&self.t),
-            x: s(&self.x),
-            v: s(&self.v),
-            force: s(&self.force),
-            temperature: s(&self.temperature),
+            record: self.record.slice(start..end),
             truth: self.truth.as_ref().map(|tr| RigTruth {
                 x_command: s(&tr.x_command),
                 x: s(&tr.x),
@@ -80,5 +59,10 @@ impl RigRecord {
                 force: s(&tr.force),
             }),
         }
+    }
+
+    /// The measured record, without the truth.
+    pub fn into_record(self) -> DamperRecord {
+        self.record
     }
 }

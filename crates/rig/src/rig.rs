@@ -3,7 +3,11 @@
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::{Error, Result};
 
-use crate::{Program, RecordSettings, RigConfig, RigDamper, RigRecord, RigSample, RigSession, ThermalDamper};
+use mrdamp_records::DamperRecord;
+
+use crate::{
+    Program, RecordSettings, RigConfig, RigDamper, RigRecord, RigSample, RigSession, RigTruth, ThermalDamper,
+};
 
 /// The virtual test rig: a damper model (by default the Table 4.1 modified Bouc-Wen) on
 /// the ESH machine model of [`RigConfig`].
@@ -56,7 +60,8 @@ impl<D: ThermalDamper> Rig<D> {
 
     /// Runs `program`: the head starts at rest at `x[0]` with the coil settled at `v[0]`;
     /// interval `k` ramps the command from `x[k]` to `x[k+1]` with `v[k]` held. Row `k` of
-    /// the record is the sample at `t_k` with the voltage `v[k]`.
+    /// the record is the sample at `t_k` with the voltage `v[k]`; the record's velocity is
+    /// differentiated from the measured displacement ([`mrdamp_records::differentiate`]).
     ///
     /// Identical, sample for sample, to driving [`Rig::session`]`(x[0], v[0])` by
     /// `step(x[k+1], v[k])`.
@@ -88,13 +93,23 @@ impl<D: ThermalDamper> Rig<D> {
             ));
         }
         let mut session = self.session(x[0], v[0])?;
-        let mut rec = RigRecord::with_capacity(self.config.dt, program.len());
-        push(&mut rec, session.last(), v[0]);
-        for k in 1..program.len() {
-            let s = session.step(x[k], v[k - 1])?;
-            push(&mut rec, &s, v[k]);
+        let n = program.len();
+        let mut samples = Vec::with_capacity(n);
+        samples.push(*session.last());
+        for k in 1..n {
+            samples.push(session.step(x[k], v[k - 1])?);
         }
-        Ok(rec)
+        let col = |f: fn(&RigSample) -> f64| samples.iter().map(f).collect::<Vec<f64>>();
+        let record =
+            DamperRecord::new(self.config.dt, 0.0, col(|s| s.x), None, v.to_vec(), col(|s| s.force))?
+                .with_temperature(col(|s| s.temperature))?;
+        let truth = RigTruth {
+            x_command: col(|s| s.x_command),
+            x: col(|s| s.x_true),
+            velocity: col(|s| s.velocity),
+            force: col(|s| s.true_force),
+        };
+        Ok(RigRecord { record, truth: Some(truth) })
     }
 
     /// The rig as the damper of a closed-loop simulation (hardware in the loop).
@@ -108,19 +123,5 @@ impl<D: ThermalDamper> Rig<D> {
     /// The generator settings of a record of `program` on this rig (the JSON sidecar).
     pub fn settings(&self, program: &Program) -> RecordSettings {
         RecordSettings::new(program.spec().clone(), self.config, self.damper.info(), program.len())
-    }
-}
-
-fn push(rec: &mut RigRecord, s: &RigSample, v: f64) {
-    rec.t.push(s.time);
-    rec.x.push(s.x);
-    rec.v.push(v);
-    rec.force.push(s.force);
-    rec.temperature.push(s.temperature);
-    if let Some(tr) = rec.truth.as_mut() {
-        tr.x_command.push(s.x_command);
-        tr.x.push(s.x_true);
-        tr.velocity.push(s.velocity);
-        tr.force.push(s.true_force);
     }
 }

@@ -1,7 +1,8 @@
 //! The online rig: one sample at a time, for controllers and hardware-in-the-loop studies.
 
-use mrdamp_core::{DamperKinematics, Error, Result, StateVector, ensure_finite, ensure_range};
+use mrdamp_core::{DamperKinematics, Error, Result, ensure_finite, ensure_range};
 use mrdamp_signal::{ChaCha8Rng, standard_normal, stream};
+use mrdamp_sim::prescribed::{advance, check_state};
 use serde::{Deserialize, Serialize};
 
 use crate::config::VOLTAGE_RANGE;
@@ -153,11 +154,15 @@ impl<D: ThermalDamper> RigSession<D> {
             HeadSegment::new(self.command, x_command, self.head - self.command, dt, self.config.actuator_tau);
         let (x_start, v_start) = seg.at(0.0);
         self.damper.on_sample(&mut self.state, DamperKinematics { x: x_start, xdot: v_start }, voltage);
-        let n = self.config.substeps;
-        let h = self.config.step();
-        for j in 0..n {
-            self.state = self.rk4(&seg, j, h, voltage);
-        }
+        // The stage times θ_i = i·h/2 are the same in every interval: look the head's decay
+        // exp(−θ/τ) up in the table by the stage index.
+        let half = 0.5 * self.config.step();
+        let decay = &self.decay;
+        self.state = advance(&self.damper, &self.state, voltage, dt, self.config.substeps, |theta| {
+            let i = (theta / half).round() as usize;
+            let (x, xdot) = seg.at_with_decay(theta, decay.get(i).copied().unwrap_or(0.0));
+            DamperKinematics { x, xdot }
+        });
         let index = self.last.index + 1;
         let time = index as f64 * dt;
         self.check(time)?;
@@ -169,27 +174,8 @@ impl<D: ThermalDamper> RigSession<D> {
         Ok(self.last)
     }
 
-    /// One RK4 sub-step `j` (from `θ = j·h`).
-    #[inline]
-    fn rk4(&self, seg: &HeadSegment, j: usize, h: f64, v: f64) -> D::State {
-        let kin = |i: usize| {
-            let (x, xdot) = seg.at_with_decay(i as f64 * 0.5 * h, self.decay[i]);
-            DamperKinematics { x, xdot }
-        };
-        let (k0, km, k1) = (kin(2 * j), kin(2 * j + 1), kin(2 * j + 2));
-        self.damper.rk4_step(&self.state, [k0, km, k1], v, h)
-    }
-
     fn check(&self, time: f64) -> Result<()> {
-        for i in 0..D::State::LEN {
-            let v = self.state.get(i);
-            if !v.is_finite() || v.abs() > DIVERGENCE_LIMIT {
-                let state =
-                    self.damper.state_names().get(i).map_or_else(|| format!("state[{i}]"), |s| s.to_string());
-                return Err(Error::Diverged { time, state, value: v });
-            }
-        }
-        Ok(())
+        check_state(&self.damper, &self.state, time, DIVERGENCE_LIMIT)
     }
 
     /// Puts the damper at another surface temperature (°C) from the next sample on; its

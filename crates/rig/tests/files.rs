@@ -18,8 +18,12 @@ fn write_then_read_round_trips_exactly() {
     assert_eq!(sidecar_path(&csv), dir.join("set1.json"));
     let back = read_record(&csv).unwrap();
     // Shortest round-trip formatting: every value comes back bit for bit.
-    assert_eq!((&back.t, &back.x, &back.v, &back.force), (&rec.t, &rec.x, &rec.v, &rec.force));
-    assert!(back.temperature.iter().all(|&t| t == 40.0));
+    assert_eq!(
+        (back.times(), &back.x, &back.voltage, &back.force),
+        (rec.times(), &rec.x, &rec.voltage, &rec.force)
+    );
+    assert!(back.temperature.as_ref().unwrap().iter().all(|&t| t == 40.0));
+    assert_eq!(back.record, rec.record, "the velocity is differentiated the same way on reading");
     assert!((back.dt - 1e-3).abs() < 1e-15 && back.truth.is_none());
     let s = read_settings(&csv).unwrap();
     assert_eq!(s, settings);
@@ -76,6 +80,10 @@ fn malformed_csv_errors_name_file_line_and_column() {
     // CRLF line ends and blank lines are fine.
     let ok = parse_csv(&format!("{header}0,0,0,1,20\r\n\r\n0.001,0.5,1,2,20\r\n"), "crlf.csv").unwrap();
     assert_eq!(ok.x, [0.0, 0.5]);
+    // Files written with the old header name `v` for the voltage, and the new `voltage`.
+    let new =
+        parse_csv("t,x,voltage,force,temperature\n0,0,1.5,1,20\n0.001,0.5,2.5,2,20\n", "new.csv").unwrap();
+    assert_eq!(new.voltage, [1.5, 2.5]);
     let e = read_record(std::path::Path::new("/no/such/file.csv")).unwrap_err().to_string();
     assert!(e.starts_with("/no/such/file.csv: cannot read"), "{e}");
 }

@@ -42,12 +42,13 @@ fn table_5_1_program_has_the_printed_ranges_and_pieces() {
 #[test]
 fn a_seed_gives_the_same_bytes() {
     let program = Program::table_5_1(4).unwrap();
-    let run =
-        |seed: u64| to_csv(&Rig::new(RigConfig::default().with_seed(seed)).unwrap().run(&program).unwrap());
+    let run = |seed: u64| {
+        to_csv(&Rig::new(RigConfig::default().with_seed(seed)).unwrap().run(&program).unwrap()).unwrap()
+    };
     let a = run(1);
     assert_eq!(a, run(1));
     assert_ne!(a, run(2));
-    assert!(a.starts_with("t,x,v,force,temperature\n0,"));
+    assert!(a.starts_with("t,x,voltage,force,temperature\n0,"));
     assert_eq!(a.lines().count(), 50_001);
 }
 
@@ -61,7 +62,7 @@ fn batch_run_equals_stepping_a_session() {
     assert_eq!(s.last().force, rec.force[0]);
     for k in 1..program.len() {
         let sample = s.step(x[k], v[k - 1]).unwrap();
-        assert_eq!((sample.force, sample.x, sample.time), (rec.force[k], rec.x[k], rec.t[k]));
+        assert_eq!((sample.force, sample.x, sample.time), (rec.force[k], rec.x[k], rec.time(k)));
         assert_eq!(sample.temperature, 35.0);
     }
 }
@@ -103,7 +104,7 @@ fn record_slice_keeps_every_column_aligned() {
     let rec = Rig::new(RigConfig::default()).unwrap().run(&Program::validation(2, 0).unwrap()).unwrap();
     let s = rec.slice(100, 250);
     assert_eq!(s.len(), 150);
-    assert_eq!((s.t[0], s.force[149]), (rec.t[100], rec.force[249]));
+    assert_eq!((s.time(0), s.force[149]), (rec.time(100), rec.force[249]));
     let (a, b) = (s.truth.as_ref().unwrap(), rec.truth.as_ref().unwrap());
     assert_eq!((a.velocity[0], a.force[149]), (b.velocity[100], b.force[249]));
     assert!(rec.slice(1990, 5000).len() == 10 && rec.slice(3000, 4000).is_empty());

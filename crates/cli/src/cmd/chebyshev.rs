@@ -193,7 +193,7 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
     write_atomic(&a.out, |w| w.write_all(text.as_bytes()))
 }
 
-fn read_data(path: &Path, decimate: usize) -> Result<chapter4::DykeRecord, CliError> {
+fn read_data(path: &Path, decimate: usize) -> Result<mrdamp_records::DamperRecord, CliError> {
     if !path.is_file() {
         return Err(CliError::usage(
             "--data",
@@ -248,15 +248,10 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
             let (_, val) = chapter4::split_dyke(&rec, config).map_err(core(&[]))?;
             let predicted = chapter4::dyke::predict(series, &val);
             let m = FigureOfMerit::of(&val.force, &predicted).map_err(core(&[]))?;
-            let dt = if val.t.len() > 1 {
-                (val.t[val.t.len() - 1] - val.t[0]) / (val.t.len() - 1) as f64
-            } else {
-                1.0
-            };
             let tr = ValidationTrace {
-                dt,
+                dt: val.dt,
                 x: val.x,
-                v: val.v,
+                v: val.xdot,
                 voltage: val.voltage,
                 reference: val.force,
                 predicted,

@@ -75,9 +75,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
         Format::Csv => {
             let r = &result.record;
             let mut out = std::io::stdout().lock();
-            let cols = ["t", "x", "xdot", "voltage", "force"].map(|c| r.column(c).unwrap_or(&[]));
             writeln!(out, "t,x,xdot,v,force")?;
-            let rows = cols[0].iter().zip(cols[1]).zip(cols[2]).zip(cols[3]).zip(cols[4]);
+            let t = r.times();
+            let rows = t.iter().zip(&r.x).zip(&r.xdot).zip(&r.voltage).zip(&r.force);
             for ((((t, x), xdot), v), f) in rows {
                 writeln!(out, "{t},{x},{xdot},{v},{f}")?;
             }

@@ -5,7 +5,9 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 use mrdamp_bouc_wen::ParametricModel;
 
-use crate::cmd::identify::{MotionArg, UnitsArg, load_record};
+use mrdamp_records::{Motion, Units};
+
+use crate::cmd::identify::load_record;
 use crate::error::CliError;
 use crate::output::print_json;
 
@@ -26,8 +28,8 @@ pub struct Args {
     #[arg(long)]
     pub data: PathBuf,
     /// Column layout and units of `--data`.
-    #[arg(long, value_enum, default_value_t = UnitsArg::Si)]
-    pub units: UnitsArg,
+    #[arg(long, value_enum, default_value_t = Units::Si)]
+    pub units: Units,
     /// Keep every N-th sample after a centred N-point mean.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
@@ -35,8 +37,8 @@ pub struct Args {
     #[arg(long, default_value_t = 0.0)]
     pub warmup: f64,
     /// Motion between samples.
-    #[arg(long, value_enum, default_value_t = MotionArg::Hermite)]
-    pub motion: MotionArg,
+    #[arg(long, value_enum, default_value_t = Motion::Hermite)]
+    pub motion: Motion,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,

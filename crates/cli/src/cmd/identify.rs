@@ -2,32 +2,14 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::ValueEnum;
 use comfy_table::Table;
 use mrdamp_bouc_wen::{MODEL_NAMES, ParametricModel};
 use mrdamp_experiments::identification::{PublishedReplay, replay_on_split};
-use mrdamp_identify::{FitConfig, ModelKind, Record, Units, identify, read_record};
+use mrdamp_identify::{FitConfig, ModelKind, identify};
+use mrdamp_records::{ColumnMap, DamperRecord, Motion, Units, parse_csv};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
-
-/// Column layout of `--data`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum UnitsArg {
-    /// `t,x,v,force` (s, m, V, N) with a header row, as `mrdamp rig` writes; optional `xdot`.
-    Si,
-    /// The Dyke (1996) columns `t,A,D,Y,fs,V,F` (s, cm, V, cm/s, N).
-    Dyke,
-}
-
-/// How the displacement moves between samples.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum MotionArg {
-    /// Smooth (cubic Hermite through x and velocity): real test machines, the default rig.
-    Hermite,
-    /// Linear ramps (the ideal rig, actuator lag off).
-    Linear,
-}
 
 /// Arguments of `mrdamp identify`.
 #[derive(Debug, clap::Args)]
@@ -39,8 +21,8 @@ pub struct Args {
     #[arg(long)]
     pub data: PathBuf,
     /// Column layout and units of `--data`.
-    #[arg(long, value_enum, default_value_t = UnitsArg::Si)]
-    pub units: UnitsArg,
+    #[arg(long, value_enum, default_value_t = Units::Si)]
+    pub units: Units,
     /// Fraction of the record, at its end, held out for validation, within [0, 1).
     #[arg(long, default_value_t = 0.2)]
     pub holdout: f64,
@@ -67,8 +49,8 @@ pub struct Args {
     #[arg(long, default_value_t = 0.0)]
     pub warmup: f64,
     /// Motion between samples.
-    #[arg(long, value_enum, default_value_t = MotionArg::Hermite)]
-    pub motion: MotionArg,
+    #[arg(long, value_enum, default_value_t = Motion::Hermite)]
+    pub motion: Motion,
     /// The value at which the hysteresis scale A is held (it is not identifiable, see docs):
     /// 58 as in Table 4.1; 301 as Spencer et al. (1997) for the Dyke damper, which puts α, β, γ
     /// on the scale of fixtures/parameters/spencer-1997.json.
@@ -98,25 +80,21 @@ const FLAGS: &[&str] = &["holdout", "warmup", "a-gauge", "population", "decimate
 /// Reads `--data` in the given layout (shared with `evaluate`).
 pub fn load_record(
     path: &Path,
-    units: UnitsArg,
+    units: Units,
     decimate: usize,
-    motion: MotionArg,
-) -> Result<Record, CliError> {
+    motion: Motion,
+) -> Result<DamperRecord, CliError> {
     if decimate == 0 {
         return Err(CliError::usage("--decimate", 0, "must be >= 1"));
     }
-    let file = std::fs::File::open(path)
+    let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::usage("--data", path.display(), format!("cannot be read: {e}")))?;
-    let units = match units {
-        UnitsArg::Si => Units::Si,
-        UnitsArg::Dyke => Units::Dyke,
-    };
-    let rec = read_record(std::io::BufReader::new(file), units, &path.display().to_string())
+    let rec = parse_csv(&text, &path.display().to_string(), &ColumnMap::of(units))
         .map_err(|e| CliError::from_core(e, FLAGS))?
         .decimate(decimate);
     Ok(match motion {
-        MotionArg::Hermite => rec,
-        MotionArg::Linear => Record::from_ramps(rec.dt, rec.t0, rec.x, rec.voltage, rec.force)
+        Motion::Hermite => rec,
+        Motion::Linear => DamperRecord::from_ramps(rec.dt, rec.t0, rec.x, rec.voltage, rec.force)
             .map_err(|e| CliError::from_core(e, FLAGS))?,
     })
 }

@@ -57,7 +57,7 @@ pub struct Args {
     /// Switch load-cell noise, displacement quantisation and actuator lag off.
     #[arg(long)]
     pub ideal: bool,
-    /// Output CSV (`t,x,v,force,temperature`); the generator settings go to the same path
+    /// Output CSV (`t,x,voltage,force,temperature`); the generator settings go to the same path
     /// with the extension `.json`. With --figure, the SVG file.
     #[arg(long)]
     pub out: PathBuf,

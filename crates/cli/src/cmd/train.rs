@@ -4,8 +4,9 @@ use std::path::PathBuf;
 
 use clap::ValueEnum;
 use mrdamp_experiments::networks::NetworksConfig;
-use mrdamp_experiments::networks::records::{Units, read_csv};
+use mrdamp_experiments::networks::records::read_csv;
 use mrdamp_nn::{ModelKind, NarxSpec};
+use mrdamp_records::{ColumnMap, Units};
 
 use crate::error::CliError;
 use crate::output::write_atomic;
@@ -38,25 +39,6 @@ impl Model {
     }
 }
 
-/// Units of the input CSV.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum UnitsArg {
-    /// `t` s, `x` m, `v` V, `force` N (the rig's records).
-    Si,
-    /// The Dyke 1996 file: `t` s, `D` cm, `Y` V, `F` N.
-    Dyke,
-}
-
-impl UnitsArg {
-    /// The library's units.
-    pub fn units(self) -> Units {
-        match self {
-            Self::Si => Units::Si,
-            Self::Dyke => Units::Dyke,
-        }
-    }
-}
-
 /// Arguments of `mrdamp train`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -67,12 +49,12 @@ pub struct Args {
     #[arg(long)]
     pub data: PathBuf,
     /// Names of the time, displacement, voltage and force columns, in that order
-    /// (default `t,x,v,force`; `t,D,Y,F` with --units dyke).
+    /// (default `t,x,v,force`, where the voltage may also be `voltage`; `t,D,Y,F` with --units dyke).
     #[arg(long)]
     pub columns: Option<String>,
     /// Units of the CSV; the record is converted to SI and resampled to Δ = 1 ms.
     #[arg(long, value_enum, default_value = "si")]
-    pub units: UnitsArg,
+    pub units: Units,
     /// Seed of the weight initialisation.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -90,7 +72,7 @@ const FLAGS: &[&str] = &["model", "data", "columns", "units", "seed", "iteration
 /// Parses `--columns`: four comma-separated non-empty names.
 pub fn parse_columns(s: Option<&str>, units: Units) -> Result<[String; 4], CliError> {
     let Some(s) = s else {
-        return Ok(units.default_columns().map(String::from));
+        return Ok(ColumnMap::of(units).required_names().map(String::from));
     };
     let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
     match <[String; 4]>::try_from(parts) {
@@ -104,7 +86,7 @@ pub fn parse_columns(s: Option<&str>, units: Units) -> Result<[String; 4], CliEr
 /// Runs `mrdamp train`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let core = |e| CliError::from_core(e, FLAGS);
-    let units = a.units.units();
+    let units = a.units;
     let cols = parse_columns(a.columns.as_deref(), units)?;
     let kind = a.model.kind();
     let spec = NarxSpec::thesis(kind);

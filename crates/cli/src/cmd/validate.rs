@@ -11,7 +11,9 @@ use mrdamp_experiments::networks::{
 };
 use mrdamp_nn::{Direction, Narx};
 
-use super::train::{UnitsArg, parse_columns};
+use mrdamp_records::Units;
+
+use super::train::parse_columns;
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json};
 
@@ -36,7 +38,7 @@ pub struct Args {
     pub columns: Option<String>,
     /// Units of --data.
     #[arg(long, value_enum, default_value = "si")]
-    pub units: UnitsArg,
+    pub units: Units,
     /// Rig surface temperature (°C) for --set, within [-40, 150].
     #[arg(long, default_value_t = ROOM_TEMPERATURE, allow_negative_numbers = true)]
     pub temperature: f64,
@@ -78,7 +80,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         v
     } else if let Some(path) = &a.data {
-        let units = a.units.units();
+        let units = a.units;
         let cols = parse_columns(a.columns.as_deref(), units)?;
         if !path.is_file() {
             return Err(CliError::usage("--data", path.display(), "must be a readable CSV file"));
@@ -126,13 +128,13 @@ mod tests {
         let rig = mrdamp_rig::Rig::new(mrdamp_rig::RigConfig::default()).unwrap();
         // Set 3 has a varying voltage (a constant one cannot be z-score normalised).
         let rec = rig.run(&mrdamp_rig::Program::validation(3, 1).unwrap()).unwrap();
-        std::fs::write(&csv, mrdamp_rig::to_csv(&rec)).unwrap();
+        std::fs::write(&csv, mrdamp_rig::to_csv(&rec).unwrap()).unwrap();
         let out = dir.join("net.json");
         let args = |model| train::Args {
             model,
             data: csv.clone(),
             columns: None,
-            units: UnitsArg::Si,
+            units: Units::Si,
             seed: 3,
             iterations: Some(2),
             out: out.clone(),
@@ -145,7 +147,7 @@ mod tests {
             set: None,
             data: Some(csv.clone()),
             columns: None,
-            units: UnitsArg::Si,
+            units: Units::Si,
             temperature: 20.0,
             seed: 1,
             format,

@@ -4,10 +4,13 @@
 use std::f64::consts::PI;
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_chebyshev::{SineTest, TestRecord, run_prescribed};
+use mrdamp_chebyshev::{SineTest, run_prescribed};
 use mrdamp_core::{Error, Result, ensure_positive, ensure_range};
+use mrdamp_records::DamperRecord;
 use mrdamp_rig::{Program, Rig, RigConfig};
 use mrdamp_signal::{band_limited_noise, fnv1a_64, stream};
+pub use mrdamp_sim::Sine;
+use mrdamp_sim::prescribed::Trajectory;
 use serde::{Deserialize, Serialize};
 
 /// The source of the "measured" records.
@@ -51,11 +54,11 @@ impl Default for Acquisition {
 impl Acquisition {
     /// One test: displacement `A·sin(2π f t)` (m), command voltage `voltage[k]` (V) held over
     /// each sample. `name` seeds the rig's noise stream for this test.
-    pub fn record(&self, source: Source, motion: Sine, voltage: &[f64], name: &str) -> Result<TestRecord> {
+    pub fn record(&self, source: Source, motion: Sine, voltage: &[f64], name: &str) -> Result<DamperRecord> {
         match source {
             Source::BoucWen => run_prescribed(
                 &ModifiedBoucWen::table_4_1(),
-                |t| motion.at(t),
+                motion,
                 voltage,
                 self.dt,
                 motion.peak_velocity().max(1e-6),
@@ -64,57 +67,23 @@ impl Acquisition {
                 let cfg = RigConfig { dt: self.dt, ..self.rig }.with_seed(self.rig.seed ^ fnv1a_64(name));
                 let x: Vec<f64> = (0..voltage.len()).map(|k| motion.at(k as f64 * self.dt).0).collect();
                 let rec = Rig::new(cfg)?.run(&Program::new(self.dt, x, voltage.to_vec())?)?;
-                Ok(TestRecord {
-                    dt: rec.dt,
-                    v: central_difference(&rec.x, rec.dt),
-                    x: rec.x,
-                    voltage: rec.v,
-                    force: rec.force,
-                })
+                // The rig's record carries the velocity differentiated from the measured x.
+                Ok(rec.into_record())
             }
         }
     }
 
     /// A constant-voltage sine test (a Table 4.2 test).
-    pub fn sine_test(&self, source: Source, t: &SineTest, name: &str) -> Result<TestRecord> {
+    pub fn sine_test(&self, source: Source, t: &SineTest, name: &str) -> Result<DamperRecord> {
         t.validate()?;
         let motion = Sine { amplitude: t.amplitude, frequency: t.frequency };
         self.record(source, motion, &vec![t.voltage; t.samples(self.dt)], name)
     }
 }
 
-/// `x(t) = A·sin(2π f t)`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Sine {
-    /// Amplitude (m).
-    pub amplitude: f64,
-    /// Frequency (Hz).
-    pub frequency: f64,
-}
-
-impl Sine {
-    /// Displacement (m) and velocity (m/s) at `t` (s).
-    pub fn at(&self, t: f64) -> (f64, f64) {
-        let w = 2.0 * PI * self.frequency;
-        (self.amplitude * (w * t).sin(), self.amplitude * w * (w * t).cos())
-    }
-    /// `2π f A` (m/s).
-    pub fn peak_velocity(&self) -> f64 {
-        2.0 * PI * self.frequency * self.amplitude
-    }
-}
-
 /// Velocity (m/s) from displacement samples by central differences (one-sided at the ends).
 pub fn central_difference(x: &[f64], dt: f64) -> Vec<f64> {
-    let n = x.len();
-    (0..n)
-        .map(|k| match (k, n) {
-            (_, 0 | 1) => 0.0,
-            (0, _) => (x[1] - x[0]) / dt,
-            (k, n) if k + 1 == n => (x[k] - x[k - 1]) / dt,
-            (k, _) => (x[k + 1] - x[k - 1]) / (2.0 * dt),
-        })
-        .collect()
+    mrdamp_records::differentiate(x, dt)
 }
 
 /// Amplitude of the GWN in Table 4.3's footnote d (V): ± 2 V.
@@ -231,7 +200,7 @@ impl ValidationProgram {
     }
 
     /// The reference record of this program from `source`.
-    pub fn record(&self, acq: &Acquisition, source: Source) -> Result<TestRecord> {
+    pub fn record(&self, acq: &Acquisition, source: Source) -> Result<DamperRecord> {
         let v = self.voltage(acq.dt)?;
         acq.record(source, self.motion(), &v, &format!("chapter-4/validation/{self:?}"))
     }

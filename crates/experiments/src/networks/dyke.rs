@@ -11,18 +11,17 @@ use std::path::Path;
 
 use mrdamp_core::{Error, Result};
 use mrdamp_nn::{DamperRecord, ModelKind, Narx, NarxSpec};
+use mrdamp_records::{ColumnMap, Units, parse_csv_resampled, read_csv_resampled};
 
 use super::{NetworksConfig, Validation, validate};
 
-/// Reads the Dyke CSV (columns `t`, `D` in cm, `Y` in V, `F` in N; others ignored) and
-/// resamples it to `dt` (s), in SI units.
+/// Reads the Dyke CSV ([`Units::Dyke`]: `t`, `D` in cm, `Y` in V, `F` in N; others
+/// ignored) and resamples it to `dt` (s), in SI units ([`read_csv_resampled`]).
 ///
 /// # Errors
 /// [`Error::Data`] naming the line for an unreadable file, a missing column or a bad number.
 pub fn read(path: &Path, dt: f64) -> Result<DamperRecord> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
-    parse(&text, &name, dt)
+    read_csv_resampled(path, &ColumnMap::of(Units::Dyke), dt)
 }
 
 /// [`read`] from text.
@@ -30,34 +29,7 @@ pub fn read(path: &Path, dt: f64) -> Result<DamperRecord> {
 /// # Errors
 /// As [`read`].
 pub fn parse(text: &str, name: &str, dt: f64) -> Result<DamperRecord> {
-    let mut lines = text.lines();
-    let header: Vec<String> =
-        lines.next().unwrap_or("").split(',').map(|h| h.trim().trim_matches('"').to_string()).collect();
-    let col = |c: &str| {
-        header
-            .iter()
-            .position(|h| h == c)
-            .ok_or_else(|| Error::data(name, format!("missing column `{c}` in header")))
-    };
-    let (it, id, iy, i_f) = (col("t")?, col("D")?, col("Y")?, col("F")?);
-    let (mut t, mut x, mut v, mut f) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for (n, line) in lines.enumerate() {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').collect();
-        let get = |i: usize, c: &str| -> Result<f64> {
-            let s = fields.get(i).map(|s| s.trim()).unwrap_or("");
-            s.parse::<f64>().map_err(|_| {
-                Error::data(name, format!("line {}: column `{c}` = `{s}` is not a number", n + 2))
-            })
-        };
-        t.push(get(it, "t")?);
-        x.push(get(id, "D")? / 100.0);
-        v.push(get(iy, "Y")?);
-        f.push(get(i_f, "F")?);
-    }
-    DamperRecord::resample(&t, &x, &v, &f, dt)
+    parse_csv_resampled(text, name, &ColumnMap::of(Units::Dyke), dt)
 }
 
 /// Trains the direct RNN on the first part of the record and stores the free-run and
@@ -95,7 +67,7 @@ pub fn split(rec: &DamperRecord, train_fraction: f64) -> Result<(DamperRecord, D
             format!("must leave >= 1000 samples on each side of {}", rec.len()),
         ));
     }
-    Ok((rec.slice(0, cut)?, rec.slice(cut, rec.len())?))
+    Ok(rec.split_at(cut))
 }
 
 /// Free-run and one-step errors of `net` on the held-out part of the Dyke record.

@@ -85,7 +85,7 @@ fn plot_err(figure: &'static str) -> impl Fn(String) -> Error {
 pub fn direct_figure(cfg: &NetworksConfig, net: &Narx, figure: &'static str) -> Result<String> {
     let (_, rec) = validation_record(cfg, 1, ROOM_TEMPERATURE)?;
     let d = damper_record(&rec);
-    let (e0, x, y) = d.channels(net.spec.direction);
+    let (e0, x, y) = net.spec.direction.channels(&d);
     let f_hat = net.predict(e0, x, y)?;
     let panel = Panel {
         title: format!(
@@ -95,8 +95,8 @@ pub fn direct_figure(cfg: &NetworksConfig, net: &Narx, figure: &'static str) -> 
         x_label: "t (s)",
         y_label: "F (N)",
         series: vec![
-            ("F (rig)", pts(&rec.t, &rec.force), MEASURED),
-            ("F^ (network)", pts(&rec.t, &f_hat), NETWORK),
+            ("F (rig)", pts(&rec.times(), &rec.force), MEASURED),
+            ("F^ (network)", pts(&rec.times(), &f_hat), NETWORK),
         ],
     };
     draw(&[panel], 1, (1000, 450)).map_err(plot_err(figure))

@@ -93,7 +93,7 @@ pub fn study(
         let r = two_step(cfg, room, set, t)?;
         let (tn, net) = schedule.select(t);
         let s = two_step_with(cfg, set, t, |rec| {
-            let (e0, x, y) = rec.channels(Direction::Inverse);
+            let (e0, x, y) = Direction::Inverse.channels(rec);
             net.predict(e0, x, y)
         })?;
         rows.push(TemperatureRow {

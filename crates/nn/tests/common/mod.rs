@@ -4,39 +4,21 @@
 #![allow(dead_code, clippy::unwrap_used)]
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_core::{Damper, DamperKinematics};
+use mrdamp_core::Damper;
 use mrdamp_nn::DamperRecord;
 use mrdamp_signal::{band_limited_noise, stream};
+use mrdamp_sim::prescribed::drive_record;
 
 pub const DT: f64 = 1e-3;
 
-/// Force record of the damper driven by `x` (m) and `v` (V) at interval [`DT`].
+/// Force record of the damper driven by `x` (m) and `v` (V) at interval [`DT`]: linear ramps
+/// between samples ([`DamperRecord::from_ramps`]) through the one prescribed-motion driver.
 pub fn simulate(x: &[f64], v: &[f64]) -> DamperRecord {
     let d = ModifiedBoucWen::table_4_1();
-    let mut s = d.rest_state(x[0], v[0]);
-    let sub = 10;
-    let h = DT / sub as f64;
-    let mut force = Vec::with_capacity(x.len());
-    force.push(d.force(&s, DamperKinematics { x: x[0], xdot: 0.0 }, v[0]));
-    for k in 1..x.len() {
-        let xdot = (x[k] - x[k - 1]) / DT;
-        let vk = v[k - 1];
-        for j in 0..sub {
-            let xa = x[k - 1] + xdot * (j as f64 * h);
-            let f = |s: &[f64; 3], xx: f64| d.evaluate(s, DamperKinematics { x: xx, xdot }, vk).derivative;
-            let add =
-                |a: &[f64; 3], b: &[f64; 3], c: f64| [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]];
-            let k1 = f(&s, xa);
-            let k2 = f(&add(&s, &k1, h / 2.0), xa + xdot * h / 2.0);
-            let k3 = f(&add(&s, &k2, h / 2.0), xa + xdot * h / 2.0);
-            let k4 = f(&add(&s, &k3, h), xa + xdot * h);
-            for i in 0..3 {
-                s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
-        }
-        force.push(d.force(&s, DamperKinematics { x: x[k], xdot }, v[k]));
-    }
-    DamperRecord { dt: DT, x: x.to_vec(), v: v.to_vec(), force }
+    let ramps = DamperRecord::from_ramps(DT, 0.0, x.to_vec(), v.to_vec(), vec![0.0; x.len()]).unwrap();
+    let s0 = d.rest_state(x[0], v[0]);
+    let force = drive_record(&d, &ramps, 10, f64::INFINITY, s0).unwrap().force;
+    DamperRecord { force, ..ramps }
 }
 
 /// A shortened Table 5.1 record of `seconds` s (≥ 5): band-limited displacement 0–3 Hz,

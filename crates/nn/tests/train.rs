@@ -21,7 +21,7 @@ fn quick(seed: u64, sp: usize, stages: Vec<ParallelStage>) -> TrainConfig {
 }
 
 fn errors(net: &Narx, rec: &mrdamp_nn::DamperRecord) -> (f64, f64) {
-    let (e0, x, y) = net.spec.direction.channels(&rec);
+    let (e0, x, y) = net.spec.direction.channels(rec);
     let one = prediction_nrmse(&net.one_step(e0, x, y).unwrap(), y).unwrap();
     let free = prediction_nrmse(&net.free_run(e0, x).unwrap(), y).unwrap();
     (one, free)

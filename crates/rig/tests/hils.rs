@@ -9,9 +9,9 @@ use mrdamp_signal::{peak_to_peak, rms, std_dev};
 use mrdamp_sim::{ClosedLoop, SimConfig, simulate};
 
 /// A smooth test road: x_r = a·sin(2πft) (m), ramped in over the first second.
-struct Sine(f64, f64);
+struct RampedSine(f64, f64);
 
-impl Road for Sine {
+impl Road for RampedSine {
     fn excitation(&self, t: f64) -> Excitation {
         let (a, w) = (self.0, 2.0 * std::f64::consts::PI * self.1);
         let r = (t.min(1.0) * std::f64::consts::PI / 2.0).sin().powi(2);
@@ -30,12 +30,12 @@ impl Road for Sine {
 fn run<D: mrdamp_core::Damper>(
     damper: D,
     v: f64,
-) -> (mrdamp_sim::Record, ClosedLoop<QuarterCar, D, Sine, NoController, ConstantVoltage>) {
+) -> (mrdamp_sim::Record, ClosedLoop<QuarterCar, D, RampedSine, NoController, ConstantVoltage>) {
     let plant = QuarterCar::new(QuarterCarParams::table_6_1()).unwrap();
     let mut lp = ClosedLoop {
         plant,
         damper,
-        road: Sine(0.02, 1.5),
+        road: RampedSine(0.02, 1.5),
         system: NoController,
         controller: ConstantVoltage(v),
     };

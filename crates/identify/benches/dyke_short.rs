@@ -6,14 +6,14 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mrdamp_identify::{FitConfig, ModelKind, Units, identify, read_record};
+use mrdamp_identify::{FitConfig, ModelKind, identify};
+use mrdamp_records::{ColumnMap, Units, read_csv};
 use std::hint::black_box;
 use std::time::Duration;
 
 fn bench(c: &mut Criterion) {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/data/dyke-1996/ranran_50_converted.csv");
-    let file = std::fs::File::open(path).unwrap();
-    let whole = read_record(std::io::BufReader::new(file), Units::Dyke, path).unwrap();
+    let whole = read_csv(std::path::Path::new(path), &ColumnMap::of(Units::Dyke)).unwrap();
     let n = (3.0 / whole.dt).round() as usize;
     let rec = whole.slice(0..n);
     let mut cfg = FitConfig::new(ModelKind::ModifiedBoucWen);

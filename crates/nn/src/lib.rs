@@ -8,9 +8,9 @@ mod network;
 mod problem;
 mod train;
 
-pub use data::DamperRecord;
 pub use mlp::{Mlp, MlpScratch};
 pub use mrdamp_optim::LmConfig;
+pub use mrdamp_records::DamperRecord;
 pub use narx::{Direction, Feedback, ModelKind, NarxSpec, NarxState, Normalisation};
 pub use network::{IterationLog, Narx, Provenance, StageSummary};
 pub use train::{ParallelStage, TrainConfig, TrainProgress, nguyen_widrow, train, train_with_observer};

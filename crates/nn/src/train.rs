@@ -9,11 +9,11 @@ use serde::{Deserialize, Serialize};
 use faer::MatMut;
 use mrdamp_optim::{IterationReport, LeastSquares, LmConfig};
 
-use crate::data::DamperRecord;
 use crate::mlp::Mlp;
 use crate::narx::{Feedback, NarxSpec, Normalisation};
 use crate::network::{IterationLog, Narx, Provenance, StageSummary};
 use crate::problem::{Mode, NormData, Problem, split};
+use mrdamp_records::DamperRecord;
 
 /// What [`train_with_observer`] reports after each Levenberg–Marquardt iteration.
 #[derive(Clone, Copy, Debug)]
@@ -181,7 +181,7 @@ pub fn train_with_observer(
     if record.len() < min_len {
         return Err(Error::invalid("record.len", record.len(), format!("must be >= {min_len} samples")));
     }
-    let (e0, x, y) = record.channels(spec.direction);
+    let (e0, x, y) = spec.direction.channels(record);
     let norm = Normalisation::fit(e0, x, y)?;
     let mut net = Narx::zeros(spec, norm)?;
     nguyen_widrow(&mut net.mlp, cfg.seed);

@@ -14,7 +14,7 @@ pub struct SurfacePoint {
     /// Displacement `x` (m).
     pub x: f64,
     /// Velocity `ẋ` (m/s).
-    pub v: f64,
+    pub xdot: f64,
     /// Force (N).
     pub force: f64,
 }
@@ -61,7 +61,7 @@ impl Surface {
         x_range.validate("displacement")?;
         v_range.validate("velocity")?;
         if let Some(i) =
-            points.iter().position(|p| !(p.x.is_finite() && p.v.is_finite() && p.force.is_finite()))
+            points.iter().position(|p| !(p.x.is_finite() && p.xdot.is_finite() && p.force.is_finite()))
         {
             let p = points[i];
             return Err(Error::invalid(
@@ -77,7 +77,7 @@ impl Surface {
         let verts: Vec<Vertex> = points
             .iter()
             .map(|p| Vertex {
-                p: Point2::new(x_range.normalise(p.x), v_range.normalise(p.v)),
+                p: Point2::new(x_range.normalise(p.x), v_range.normalise(p.xdot)),
                 force: p.force,
             })
             .filter(|v| seen.insert(((v.p.x / DEDUP).round() as i64, (v.p.y / DEDUP).round() as i64)))
@@ -174,7 +174,7 @@ mod tests {
         for i in 0..200 {
             let t = i as f64 * 0.0314159;
             let (x, v) = (0.008 * t.sin(), 0.09 * t.cos() * (0.5 + 0.5 * (3.0 * t).sin()));
-            pts.push(SurfacePoint { x, v, force: plane(x, v) });
+            pts.push(SurfacePoint { x, xdot: v, force: plane(x, v) });
         }
         let s = Surface::new(&pts, xr, vr).unwrap();
         for &(x, v) in &[(0.0, 0.0), (0.003, -0.02), (-0.005, 0.01)] {
@@ -188,7 +188,7 @@ mod tests {
     fn extension_outside_the_hull_is_the_nearest_boundary_value() {
         let (xr, vr) = ranges();
         let sq = [(-0.005, -0.05, 1.0), (0.005, -0.05, 2.0), (0.005, 0.05, 3.0), (-0.005, 0.05, 4.0)];
-        let pts: Vec<_> = sq.iter().map(|&(x, v, force)| SurfacePoint { x, v, force }).collect();
+        let pts: Vec<_> = sq.iter().map(|&(x, v, force)| SurfacePoint { x, xdot: v, force }).collect();
         let s = Surface::new(&pts, xr, vr).unwrap();
         // Straight out of the middle of the right edge (x = 0.005): midway between 2 and 3.
         assert!((s.value(0.009, 0.0) - 2.5).abs() < 1e-12);
@@ -200,9 +200,10 @@ mod tests {
     #[test]
     fn rejects_degenerate_input() {
         let (xr, vr) = ranges();
-        let line: Vec<_> = (0..5).map(|i| SurfacePoint { x: 0.001 * i as f64, v: 0.0, force: 1.0 }).collect();
+        let line: Vec<_> =
+            (0..5).map(|i| SurfacePoint { x: 0.001 * i as f64, xdot: 0.0, force: 1.0 }).collect();
         assert!(Surface::new(&line, xr, vr).is_err());
-        let bad = [SurfacePoint { x: f64::NAN, v: 0.0, force: 0.0 }; 3];
+        let bad = [SurfacePoint { x: f64::NAN, xdot: 0.0, force: 0.0 }; 3];
         assert!(Surface::new(&bad, xr, vr).is_err());
     }
 }

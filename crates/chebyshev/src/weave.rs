@@ -131,7 +131,7 @@ pub fn weave_surface(
     for r in records {
         r.validate()?;
         let skip = (settle / r.dt).round() as usize;
-        pts.extend((skip..r.len()).map(|k| SurfacePoint { x: r.x[k], v: r.xdot[k], force: r.force[k] }));
+        pts.extend((skip..r.len()).map(|k| SurfacePoint { x: r.x[k], xdot: r.xdot[k], force: r.force[k] }));
     }
     Surface::new(&pts, x_range, v_range)
 }

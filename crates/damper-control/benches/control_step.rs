@@ -9,13 +9,13 @@ use mrdamp_damper_control::{
     ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, InverseRnnParams, NarxInverse,
     Signum, SignumParams,
 };
-use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
+use mrdamp_nn::{Narx, NarxSpec, NetworkKind, Normalisation};
 
 /// A thesis-size inverse RNN (12 inputs, 2 × 18 tanh, 1 linear: 595 weights) with fixed
 /// pseudo-random weights: the cost of a step does not depend on the weights' values.
 fn thesis_size_network() -> Narx {
     let norm = Normalisation { mean: [0.0, 0.0, 2.5], std: [600.0, 0.008, 1.5] };
-    let mut n = Narx::zeros(NarxSpec::thesis(ModelKind::InverseRnn), norm).unwrap();
+    let mut n = Narx::zeros(NarxSpec::thesis(NetworkKind::InverseRnn), norm).unwrap();
     for (i, w) in n.mlp.weights.iter_mut().enumerate() {
         *w = 0.3 * ((i as f64) * 0.7).sin();
     }

@@ -82,9 +82,9 @@ impl InverseModel for NarxInverse {
 mod tests {
     use super::*;
     use mrdamp_core::DamperController;
-    use mrdamp_nn::{ModelKind, NarxSpec, Normalisation};
+    use mrdamp_nn::{NarxSpec, NetworkKind, Normalisation};
 
-    fn net(kind: ModelKind) -> Narx {
+    fn net(kind: NetworkKind) -> Narx {
         let norm = Normalisation { mean: [0.0, 0.0, 1.0], std: [500.0, 0.01, 1.0] };
         let mut n = Narx::zeros(NarxSpec::thesis(kind), norm).unwrap();
         // Output bias 3 (normalised) → v̂ = 3·1 + 1 = 4 V before any input.
@@ -95,7 +95,7 @@ mod tests {
 
     #[test]
     fn wraps_an_inverse_network_and_clamps() {
-        let mut c = NarxInverse::new(net(ModelKind::InverseRnn))
+        let mut c = NarxInverse::new(net(NetworkKind::InverseRnn))
             .unwrap()
             .into_controller(InverseRnnParams::vehicle())
             .unwrap();
@@ -109,13 +109,13 @@ mod tests {
 
     #[test]
     fn rejects_a_direct_network() {
-        let e = NarxInverse::new(net(ModelKind::DirectRnn)).unwrap_err();
+        let e = NarxInverse::new(net(NetworkKind::DirectRnn)).unwrap_err();
         assert!(e.to_string().starts_with("network.spec.direction = direct"), "{e}");
     }
 
     #[test]
     fn series_parallel_is_fed_the_applied_voltage() {
-        let mut m = NarxInverse::new(net(ModelKind::InverseFnn)).unwrap();
+        let mut m = NarxInverse::new(net(NetworkKind::InverseFnn)).unwrap();
         m.step(0.0, 0.0);
         m.applied(2.0);
         // Output taps start at index 6 (3 + 3 exogenous taps); v' = (2 − 1)/1.

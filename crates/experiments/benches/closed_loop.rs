@@ -5,7 +5,7 @@
 //! zero-weight network of the thesis's size (the same cost per step).
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_experiments::vehicle::{VehicleConfig, random_sweep, run_quarter_car};
-use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
+use mrdamp_nn::{Narx, NarxSpec, NetworkKind, Normalisation};
 use mrdamp_road::{RandomRoad, RandomRoadConfig};
 use mrdamp_scenario::Suspension;
 use mrdamp_sim::SimConfig;
@@ -22,7 +22,7 @@ fn network(dir: &std::path::Path) -> std::path::PathBuf {
     }
     let path = dir.join("inverse-rnn-zero.json");
     let norm = Normalisation { mean: [0.0; 3], std: [1.0; 3] };
-    if let Ok(net) = Narx::zeros(NarxSpec::thesis(ModelKind::InverseRnn), norm)
+    if let Ok(net) = Narx::zeros(NarxSpec::thesis(NetworkKind::InverseRnn), norm)
         && let Ok(text) = net.to_json()
     {
         let _ = std::fs::write(&path, text);

@@ -7,6 +7,7 @@
 //! the thesis leaves open are listed in [`NOTES`] and in `mrdamp-chebyshev`'s README.
 
 pub mod dyke;
+mod fit_file;
 pub mod programs;
 
 use std::path::PathBuf;
@@ -17,6 +18,7 @@ use mrdamp_signal::{nrmse, rms};
 use serde::{Deserialize, Serialize};
 
 pub use dyke::{DykeChebyshevConfig, DykeFit, fit_dyke, read_dyke, split_dyke};
+pub use fit_file::ChebyshevFitFile;
 pub use mrdamp_chebyshev::{ChebyshevSeries, DataSet};
 pub use programs::{Acquisition, Sine, Source, ValidationProgram};
 
@@ -181,7 +183,7 @@ pub struct ValidationTrace {
     /// Displacement (m).
     pub x: Vec<f64>,
     /// Velocity (m/s).
-    pub v: Vec<f64>,
+    pub xdot: Vec<f64>,
     /// Command voltage (V).
     pub voltage: Vec<f64>,
     /// Reference force (N).
@@ -228,7 +230,7 @@ pub fn validate(
         ValidationTrace {
             dt: rec.dt,
             x: rec.x,
-            v: rec.xdot,
+            xdot: rec.xdot,
             voltage: rec.voltage,
             reference: rec.force,
             predicted,

@@ -103,7 +103,7 @@ pub struct RigRecoveryResult {
 }
 
 fn rig_record(config: RigConfig, program: &Program, n: usize) -> Result<DamperRecord, Error> {
-    let short = Program::new(program.dt(), program.x()[..n].to_vec(), program.v()[..n].to_vec())?;
+    let short = Program::new(program.dt(), program.x()[..n].to_vec(), program.voltage()[..n].to_vec())?;
     let r = Rig::new(config)?.run(&short)?.into_record();
     if config.actuator_tau == 0.0 {
         DamperRecord::from_ramps(r.dt, r.t0, r.x, r.voltage, r.force)

@@ -21,7 +21,7 @@ pub mod temperature;
 use std::path::Path;
 
 use mrdamp_core::{Error, Result};
-use mrdamp_nn::{DamperRecord, Direction, ModelKind, Narx, NarxSpec, TrainConfig};
+use mrdamp_nn::{DamperRecord, Direction, Narx, NarxSpec, NetworkKind, TrainConfig};
 use mrdamp_rig::{Program, Rig, RigConfig, RigRecord};
 use serde::{Deserialize, Serialize};
 
@@ -83,7 +83,7 @@ impl NetworksConfig {
         self.seed.wrapping_mul(1000).wrapping_add(purpose)
     }
 
-    fn train_config(&self, kind: ModelKind) -> TrainConfig {
+    fn train_config(&self, kind: NetworkKind) -> TrainConfig {
         if kind.feedback() == mrdamp_nn::Feedback::Parallel { self.rnn.clone() } else { self.fnn.clone() }
     }
 }
@@ -120,7 +120,7 @@ pub fn damper_record(rec: &RigRecord) -> DamperRecord {
 ///
 /// # Errors
 /// As [`training_record`] and [`mrdamp_nn::train`].
-pub fn train_on_rig(cfg: &NetworksConfig, kind: ModelKind, temperature: f64) -> Result<Narx> {
+pub fn train_on_rig(cfg: &NetworksConfig, kind: NetworkKind, temperature: f64) -> Result<Narx> {
     let rec = training_record(cfg, temperature)?;
     let settings = serde_json::to_value(
         rig(cfg, temperature, cfg.noise_seed(0))?.settings(&Program::table_5_1(cfg.seed)?),
@@ -182,9 +182,9 @@ pub struct TwoStep {
     /// Time (s).
     pub t: Vec<f64>,
     /// Recorded voltage `v` (V).
-    pub v: Vec<f64>,
+    pub voltage: Vec<f64>,
     /// Predicted voltage `v̂` (V), as the network gave it (before clamping).
-    pub v_hat: Vec<f64>,
+    pub predicted_voltage: Vec<f64>,
     /// Recorded (desired) force `F` (N).
     pub force: Vec<f64>,
     /// Force `F̃` (N) measured when `v̂`, clamped to [0, 5] V, is replayed under the same `x`.
@@ -254,8 +254,8 @@ pub fn two_step_with(
         voltage_nrmse: mrdamp_nn::prediction_nrmse(&v_hat, &rec.voltage)?,
         force_nrmse: mrdamp_nn::prediction_nrmse(&replay.force, &rec.force)?,
         true_force_nrmse,
-        v: rec.voltage.clone(),
-        v_hat,
+        voltage: rec.voltage.clone(),
+        predicted_voltage: v_hat,
         force: rec.force.clone(),
         force_tilde: replay.record.force,
         x: if tr.x.len() == rec.len() { tr.x } else { rec.x.clone() },
@@ -269,7 +269,7 @@ pub struct NetworkReport {
     /// File stem (`direct-rnn`, …).
     pub name: String,
     /// Kind.
-    pub kind: ModelKind,
+    pub kind: NetworkKind,
     /// Validation sets 1–3 (for an inverse network `force_nrmse` holds the two-step error).
     pub sets: Vec<Validation>,
     /// The thesis's target for the network's headline error, if it sets one (fraction).
@@ -278,22 +278,22 @@ pub struct NetworkReport {
 
 /// The targets: direct FNN one-step ≤ 2 %, direct RNN free-run ≤ 5 %, inverse RNN
 /// two-step force ≤ 10 % (NRMSE over each 2 s set).
-pub fn target(kind: ModelKind) -> Option<f64> {
+pub fn target(kind: NetworkKind) -> Option<f64> {
     match kind {
-        ModelKind::DirectFnn => Some(0.02),
-        ModelKind::DirectRnn => Some(0.05),
-        ModelKind::InverseRnn => Some(0.10),
-        ModelKind::InverseFnn => None,
+        NetworkKind::DirectFnn => Some(0.02),
+        NetworkKind::DirectRnn => Some(0.05),
+        NetworkKind::InverseRnn => Some(0.10),
+        NetworkKind::InverseFnn => None,
     }
 }
 
 /// The headline error of a validation: one-step for an FNN, free-run for a direct RNN,
 /// the two-step force error for an inverse network.
-pub fn headline(kind: ModelKind, v: &Validation) -> f64 {
+pub fn headline(kind: NetworkKind, v: &Validation) -> f64 {
     match kind {
-        ModelKind::DirectFnn => v.one_step_nrmse,
-        ModelKind::DirectRnn => v.nrmse,
-        ModelKind::InverseFnn | ModelKind::InverseRnn => v.force_nrmse.unwrap_or(f64::NAN),
+        NetworkKind::DirectFnn => v.one_step_nrmse,
+        NetworkKind::DirectRnn => v.nrmse,
+        NetworkKind::InverseFnn | NetworkKind::InverseRnn => v.force_nrmse.unwrap_or(f64::NAN),
     }
 }
 
@@ -381,14 +381,14 @@ pub struct NamedNetwork {
 /// As the training and validation functions.
 pub fn train_all(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<NamedNetwork>> {
     let mut out = Vec::new();
-    for kind in ModelKind::ALL {
+    for kind in NetworkKind::ALL {
         let mut net = train_on_rig(cfg, kind, ROOM_TEMPERATURE)?;
         let sets = validate_sets(cfg, &net, ROOM_TEMPERATURE)?;
         record_sets(&mut net, &sets);
         out.push(NamedNetwork { name: kind.name().to_string(), net });
     }
     for (label, t) in [("cold", cfg.schedule[0]), ("hot", cfg.schedule[2])] {
-        let mut net = train_on_rig(cfg, ModelKind::InverseRnn, t)?;
+        let mut net = train_on_rig(cfg, NetworkKind::InverseRnn, t)?;
         let sets = validate_sets(cfg, &net, t)?;
         record_sets(&mut net, &sets);
         out.push(NamedNetwork { name: format!("inverse-rnn-{label}"), net });

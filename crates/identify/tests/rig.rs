@@ -13,7 +13,7 @@ use mrdamp_rig::{Program, Rig, RigConfig};
 fn rig_record(config: RigConfig, seconds: f64) -> DamperRecord {
     let p = Program::table_5_1(3).unwrap();
     let n = (seconds / p.dt()).round() as usize + 1;
-    let short = Program::new(p.dt(), p.x()[..n].to_vec(), p.v()[..n].to_vec()).unwrap();
+    let short = Program::new(p.dt(), p.x()[..n].to_vec(), p.voltage()[..n].to_vec()).unwrap();
     let r = Rig::new(config).unwrap().run(&short).unwrap().into_record();
     if config.actuator_tau == 0.0 {
         DamperRecord::from_ramps(r.dt, r.t0, r.x, r.voltage, r.force).unwrap()

@@ -11,12 +11,12 @@
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mrdamp_nn::{ModelKind, NarxSpec, ParallelStage, TrainConfig, train};
+use mrdamp_nn::{NarxSpec, NetworkKind, ParallelStage, TrainConfig, train};
 use std::hint::black_box;
 
 fn lm_iteration(c: &mut Criterion) {
     let rec = common::training(50.0, 7);
-    let spec = NarxSpec::thesis(ModelKind::DirectRnn);
+    let spec = NarxSpec::thesis(NetworkKind::DirectRnn);
     let mut g = c.benchmark_group("lm_iteration_50k_595");
     g.sample_size(10);
     let sp =
@@ -37,7 +37,7 @@ fn lm_iteration(c: &mut Criterion) {
 
 fn step(c: &mut Criterion) {
     let rec = common::training(6.0, 7);
-    let spec = NarxSpec::thesis(ModelKind::DirectRnn);
+    let spec = NarxSpec::thesis(NetworkKind::DirectRnn);
     let cfg =
         TrainConfig { series_parallel_iterations: 2, parallel_stages: vec![], ..TrainConfig::standard(1) };
     let net = train(spec, &rec, "bench", &cfg).unwrap();

@@ -6,11 +6,11 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use mrdamp_nn::{ModelKind, NarxSpec, TrainConfig, prediction_nrmse, train_with_observer};
+use mrdamp_nn::{NarxSpec, NetworkKind, TrainConfig, prediction_nrmse, train_with_observer};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let kind: ModelKind = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(ModelKind::DirectRnn);
+    let kind: NetworkKind = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(NetworkKind::DirectRnn);
     let sp: usize = args.get(2).map(|s| s.parse().unwrap()).unwrap_or(60);
     let seed: u64 = args.get(3).map(|s| s.parse().unwrap()).unwrap_or(1);
     let rec = common::training(50.0, 7);

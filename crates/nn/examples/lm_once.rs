@@ -7,7 +7,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use mrdamp_nn::{ModelKind, NarxSpec, ParallelStage, TrainConfig, train};
+use mrdamp_nn::{NarxSpec, NetworkKind, ParallelStage, TrainConfig, train};
 
 fn main() {
     let rec = common::training(50.0, 7);
@@ -17,7 +17,7 @@ fn main() {
         ..TrainConfig::standard(1)
     };
     let t0 = std::time::Instant::now();
-    let net = train(NarxSpec::thesis(ModelKind::DirectRnn), &rec, "lm_once", &cfg).unwrap();
+    let net = train(NarxSpec::thesis(NetworkKind::DirectRnn), &rec, "lm_once", &cfg).unwrap();
     let secs: Vec<f64> = net.provenance.stages.iter().flat_map(|s| s.log.iter().map(|l| l.seconds)).collect();
     println!(
         "samples {} weights {} iteration seconds {secs:?} total {:.2} s",

@@ -11,7 +11,7 @@ mod train;
 pub use mlp::{Mlp, MlpScratch};
 pub use mrdamp_optim::LmConfig;
 pub use mrdamp_records::DamperRecord;
-pub use narx::{Direction, Feedback, ModelKind, NarxSpec, NarxState, Normalisation};
+pub use narx::{Direction, Feedback, NarxSpec, NarxState, NetworkKind, Normalisation};
 pub use network::{IterationLog, Narx, Provenance, StageSummary};
 pub use train::{ParallelStage, TrainConfig, TrainProgress, nguyen_widrow, train, train_with_observer};
 

@@ -30,21 +30,22 @@ pub enum Feedback {
 
 /// The four network kinds of thesis chapter 5, by their CLI names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
-pub enum ModelKind {
-    /// Direct FNN (Fig 5.6, eq 5.4).
+pub enum NetworkKind {
+    /// Direct FNN (v, x → F), fed the measured force (Fig 5.6, eq 5.4).
     DirectFnn,
-    /// Direct RNN (Fig 5.11, eq 5.6).
+    /// Direct RNN (v, x → F), fed its own output (Fig 5.11, eq 5.6).
     DirectRnn,
-    /// Inverse FNN (section 5.4.2, eq 5.4 with F and v swapped).
+    /// Inverse FNN (F, x → v), fed the applied voltage (section 5.4.2, eq 5.4 with F and v swapped).
     InverseFnn,
-    /// Inverse RNN (Fig 5.13, eq 5.7).
+    /// Inverse RNN (F, x → v), fed its own output (Fig 5.13, eq 5.7).
     InverseRnn,
 }
 
-impl ModelKind {
+impl NetworkKind {
     /// All kinds, in the order of the thesis.
-    pub const ALL: [ModelKind; 4] = [Self::DirectFnn, Self::InverseFnn, Self::DirectRnn, Self::InverseRnn];
+    pub const ALL: [NetworkKind; 4] = [Self::DirectFnn, Self::InverseFnn, Self::DirectRnn, Self::InverseRnn];
 
     /// The CLI name (`direct-fnn`, …).
     pub fn name(self) -> &'static str {
@@ -73,13 +74,13 @@ impl ModelKind {
     }
 }
 
-impl fmt::Display for ModelKind {
+impl fmt::Display for NetworkKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
 }
 
-impl FromStr for ModelKind {
+impl FromStr for NetworkKind {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self, Error> {
         Self::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
@@ -109,7 +110,7 @@ pub struct NarxSpec {
 impl NarxSpec {
     /// The thesis's network of this kind: 3 taps of each input, 3 (FNN) or 6 (RNN) output
     /// taps, 2 × 18 tanh neurons, Δ = 1 ms.
-    pub fn thesis(kind: ModelKind) -> Self {
+    pub fn thesis(kind: NetworkKind) -> Self {
         let output_taps = match kind.feedback() {
             Feedback::SeriesParallel => 3,
             Feedback::Parallel => 6,
@@ -125,12 +126,12 @@ impl NarxSpec {
     }
 
     /// The kind this spec has (by direction and feedback; tap counts may differ).
-    pub fn kind(&self) -> ModelKind {
+    pub fn kind(&self) -> NetworkKind {
         match (self.direction, self.feedback) {
-            (Direction::Direct, Feedback::SeriesParallel) => ModelKind::DirectFnn,
-            (Direction::Direct, Feedback::Parallel) => ModelKind::DirectRnn,
-            (Direction::Inverse, Feedback::SeriesParallel) => ModelKind::InverseFnn,
-            (Direction::Inverse, Feedback::Parallel) => ModelKind::InverseRnn,
+            (Direction::Direct, Feedback::SeriesParallel) => NetworkKind::DirectFnn,
+            (Direction::Direct, Feedback::Parallel) => NetworkKind::DirectRnn,
+            (Direction::Inverse, Feedback::SeriesParallel) => NetworkKind::InverseFnn,
+            (Direction::Inverse, Feedback::Parallel) => NetworkKind::InverseRnn,
         }
     }
 

@@ -5,9 +5,9 @@
 
 mod common;
 
-use mrdamp_nn::{LmConfig, ModelKind, Narx, NarxSpec, ParallelStage, TrainConfig, prediction_nrmse, train};
+use mrdamp_nn::{LmConfig, Narx, NarxSpec, NetworkKind, ParallelStage, TrainConfig, prediction_nrmse, train};
 
-fn small(kind: ModelKind) -> NarxSpec {
+fn small(kind: NetworkKind) -> NarxSpec {
     NarxSpec { hidden: vec![8, 8], ..NarxSpec::thesis(kind) }
 }
 
@@ -30,7 +30,7 @@ fn errors(net: &Narx, rec: &mrdamp_nn::DamperRecord) -> (f64, f64) {
 #[test]
 fn direct_fnn_learns_one_step() {
     let rec = common::training(6.0, 11);
-    let net = train(small(ModelKind::DirectFnn), &rec, "test", &quick(1, 25, vec![])).unwrap();
+    let net = train(small(NetworkKind::DirectFnn), &rec, "test", &quick(1, 25, vec![])).unwrap();
     let (one, _) = errors(&net, &common::sinusoid(0.008, 3.0));
     eprintln!("fnn one-step {one}");
     assert!(one < 0.05, "{one}");
@@ -40,10 +40,10 @@ fn direct_fnn_learns_one_step() {
 fn closed_loop_training_fixes_free_run() {
     let rec = common::training(6.0, 12);
     let val = common::sinusoid(0.008, 3.0);
-    let sp_only = train(small(ModelKind::DirectRnn), &rec, "test", &quick(2, 20, vec![])).unwrap();
+    let sp_only = train(small(NetworkKind::DirectRnn), &rec, "test", &quick(2, 20, vec![])).unwrap();
     let stages =
         vec![ParallelStage { segment: 20, iterations: 8 }, ParallelStage { segment: 200, iterations: 12 }];
-    let cl = train(small(ModelKind::DirectRnn), &rec, "test", &quick(2, 20, stages)).unwrap();
+    let cl = train(small(NetworkKind::DirectRnn), &rec, "test", &quick(2, 20, stages)).unwrap();
     let (sp_one, sp_free) = errors(&sp_only, &val);
     let (cl_one, cl_free) = errors(&cl, &val);
     eprintln!("sp-only one {sp_one} free {sp_free}; closed-loop one {cl_one} free {cl_free}");
@@ -55,9 +55,9 @@ fn closed_loop_training_fixes_free_run() {
 fn deterministic_and_json_round_trip() {
     let rec = common::training(5.0, 13);
     let stages = vec![ParallelStage { segment: 50, iterations: 3 }];
-    let a = train(small(ModelKind::InverseRnn), &rec, "test", &quick(5, 4, stages.clone())).unwrap();
-    let b = train(small(ModelKind::InverseRnn), &rec, "test", &quick(5, 4, stages.clone())).unwrap();
-    let c = train(small(ModelKind::InverseRnn), &rec, "test", &quick(6, 4, stages)).unwrap();
+    let a = train(small(NetworkKind::InverseRnn), &rec, "test", &quick(5, 4, stages.clone())).unwrap();
+    let b = train(small(NetworkKind::InverseRnn), &rec, "test", &quick(5, 4, stages.clone())).unwrap();
+    let c = train(small(NetworkKind::InverseRnn), &rec, "test", &quick(6, 4, stages)).unwrap();
     assert_eq!(a.mlp.weights, b.mlp.weights);
     // The same data and seed write the same bytes (no wall-clock times in the file).
     assert_eq!(a.to_json().unwrap(), b.to_json().unwrap());
@@ -80,12 +80,12 @@ fn deterministic_and_json_round_trip() {
 fn bad_input_is_an_error_naming_the_field() {
     let rec = common::training(5.0, 14);
     let mut short = rec.slice(0..20);
-    let e = train(small(ModelKind::DirectFnn), &short, "t", &quick(1, 1, vec![])).unwrap_err();
+    let e = train(small(NetworkKind::DirectFnn), &short, "t", &quick(1, 1, vec![])).unwrap_err();
     assert!(e.to_string().contains("record.len"), "{e}");
     short = rec.clone();
     short.dt = 2e-3;
     assert!(
-        train(small(ModelKind::DirectFnn), &short, "t", &quick(1, 1, vec![]))
+        train(small(NetworkKind::DirectFnn), &short, "t", &quick(1, 1, vec![]))
             .unwrap_err()
             .to_string()
             .contains("dt")
@@ -93,11 +93,11 @@ fn bad_input_is_an_error_naming_the_field() {
     let mut bad = rec.clone();
     bad.force[7] = f64::NAN;
     assert!(
-        train(small(ModelKind::DirectFnn), &bad, "t", &quick(1, 1, vec![]))
+        train(small(NetworkKind::DirectFnn), &bad, "t", &quick(1, 1, vec![]))
             .unwrap_err()
             .to_string()
             .contains("force[7]")
     );
     assert!(Narx::from_json("x.json", "{").is_err());
-    assert!("direct-lstm".parse::<ModelKind>().unwrap_err().to_string().contains("direct-lstm"));
+    assert!("direct-lstm".parse::<NetworkKind>().unwrap_err().to_string().contains("direct-lstm"));
 }

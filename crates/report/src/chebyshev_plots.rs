@@ -171,7 +171,7 @@ fn draw_validation(svg: &mut String, tr: &ValidationTrace, title: &str) -> std::
     let xmm: Vec<f64> = tr.x.iter().map(|x| 1e3 * x).collect();
     for (area, (name, xs, label)) in [
         (&left, ("(b) force-displacement", &xmm, "x (mm)")),
-        (&right, ("(c) force-velocity", &tr.v, "velocity (m/s)")),
+        (&right, ("(c) force-velocity", &tr.xdot, "velocity (m/s)")),
     ] {
         let mut c = ChartBuilder::on(area)
             .caption(format!("{title} {name}"), ("sans-serif", 14))

@@ -29,7 +29,7 @@ pub fn figures(vehicle: &VehicleConfig, seat: &SeatConfig) -> Result<Vec<(String
 mod tests {
     use std::path::{Path, PathBuf};
 
-    use mrdamp_nn::{ModelKind, Narx, NarxSpec, Normalisation};
+    use mrdamp_nn::{Narx, NarxSpec, NetworkKind, Normalisation};
 
     use mrdamp_experiments::seat::SeatConfig;
     use mrdamp_experiments::vehicle::VehicleConfig;
@@ -42,14 +42,14 @@ mod tests {
     /// real inverse-RNN and neural-damper paths while the shipped networks may not exist.
     fn zero_networks(dir: &Path) -> (PathBuf, PathBuf) {
         std::fs::create_dir_all(dir).unwrap();
-        let write = |kind: ModelKind, mean: [f64; 3], std: [f64; 3]| {
+        let write = |kind: NetworkKind, mean: [f64; 3], std: [f64; 3]| {
             let net = Narx::zeros(NarxSpec::thesis(kind), Normalisation { mean, std }).unwrap();
             let path = dir.join(format!("{}.json", kind.name()));
             std::fs::write(&path, net.to_json().unwrap()).unwrap();
             path
         };
-        let inverse = write(ModelKind::InverseRnn, [0.0, 0.0, 1.0], [500.0, 0.01, 1.0]);
-        let direct = write(ModelKind::DirectRnn, [1.0, 0.0, 0.0], [1.0, 0.01, 500.0]);
+        let inverse = write(NetworkKind::InverseRnn, [0.0, 0.0, 1.0], [500.0, 0.01, 1.0]);
+        let direct = write(NetworkKind::DirectRnn, [1.0, 0.0, 0.0], [1.0, 0.01, 500.0]);
         (inverse, direct)
     }
 

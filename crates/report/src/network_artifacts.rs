@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use mrdamp_core::{Error, Result};
 use mrdamp_experiments::networks::{NetworksConfig, target, temperature, train_all};
-use mrdamp_nn::ModelKind;
+use mrdamp_nn::NetworkKind;
 
 use crate::network_figures;
 
@@ -50,7 +50,7 @@ pub fn artifacts(cfg: &NetworksConfig, dyke_csv: Option<&Path>) -> Result<Vec<(P
     let study = temperature::study(cfg, get("inverse-rnn")?, &sched, &[0.0, 20.0, 40.0, 60.0])?;
     let errors: serde_json::Map<String, serde_json::Value> =
         nets.iter().map(|n| (n.name.clone(), serde_json::json!(n.net.provenance.errors))).collect();
-    let targets: serde_json::Map<String, serde_json::Value> = ModelKind::ALL
+    let targets: serde_json::Map<String, serde_json::Value> = NetworkKind::ALL
         .into_iter()
         .filter_map(|k| target(k).map(|t| (k.name().to_string(), serde_json::json!(t))))
         .collect();

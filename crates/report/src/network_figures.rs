@@ -110,7 +110,10 @@ fn inverse_panels<'a>(figure: &str, what: &str, r: &TwoStep) -> Vec<TracePanel<'
             title: format!("Fig {figure}(a) {what}: voltage"),
             x_label: "t (s)",
             y_label: "v (V)",
-            series: vec![("v", pts(&r.t, &r.v), MEASURED), ("v^", pts(&r.t, &r.v_hat), NETWORK)],
+            series: vec![
+                ("v", pts(&r.t, &r.voltage), MEASURED),
+                ("v^", pts(&r.t, &r.predicted_voltage), NETWORK),
+            ],
         },
         TracePanel {
             title: format!("Fig {figure}(b) {what}: force"),

@@ -155,7 +155,7 @@ pub struct Program {
     spec: ProgramSpec,
     dt: f64,
     x: Vec<f64>,
-    v: Vec<f64>,
+    voltage: Vec<f64>,
 }
 
 impl Program {
@@ -164,30 +164,34 @@ impl Program {
     /// # Errors
     /// [`Error::InvalidParameter`] when `dt` is outside (0, 0.1] s, the lengths differ or are
     /// below 2 or above [`MAX_SAMPLES`], or a sample is non-finite or a voltage outside
-    /// [0, 5] V (the field names the index, e.g. `v[12]`).
-    pub fn new(dt: f64, x: Vec<f64>, v: Vec<f64>) -> Result<Self> {
+    /// [0, 5] V (the field names the index, e.g. `voltage[12]`).
+    pub fn new(dt: f64, x: Vec<f64>, voltage: Vec<f64>) -> Result<Self> {
         let spec = ProgramSpec::Custom { samples: x.len() };
-        Self::from_parts(spec, dt, x, v)
+        Self::from_parts(spec, dt, x, voltage)
     }
 
-    fn from_parts(spec: ProgramSpec, dt: f64, x: Vec<f64>, v: Vec<f64>) -> Result<Self> {
+    fn from_parts(spec: ProgramSpec, dt: f64, x: Vec<f64>, voltage: Vec<f64>) -> Result<Self> {
         check_dt(dt)?;
         let n = x.len();
         if !(2..=MAX_SAMPLES).contains(&n) {
             return Err(Error::invalid("x.len", n, format!("must be within [2, {MAX_SAMPLES}] (samples)")));
         }
-        if v.len() != n {
-            return Err(Error::invalid("v.len", v.len(), format!("must equal x.len = {n} (samples)")));
+        if voltage.len() != n {
+            return Err(Error::invalid(
+                "voltage.len",
+                voltage.len(),
+                format!("must equal x.len = {n} (samples)"),
+            ));
         }
         if let Some(i) = x.iter().position(|x| !x.is_finite()) {
             return Err(Error::invalid(format!("x[{i}]"), x[i], "must be finite (m)"));
         }
         if let Some(i) =
-            v.iter().position(|v| !(v.is_finite() && (VOLTAGE_RANGE.0..=VOLTAGE_RANGE.1).contains(v)))
+            voltage.iter().position(|v| !(v.is_finite() && (VOLTAGE_RANGE.0..=VOLTAGE_RANGE.1).contains(v)))
         {
-            return Err(Error::invalid(format!("v[{i}]"), v[i], "must be within [0, 5] (V)"));
+            return Err(Error::invalid(format!("voltage[{i}]"), voltage[i], "must be within [0, 5] (V)"));
         }
-        Ok(Self { spec, dt, x, v })
+        Ok(Self { spec, dt, x, voltage })
     }
 
     /// Table 5.1, the 50 s training record at Δ = 1 ms (50 000 samples):
@@ -235,8 +239,8 @@ impl Program {
     ///
     /// # Errors
     /// As [`Program::new`].
-    pub fn with_voltage(&self, v: Vec<f64>) -> Result<Self> {
-        Self::new(self.dt, self.x.clone(), v)
+    pub fn with_voltage(&self, voltage: Vec<f64>) -> Result<Self> {
+        Self::new(self.dt, self.x.clone(), voltage)
     }
 
     /// What the program was generated from.
@@ -252,8 +256,8 @@ impl Program {
         &self.x
     }
     /// Command voltage (V).
-    pub fn v(&self) -> &[f64] {
-        &self.v
+    pub fn voltage(&self) -> &[f64] {
+        &self.voltage
     }
     /// Number of samples.
     pub fn len(&self) -> usize {
@@ -344,7 +348,7 @@ mod tests {
     #[test]
     fn new_names_the_bad_sample() {
         let e = Program::new(1e-3, vec![0.0, 0.0], vec![0.0, 5.5]).unwrap_err();
-        assert!(e.to_string().starts_with("v[1] = 5.5"), "{e}");
+        assert!(e.to_string().starts_with("voltage[1] = 5.5"), "{e}");
         let e = Program::new(1e-3, vec![0.0, f64::NAN], vec![0.0, 1.0]).unwrap_err();
         assert!(e.to_string().starts_with("x[1] = NaN"), "{e}");
         assert!(Program::new(1e-3, vec![0.0], vec![0.0]).is_err());
@@ -357,16 +361,16 @@ mod tests {
     fn validation_sets_follow_table_5_2() {
         let s1 = Program::validation(1, 0).unwrap();
         assert_eq!(s1.len(), 2000);
-        assert!(s1.v().iter().all(|&v| v == 3.0));
+        assert!(s1.voltage().iter().all(|&v| v == 3.0));
         assert!((max_abs(s1.x()) - 0.008).abs() < 1e-6);
         let s2 = Program::validation(2, 0).unwrap();
-        assert!((s2.v()[125] - 4.0).abs() < 1e-12, "2 + 2 sin(2π·2·0.125) = 4");
+        assert!((s2.voltage()[125] - 4.0).abs() < 1e-12, "2 + 2 sin(2π·2·0.125) = 4");
         assert!((max_abs(s2.x()) - 0.003).abs() < 1e-6);
         let s3 = Program::validation(3, 7).unwrap();
-        assert!(s3.v().iter().all(|v| (0.0..=4.5).contains(v)));
-        let mean = s3.v().iter().sum::<f64>() / 2000.0;
+        assert!(s3.voltage().iter().all(|v| (0.0..=4.5).contains(v)));
+        let mean = s3.voltage().iter().sum::<f64>() / 2000.0;
         assert!((mean - 2.0).abs() < 2.5, "mean {mean}");
-        assert_ne!(s3.v(), Program::validation(3, 8).unwrap().v());
+        assert_ne!(s3.voltage(), Program::validation(3, 8).unwrap().voltage());
         // The spec regenerates the same program.
         assert_eq!(s3.spec().build(1e-3).unwrap(), s3);
     }

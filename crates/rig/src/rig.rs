@@ -78,7 +78,7 @@ impl<D: ThermalDamper> Rig<D> {
                 format!("must equal the rig's dt = {} (s)", self.config.dt),
             ));
         }
-        let (x, v) = (program.x(), program.v());
+        let (x, v) = (program.x(), program.voltage());
         let limit = self.config.max_speed * self.config.dt * (1.0 + 1e-12);
         if let Some(k) = x.windows(2).position(|w| (w[1] - w[0]).abs() > limit) {
             return Err(Error::invalid(

@@ -54,7 +54,7 @@ fn ideal_rig_equals_direct_rk4_on_the_same_kinematics() {
     // time) is ≥ 1e-3 of the peak.
     let program = Program::validation(3, 11).unwrap();
     let rec = Rig::new(RigConfig::ideal()).unwrap().run(&program).unwrap();
-    let (x, v, dt) = (program.x(), program.v(), program.dt());
+    let (x, v, dt) = (program.x(), program.voltage(), program.dt());
     let d = ModifiedBoucWen::table_4_1();
     let kin = |k: usize, th: f64| {
         if k + 1 >= x.len() {

@@ -10,7 +10,7 @@ fn table_5_1_program_has_the_printed_ranges_and_pieces() {
     let p = Program::table_5_1(9).unwrap();
     assert_eq!(p.len(), 50_000);
     assert!((p.dt() - 1e-3).abs() < 1e-18);
-    let (x, v) = (p.x(), p.v());
+    let (x, v) = (p.x(), p.voltage());
     // Displacement: ±0.02 m exactly at its peak.
     assert!((max_abs(x) - 0.02).abs() < 1e-15);
     // …and band-limited to 3 Hz: no energy above it beyond FFT round-off.
@@ -57,7 +57,7 @@ fn batch_run_equals_stepping_a_session() {
     let program = Program::validation(3, 2).unwrap();
     let rig = Rig::new(RigConfig::default().at_temperature(35.0).with_seed(8)).unwrap();
     let rec = rig.run(&program).unwrap();
-    let (x, v) = (program.x(), program.v());
+    let (x, v) = (program.x(), program.voltage());
     let mut s = rig.session(x[0], v[0]).unwrap();
     assert_eq!(s.last().force, rec.force[0]);
     for k in 1..program.len() {

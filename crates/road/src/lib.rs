@@ -2,17 +2,17 @@
 #![warn(missing_docs)]
 
 mod band_limited;
+mod base_motion;
 mod bump;
 mod csv_profile;
-mod prescribed;
 mod random;
 mod sampled;
 mod spec;
 mod uniform;
 
 pub use band_limited::{BandLimitedRoad, BandLimitedRoadConfig};
+pub use base_motion::BaseMotion;
 pub use bump::{Bump, BumpParams};
-pub use prescribed::PrescribedMotion;
 pub use random::{RandomRoad, RandomRoadConfig};
 pub use sampled::SampledProfile;
 pub use spec::{AnyRoad, RoadSpec};

@@ -1,7 +1,7 @@
 //! A serialisable road description and the enum of every road, for the CLI and scenario files.
 
 use crate::{
-    BandLimitedRoad, BandLimitedRoadConfig, Bump, BumpParams, PrescribedMotion, RandomRoad, RandomRoadConfig,
+    BandLimitedRoad, BandLimitedRoadConfig, BaseMotion, Bump, BumpParams, RandomRoad, RandomRoadConfig,
     SampledProfile,
 };
 use mrdamp_core::{Excitation, Result, Road};
@@ -98,8 +98,8 @@ pub enum AnyRoad {
     BandLimited(BandLimitedRoad),
     /// See [`SampledProfile`].
     Sampled(SampledProfile),
-    /// See [`PrescribedMotion`].
-    Prescribed(PrescribedMotion),
+    /// See [`BaseMotion`].
+    Prescribed(BaseMotion),
 }
 
 impl Road for AnyRoad {

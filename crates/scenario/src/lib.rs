@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
 use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
-use mrdamp_road::{PrescribedMotion, RoadSpec};
+use mrdamp_road::{BaseMotion, RoadSpec};
 use mrdamp_signal::Metrics;
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
@@ -189,14 +189,14 @@ pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
 }
 
 /// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample.
-pub fn body_motion(record: &Record) -> Result<PrescribedMotion, Error> {
+pub fn body_motion(record: &Record) -> Result<BaseMotion, Error> {
     let col = |name: &str| {
         record
             .column(name)
             .map(<[f64]>::to_vec)
             .ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
     };
-    PrescribedMotion::new(record.dt, col("x_b")?, col("xdot_b")?, col("body_acceleration")?)
+    BaseMotion::new(record.dt, col("x_b")?, col("xdot_b")?, col("body_acceleration")?)
 }
 
 /// Runs the scenario.

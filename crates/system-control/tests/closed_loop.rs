@@ -88,9 +88,9 @@ fn smc_cs_runs_stably_and_reduces_peak_to_peak_sws() {
 #[test]
 fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
     use mrdamp_plants::{Seat, SeatParams};
-    use mrdamp_road::PrescribedMotion;
+    use mrdamp_road::BaseMotion;
     let body = run_mr_passive();
-    let base = PrescribedMotion::new(
+    let base = BaseMotion::new(
         body.dt,
         col(&body, "x_b").to_vec(),
         col(&body, "xdot_b").to_vec(),

@@ -2,14 +2,13 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::{Subcommand, ValueEnum};
+use clap::Subcommand;
 use comfy_table::Table;
 use mrdamp_experiments::chebyshev::{
-    self, Chapter4Config, ChebyshevSeries, DykeChebyshevConfig, FigureOfMerit, FitSpec, Source, StoredFit,
+    self, Chapter4Config, ChebyshevFitFile, DykeChebyshevConfig, FigureOfMerit, FitSpec, Source,
     ValidationTrace,
 };
 use mrdamp_report::chebyshev_plots as plots;
-use serde::{Deserialize, Serialize};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
@@ -35,15 +34,6 @@ pub enum Sub {
     Validate(ValidateArgs),
 }
 
-/// Where the identification records come from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SourceArg {
-    /// The Table 4.1 modified Bouc-Wen model, ideal prescribed motion (§4.5).
-    BoucWen,
-    /// The virtual rig with noise, quantisation and lag (§4.6's "experimental" data).
-    Rig,
-}
-
 /// Arguments of `mrdamp chebyshev fit`.
 #[derive(Debug, clap::Args)]
 pub struct FitArgs {
@@ -56,7 +46,7 @@ pub struct FitArgs {
     pub terms: Option<String>,
     /// Source of the records for sets 1–3.
     #[arg(long, value_enum, default_value = "bouc-wen")]
-    pub source: SourceArg,
+    pub source: Source,
     /// Amplitude of data set 2 (m); the thesis prints none.
     #[arg(long, default_value_t = 0.01)]
     pub set2_amplitude: f64,
@@ -95,28 +85,6 @@ pub struct ValidateArgs {
         )
     )]
     pub format: OutputFormat,
-}
-
-/// The fit file.
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-enum FitFile {
-    /// A woven Table 4.2 surface.
-    Surface {
-        /// How it was made.
-        config: Chapter4Config,
-        /// The fit.
-        fit: Box<StoredFit>,
-    },
-    /// The Dyke least-squares fit.
-    Dyke {
-        /// The data file it was trained on.
-        data: PathBuf,
-        /// Its settings.
-        config: DykeChebyshevConfig,
-        /// The series (displacement m, velocity m/s, voltage V → N).
-        series: ChebyshevSeries,
-    },
 }
 
 /// Runs `mrdamp chebyshev`.
@@ -163,7 +131,7 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
         };
         let rec = read_data(&a.data, config.decimate)?;
         let f = chebyshev::fit_dyke(&rec, &config).map_err(core(&[]))?;
-        FitFile::Dyke { data: a.data.clone(), config, series: f.series }
+        ChebyshevFitFile::Dyke { data: a.data.clone(), config, series: f.series }
     } else {
         if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
             return Err(CliError::usage(
@@ -174,10 +142,7 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
         }
         let set: u8 =
             a.set.parse().map_err(|_| CliError::usage("--set", &a.set, "must be 1, 2, 3 or dyke"))?;
-        let source = match a.source {
-            SourceArg::BoucWen => Source::BoucWen,
-            SourceArg::Rig => Source::Rig,
-        };
+        let source = a.source;
         let mut spec = FitSpec::thesis(source, set, a.set2_amplitude).map_err(core(&["set"]))?;
         if let Some(t) = &a.terms {
             let terms = parse_terms(t, spec.points.len())?;
@@ -188,9 +153,9 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
             Chapter4Config { set2_amplitude: a.set2_amplitude, seed: a.seed, ..Chapter4Config::default() };
         config.acquisition.rig = config.acquisition.rig.with_seed(a.seed);
         let fit = chebyshev::fit(&spec, &config).map_err(core(&["set", "set2-amplitude"]))?;
-        FitFile::Surface { config, fit: Box::new(fit) }
+        ChebyshevFitFile::Surface { config, fit: Box::new(fit) }
     };
-    let text = serde_json::to_string_pretty(&file).map_err(|e| CliError::Other(e.into()))?;
+    let text = file.to_json().map_err(core(&[]))?;
     write_atomic(&a.out, |w| w.write_all(text.as_bytes()))
 }
 
@@ -208,11 +173,11 @@ fn read_data(path: &Path, decimate: usize) -> Result<mrdamp_records::DamperRecor
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
     let text = std::fs::read_to_string(&a.fit)
         .map_err(|e| CliError::usage("--fit", a.fit.display(), format!("cannot be read: {e}")))?;
-    let file: FitFile = serde_json::from_str(&text).map_err(|e| {
-        CliError::usage("--fit", a.fit.display(), format!("is not a chebyshev fit file: {e}"))
+    let file = ChebyshevFitFile::from_json(&text, "--fit").map_err(|e| {
+        CliError::usage("--fit", a.fit.display(), e.to_string().trim_start_matches("--fit: "))
     })?;
     let (merit, trace, title, surfaces) = match &file {
-        FitFile::Surface { config, fit } => {
+        ChebyshevFitFile::Surface { config, fit } => {
             if a.set == "dyke" {
                 return Err(CliError::usage("--set", "dyke", "a Table 4.2 surface validates on sets 1-5"));
             }
@@ -237,7 +202,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                 format!("{} fit of set {}, validation set {set}", fit.spec.source.name(), fit.spec.set());
             (m, tr, title, Some(fit))
         }
-        FitFile::Dyke { data, config, series } => {
+        ChebyshevFitFile::Dyke { data, config, series } => {
             if a.set != "dyke" {
                 return Err(CliError::usage(
                     "--set",
@@ -252,7 +217,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
             let tr = ValidationTrace {
                 dt: val.dt,
                 x: val.x,
-                v: val.xdot,
+                xdot: val.xdot,
                 voltage: val.voltage,
                 reference: val.force,
                 predicted,

@@ -10,9 +10,9 @@ use mrdamp_sim::SimConfig;
 use crate::error::CliError;
 use crate::output::print_json;
 
-/// Output format of `damper`.
+/// What `damper` prints: the time series or its metrics.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Format {
+pub enum DamperOutput {
     /// CSV on stdout: `t,x,xdot,v,force`.
     Csv,
     /// One JSON object `{"scenario", "metrics"}`.
@@ -48,7 +48,7 @@ pub struct Args {
     pub substeps: usize,
     /// Output format.
     #[arg(long, value_enum)]
-    pub format: Format,
+    pub format: DamperOutput,
 }
 
 const FLAGS: &[&str] = &["amplitude", "frequency", "voltage", "duration", "dt", "substeps"];
@@ -69,10 +69,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
     };
     let result = damper_test::run(&test).map_err(|e| CliError::from_core(e, FLAGS))?;
     match a.format {
-        Format::Json => {
+        DamperOutput::Json => {
             print_json(&serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics }))
         }
-        Format::Csv => {
+        DamperOutput::Csv => {
             let r = &result.record;
             let mut out = std::io::stdout().lock();
             writeln!(out, "t,x,xdot,v,force")?;

@@ -2,21 +2,13 @@
 
 use std::path::PathBuf;
 
-use clap::ValueEnum;
 use mrdamp_bouc_wen::ParametricModel;
 
 use mrdamp_records::{Motion, Units};
 
 use crate::cmd::identify::load_record;
 use crate::error::CliError;
-use crate::output::print_json;
-
-/// Output format of `evaluate`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// `{"nrmse": f, "samples": n}`.
-    Json,
-}
+use crate::output::{OutputFormat, print_json};
 
 /// Arguments of `mrdamp evaluate`.
 #[derive(Debug, clap::Args)]
@@ -40,8 +32,12 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = Motion::Hermite)]
     pub motion: Motion,
     /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Json)]
-    pub format: Format,
+    #[arg(
+        long,
+        default_value = "json",
+        value_parser = OutputFormat::parser("`{\"nrmse\": f, \"samples\": n}`", "A one-row table")
+    )]
+    pub format: OutputFormat,
 }
 
 /// Runs `mrdamp evaluate`.
@@ -56,6 +52,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let (nrmse, samples) =
         mrdamp_identify::evaluate(&model, &rec, a.warmup).map_err(|e| CliError::from_core(e, &["warmup"]))?;
     match a.format {
-        Format::Json => print_json(&serde_json::json!({ "nrmse": nrmse, "samples": samples })),
+        OutputFormat::Json => print_json(&serde_json::json!({ "nrmse": nrmse, "samples": samples })),
+        OutputFormat::Table => {
+            let mut t = comfy_table::Table::new();
+            t.set_header(["NRMSE", "samples scored"]);
+            t.add_row([format!("{:.4} %", 100.0 * nrmse), samples.to_string()]);
+            outln!("{t}");
+            Ok(())
+        }
     }
 }

@@ -20,7 +20,7 @@ const TRACK_JSON_HELP: &str = "JSON: one object per controller with the keys `co
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The damper controller, or `all` for the comparison.
-    #[arg(long, value_parser = ["hsf", "sfm", "sfm-without-v-sign2", "cs", "inverse-rnn", "all"])]
+    #[arg(long, value_parser = controller_names())]
     pub controller: String,
     /// The trained inverse network (JSON) for inverse-rnn; default the shipped
     /// fixtures/networks/inverse-rnn.json.
@@ -45,6 +45,11 @@ pub struct Args {
     /// Start and end (s) of the plotted window.
     #[arg(long, num_args = 2, value_names = ["START", "END"], default_values_t = [2.0, 5.0])]
     pub window: Vec<f64>,
+}
+
+/// The controllers' own names ([`TrackController::NAMES`]) and `all`.
+fn controller_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(TrackController::NAMES.iter().copied().chain(["all"]))
 }
 
 const FLAGS: &[&str] = &["seed", "duration", "network", "window", "road"];

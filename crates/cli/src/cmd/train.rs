@@ -2,10 +2,9 @@
 
 use std::path::PathBuf;
 
-use clap::ValueEnum;
 use mrdamp_experiments::networks::NetworksConfig;
 use mrdamp_experiments::networks::records::read_csv;
-use mrdamp_nn::{ModelKind, NarxSpec};
+use mrdamp_nn::{NarxSpec, NetworkKind};
 use mrdamp_records::{ColumnMap, Units};
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -14,40 +13,12 @@ use mrdamp_nn::TrainProgress;
 use crate::error::CliError;
 use crate::output::write_atomic;
 
-/// The network kinds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Model {
-    /// Direct FNN (v, x → F), fed the measured force (eq 5.4).
-    #[value(name = "direct-fnn")]
-    DirectFnn,
-    /// Direct RNN (v, x → F), fed its own output (eq 5.6).
-    #[value(name = "direct-rnn")]
-    DirectRnn,
-    /// Inverse FNN (F, x → v), fed the applied voltage.
-    #[value(name = "inverse-fnn")]
-    InverseFnn,
-    /// Inverse RNN (F, x → v), fed its own output (eq 5.7).
-    #[value(name = "inverse-rnn")]
-    InverseRnn,
-}
-
-impl Model {
-    fn kind(self) -> ModelKind {
-        match self {
-            Self::DirectFnn => ModelKind::DirectFnn,
-            Self::DirectRnn => ModelKind::DirectRnn,
-            Self::InverseFnn => ModelKind::InverseFnn,
-            Self::InverseRnn => ModelKind::InverseRnn,
-        }
-    }
-}
-
 /// Arguments of `mrdamp train`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Network kind.
     #[arg(long, value_enum)]
-    pub model: Model,
+    pub model: NetworkKind,
     /// Training record (CSV with a header row).
     #[arg(long)]
     pub data: PathBuf,
@@ -91,7 +62,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let core = |e| CliError::from_core(e, FLAGS);
     let units = a.units;
     let cols = parse_columns(a.columns.as_deref(), units)?;
-    let kind = a.model.kind();
+    let kind = a.model;
     let spec = NarxSpec::thesis(kind);
     if !a.data.is_file() {
         return Err(CliError::usage("--data", a.data.display(), "must be a readable CSV file"));

@@ -139,7 +139,7 @@ mod tests {
             iterations: Some(2),
             out: out.clone(),
         };
-        train::run(args(train::Model::DirectFnn)).unwrap();
+        train::run(args(mrdamp_nn::NetworkKind::DirectFnn)).unwrap();
         let net = Narx::load(&out).unwrap();
         assert_eq!(net.provenance.seed, 3);
         let v = |format| Args {
@@ -154,7 +154,10 @@ mod tests {
         };
         run(v(OutputFormat::Json)).unwrap();
         run(Args { set: Some(4), data: None, ..v(OutputFormat::Table) }).unwrap_err();
-        let bad = train::run(train::Args { columns: Some("t,x".into()), ..args(train::Model::DirectRnn) });
+        let bad = train::run(train::Args {
+            columns: Some("t,x".into()),
+            ..args(mrdamp_nn::NetworkKind::DirectRnn)
+        });
         assert!(matches!(bad, Err(CliError::Usage(m)) if m.contains("--columns")));
         std::fs::remove_dir_all(&dir).unwrap();
     }

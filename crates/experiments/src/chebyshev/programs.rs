@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 /// The source of the "measured" records.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Source {
     /// §4.5: the Table 4.1 modified Bouc-Wen model, ideal prescribed motion, no noise.

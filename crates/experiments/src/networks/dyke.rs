@@ -10,7 +10,7 @@
 use std::path::Path;
 
 use mrdamp_core::{Error, Result};
-use mrdamp_nn::{DamperRecord, ModelKind, Narx, NarxSpec};
+use mrdamp_nn::{DamperRecord, Narx, NarxSpec, NetworkKind};
 use mrdamp_records::{ColumnMap, Units, parse_csv_resampled, read_csv_resampled};
 
 use super::{NetworksConfig, Validation, validate};
@@ -38,7 +38,7 @@ pub fn parse(text: &str, name: &str, dt: f64) -> Result<DamperRecord> {
 /// # Errors
 /// As [`read`] and [`mrdamp_nn::train`].
 pub fn train(cfg: &NetworksConfig, path: &Path) -> Result<Narx> {
-    let spec = NarxSpec::thesis(ModelKind::DirectRnn);
+    let spec = NarxSpec::thesis(NetworkKind::DirectRnn);
     let (train_rec, val_rec) = split(&read(path, spec.dt)?, cfg.dyke_train_fraction)?;
     let tc = cfg.rnn.clone();
     let data = format!(

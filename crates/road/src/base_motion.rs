@@ -15,7 +15,7 @@ use mrdamp_core::{Error, Excitation, Result, Road, ensure_positive};
 /// The interpolant passes through every sample exactly. Before `t = 0` the first and after
 /// the last sample the last displacement is held, with zero velocity and acceleration.
 #[derive(Clone, Debug, PartialEq)]
-pub struct PrescribedMotion {
+pub struct BaseMotion {
     dt: f64,
     x: Vec<f64>,
     v: Vec<f64>,
@@ -29,7 +29,7 @@ fn check_finite(field: &str, values: &[f64]) -> Result<()> {
     }
 }
 
-impl PrescribedMotion {
+impl BaseMotion {
     /// A motion from the samples at interval `dt` (s).
     ///
     /// # Errors
@@ -55,7 +55,7 @@ impl PrescribedMotion {
     /// A motion from a recorded sequence of excitations at interval `dt` (s).
     ///
     /// # Errors
-    /// As [`PrescribedMotion::new`].
+    /// As [`BaseMotion::new`].
     pub fn from_excitations(dt: f64, samples: &[Excitation]) -> Result<Self> {
         Self::new(
             dt,
@@ -86,7 +86,7 @@ impl PrescribedMotion {
     }
 }
 
-impl Road for PrescribedMotion {
+impl Road for BaseMotion {
     fn excitation(&self, t: f64) -> Excitation {
         let n = self.x.len();
         if t < 0.0 || n < 2 {
@@ -133,7 +133,7 @@ mod tests {
     fn errors(dt: f64) -> (f64, f64, f64) {
         let n = (1.0 / dt).round() as usize + 1;
         let ts: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-        let m = PrescribedMotion::new(
+        let m = BaseMotion::new(
             dt,
             ts.iter().map(|t| (W * t).sin()).collect(),
             ts.iter().map(|t| W * (W * t).cos()).collect(),
@@ -172,8 +172,7 @@ mod tests {
 
     #[test]
     fn exact_at_samples_and_held_outside() {
-        let m = PrescribedMotion::new(0.5, vec![1.0, 2.0, 4.0], vec![0.1, 0.2, 0.3], vec![0.0, 1.0, 2.0])
-            .unwrap();
+        let m = BaseMotion::new(0.5, vec![1.0, 2.0, 4.0], vec![0.1, 0.2, 0.3], vec![0.0, 1.0, 2.0]).unwrap();
         let e = m.excitation(0.5);
         assert_eq!((e.displacement, e.velocity, e.acceleration), (2.0, 0.2, 1.0));
         let e = m.excitation(1.0);
@@ -185,15 +184,14 @@ mod tests {
 
     #[test]
     fn validation() {
-        assert!(PrescribedMotion::new(0.0, vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]).is_err());
-        assert!(PrescribedMotion::new(1e-3, vec![0.0; 1], vec![0.0; 1], vec![0.0; 1]).is_err());
-        let e = PrescribedMotion::new(1e-3, vec![0.0; 3], vec![0.0; 2], vec![0.0; 3]).unwrap_err();
+        assert!(BaseMotion::new(0.0, vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]).is_err());
+        assert!(BaseMotion::new(1e-3, vec![0.0; 1], vec![0.0; 1], vec![0.0; 1]).is_err());
+        let e = BaseMotion::new(1e-3, vec![0.0; 3], vec![0.0; 2], vec![0.0; 3]).unwrap_err();
         assert!(e.to_string().starts_with("velocity.len = 2"), "{e}");
-        let e =
-            PrescribedMotion::new(1e-3, vec![0.0; 3], vec![0.0; 3], vec![0.0, f64::NAN, 0.0]).unwrap_err();
+        let e = BaseMotion::new(1e-3, vec![0.0; 3], vec![0.0; 3], vec![0.0, f64::NAN, 0.0]).unwrap_err();
         assert!(e.to_string().starts_with("acceleration[1] = NaN"), "{e}");
         let ex = [Excitation { displacement: 1.0, velocity: 2.0, acceleration: 3.0 }; 2];
-        let m = PrescribedMotion::from_excitations(0.1, &ex).unwrap();
+        let m = BaseMotion::from_excitations(0.1, &ex).unwrap();
         let e = m.excitation(0.05);
         // Constant samples: the Hermite weights sum to 1 up to round-off.
         assert!((e.displacement - 1.0).abs() < 1e-15 && (e.velocity - 2.0).abs() < 1e-15, "{e:?}");

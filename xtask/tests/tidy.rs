@@ -1,0 +1,305 @@
+//! Tidy checks, in the manner of rust-analyzer's `tidy` test: rules about the source tree
+//! itself that `cargo test` enforces so that they cannot quietly rot.
+//!
+//! - `docs/architecture.md`'s crate table names every workspace member, and its "depends on"
+//!   column lists exactly the `mrdamp-*` crates in that member's `[dependencies]`;
+//! - no source file is longer than [`MAX_FILE_LINES`] lines and no crate holds more than
+//!   [`MAX_CRATE_SHARE`] of the workspace's source lines;
+//! - no crate's top-level modules refer to each other in a circle;
+//! - nothing in the repository reads the `shared` folder that sits beside the developers'
+//!   checkout (a fresh clone does not have it).
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // test helpers outside #[test] functions
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// The longest source file allowed (lines).
+const MAX_FILE_LINES: usize = 600;
+/// The largest share of the workspace's source lines one crate may hold.
+const MAX_CRATE_SHARE: f64 = 0.25;
+
+fn root() -> PathBuf {
+    xtask::root()
+}
+
+fn read(path: &Path) -> String {
+    fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The workspace members (paths relative to the root) from the root `Cargo.toml`.
+fn members() -> Vec<String> {
+    let text = read(&root().join("Cargo.toml"));
+    let start = text.find("members = [").expect("root Cargo.toml lists its members");
+    let list = &text[start..start + text[start..].find(']').expect("members list ends")];
+    list.lines()
+        .filter_map(|l| {
+            let l = l.trim();
+            l.strip_prefix('"').and_then(|l| l.split('"').next()).map(str::to_string)
+        })
+        .collect()
+}
+
+/// The name a crate goes by in the docs: the folder name (`crates/bouc-wen` → `bouc-wen`).
+fn short_name(member: &str) -> String {
+    member.rsplit('/').next().unwrap_or(member).to_string()
+}
+
+/// The `mrdamp-*` crates in the `[dependencies]` table (not dev- or build-dependencies) of a
+/// member's `Cargo.toml`, by short name.
+fn internal_dependencies(member: &str) -> BTreeSet<String> {
+    let text = read(&root().join(member).join("Cargo.toml"));
+    let mut in_deps = false;
+    let mut out = BTreeSet::new();
+    for line in text.lines() {
+        let l = line.trim();
+        if l.starts_with('[') {
+            in_deps = l == "[dependencies]";
+            continue;
+        }
+        if in_deps && let Some(rest) = l.strip_prefix("mrdamp-") {
+            let name: String = rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-').collect();
+            out.insert(name);
+        }
+    }
+    out
+}
+
+/// The rows of the crate table in `docs/architecture.md`: the first table whose header
+/// starts with `| crate |`; the crate in backticks in the first cell and the comma-separated
+/// crate names of the last cell (`—` for none).
+fn documented_crates() -> BTreeMap<String, BTreeSet<String>> {
+    let text = read(&root().join("docs/architecture.md"));
+    let mut rows = BTreeMap::new();
+    let mut in_table = false;
+    for line in text.lines() {
+        let l = line.trim();
+        if l.starts_with("| crate |") {
+            in_table = true;
+            continue;
+        }
+        if !in_table {
+            continue;
+        }
+        if !l.starts_with('|') {
+            if !rows.is_empty() {
+                break;
+            }
+            continue;
+        }
+        let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
+        if cells.first().is_some_and(|c| c.starts_with("---")) {
+            continue;
+        }
+        let name = cells[0].trim_matches('`').to_string();
+        let deps = cells
+            .last()
+            .copied()
+            .unwrap_or("")
+            .split(',')
+            .map(|d| d.trim().trim_matches('`').to_string())
+            .filter(|d| !d.is_empty() && d != "—")
+            .collect();
+        rows.insert(name, deps);
+    }
+    rows
+}
+
+#[test]
+fn architecture_crate_table_matches_the_manifests() {
+    let documented = documented_crates();
+    let mut problems = Vec::new();
+    let names: BTreeSet<String> = members().iter().map(|m| short_name(m)).collect();
+    for member in members() {
+        let name = short_name(&member);
+        let actual = internal_dependencies(&member);
+        match documented.get(&name) {
+            None => problems.push(format!("`{name}` is a workspace member but not in the crate table")),
+            Some(doc) if *doc != actual => problems.push(format!(
+                "`{name}`: the table says it depends on {doc:?}, its Cargo.toml on {actual:?}"
+            )),
+            Some(_) => {}
+        }
+    }
+    for name in documented.keys().filter(|n| !names.contains(*n)) {
+        problems.push(format!("`{name}` is in the crate table but not a workspace member"));
+    }
+    assert!(problems.is_empty(), "docs/architecture.md is out of step:\n  {}", problems.join("\n  "));
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = fs::read_dir(dir) else { return };
+    let mut entries: Vec<_> = entries.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            if p.file_name().is_some_and(|n| n != "target") {
+                rust_files(&p, out);
+            }
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+fn line_count(path: &Path) -> usize {
+    read(path).lines().count()
+}
+
+#[test]
+fn files_and_crates_stay_small() {
+    let mut per_crate = BTreeMap::new();
+    let mut problems = Vec::new();
+    for member in members() {
+        let mut files = Vec::new();
+        rust_files(&root().join(&member), &mut files);
+        let mut total = 0;
+        for f in &files {
+            let n = line_count(f);
+            total += n;
+            if f.components().any(|c| c.as_os_str() == "src") && n > MAX_FILE_LINES {
+                problems.push(format!("{} has {n} lines (at most {MAX_FILE_LINES})", f.display()));
+            }
+        }
+        per_crate.insert(short_name(&member), total);
+    }
+    let all: usize = per_crate.values().sum();
+    for (name, n) in &per_crate {
+        let share = *n as f64 / all as f64;
+        if share > MAX_CRATE_SHARE {
+            problems.push(format!("`{name}` holds {:.1} % of {all} source lines", 100.0 * share));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The code of a source file that the library is built from: without comment lines (a doc
+/// link is no dependency) and without what follows `#[cfg(test)]` (unit tests may use any
+/// sibling module).
+fn library_code(text: &str) -> String {
+    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    code.lines().filter(|l| !l.trim_start().starts_with("//")).collect::<Vec<_>>().join("\n")
+}
+
+/// The top-level modules of a crate's `src/` (files `NAME.rs` and folders `NAME/`), each with
+/// the library code of every file that belongs to it.
+fn top_level_modules(src: &Path) -> BTreeMap<String, String> {
+    let mut modules: BTreeMap<String, String> = BTreeMap::new();
+    let mut files = Vec::new();
+    rust_files(src, &mut files);
+    for f in files {
+        let rel = f.strip_prefix(src).unwrap_or(&f);
+        let first = rel.components().next().map(|c| c.as_os_str().to_string_lossy().to_string());
+        let Some(first) = first else { continue };
+        let name = first.trim_end_matches(".rs").to_string();
+        if name == "lib" || name == "main" {
+            continue;
+        }
+        modules.entry(name).or_default().push_str(&library_code(&read(&f)));
+    }
+    modules
+}
+
+/// A circle in the graph `edges`, as the list of its nodes, if there is one.
+fn find_cycle(edges: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        n: &str,
+        edges: &BTreeMap<String, BTreeSet<String>>,
+        state: &mut BTreeMap<String, u8>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        match state.get(n) {
+            Some(1) => {
+                let start = path.iter().position(|p| p == n).unwrap_or(0);
+                let mut cycle = path[start..].to_vec();
+                cycle.push(n.to_string());
+                return Some(cycle);
+            }
+            Some(2) => return None,
+            _ => {}
+        }
+        state.insert(n.to_string(), 1);
+        path.push(n.to_string());
+        for m in edges.get(n).into_iter().flatten() {
+            if let Some(c) = visit(m, edges, state, path) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        state.insert(n.to_string(), 2);
+        None
+    }
+    let mut state = BTreeMap::new();
+    edges.keys().find_map(|n| visit(n, edges, &mut state, &mut Vec::new()))
+}
+
+#[test]
+fn no_module_circle_in_any_crate() {
+    let mut problems = Vec::new();
+    for member in members() {
+        let modules = top_level_modules(&root().join(&member).join("src"));
+        let edges: BTreeMap<String, BTreeSet<String>> = modules
+            .iter()
+            .map(|(name, text)| {
+                let uses = modules
+                    .keys()
+                    .filter(|other| *other != name)
+                    .filter(|other| {
+                        text.contains(&format!("crate::{other}::"))
+                            || text.contains(&format!("crate::{other};"))
+                            || text.contains(&format!("crate::{other}}}"))
+                            || text.contains(&format!("crate::{other},"))
+                    })
+                    .cloned()
+                    .collect();
+                (name.clone(), uses)
+            })
+            .collect();
+        if let Some(cycle) = find_cycle(&edges) {
+            problems.push(format!("{member}: {}", cycle.join(" → ")));
+        }
+    }
+    assert!(problems.is_empty(), "module circles:\n  {}", problems.join("\n  "));
+}
+
+#[test]
+fn the_cycle_finder_finds_cycles() {
+    let g = |pairs: &[(&str, &str)]| {
+        let mut e: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+        for (a, b) in pairs {
+            e.entry((*a).into()).or_default().insert((*b).into());
+            e.entry((*b).into()).or_default();
+        }
+        e
+    };
+    assert!(find_cycle(&g(&[("a", "b"), ("b", "c")])).is_none());
+    let c = find_cycle(&g(&[("a", "b"), ("b", "c"), ("c", "a")])).unwrap();
+    assert_eq!(c.first(), c.last());
+}
+
+#[test]
+fn nothing_reads_the_folder_beside_the_repository() {
+    let needle = ["..", "shared"].join("/");
+    let mut problems = Vec::new();
+    let mut files = Vec::new();
+    for dir in ["crates", "xtask", "examples", ".ci"] {
+        rust_files(&root().join(dir), &mut files);
+    }
+    for dir in ["crates", "xtask", "examples"] {
+        let Ok(entries) = fs::read_dir(root().join(dir)) else { continue };
+        for e in entries.flatten() {
+            let manifest = e.path().join("Cargo.toml");
+            if manifest.exists() {
+                files.push(manifest);
+            }
+        }
+    }
+    files.push(root().join(".ci/run"));
+    for f in files {
+        if read(&f).contains(&needle) {
+            problems.push(f.display().to_string());
+        }
+    }
+    assert!(problems.is_empty(), "these files refer to {needle}: {}", problems.join(", "));
+}

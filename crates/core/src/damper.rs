@@ -21,7 +21,7 @@ pub struct DamperEval<S> {
 }
 
 /// A damper model: relative displacement `x` (m), velocity `ẋ` (m/s) and command voltage
-/// `v` (V) in, force (N) out, with internal continuous states.
+/// (V) in, force (N) out, with internal continuous states.
 ///
 /// Discrete-time models (neural networks, a sampled test rig) update themselves in
 /// [`Damper::on_sample`], called once per controller sample, and hold their force between
@@ -34,21 +34,21 @@ pub trait Damper {
     fn state_names(&self) -> &'static [&'static str];
 
     /// The internal states at rest (ẋ = 0) at displacement `x` (m) with the command voltage
-    /// `v` (V) applied long enough for every filter to settle.
-    fn rest_state(&self, x: f64, v: f64) -> Self::State;
+    /// `voltage` (V) applied long enough for every filter to settle.
+    fn rest_state(&self, x: f64, voltage: f64) -> Self::State;
 
     /// Force and state derivative for the states `s`, the kinematics `k` and the command
-    /// voltage `v` (V).
-    fn evaluate(&self, s: &Self::State, k: DamperKinematics, v: f64) -> DamperEval<Self::State>;
+    /// voltage (V).
+    fn evaluate(&self, s: &Self::State, k: DamperKinematics, voltage: f64) -> DamperEval<Self::State>;
 
     /// Force (N) alone; see [`Damper::evaluate`].
-    fn force(&self, s: &Self::State, k: DamperKinematics, v: f64) -> f64 {
-        self.evaluate(s, k, v).force
+    fn force(&self, s: &Self::State, k: DamperKinematics, voltage: f64) -> f64 {
+        self.evaluate(s, k, voltage).force
     }
 
-    /// Static force (N) at rest at displacement `x` (m) and voltage `v` (V): the preload.
-    fn static_force(&self, x: f64, v: f64) -> f64 {
-        self.force(&self.rest_state(x, v), DamperKinematics { x, xdot: 0.0 }, v)
+    /// Static force (N) at rest at displacement `x` (m) and voltage (V): the preload.
+    fn static_force(&self, x: f64, voltage: f64) -> f64 {
+        self.force(&self.rest_state(x, voltage), DamperKinematics { x, xdot: 0.0 }, voltage)
     }
 
     /// A bound on the damper's fastest linear rate (s⁻¹) at velocities up to `max_speed`
@@ -60,8 +60,8 @@ pub trait Damper {
 
     /// Called once per controller sample with the sampled kinematics and the held voltage;
     /// discrete-time models update here. The default does nothing.
-    fn on_sample(&mut self, s: &mut Self::State, k: DamperKinematics, v: f64) {
-        let _ = (s, k, v);
+    fn on_sample(&mut self, s: &mut Self::State, k: DamperKinematics, voltage: f64) {
+        let _ = (s, k, voltage);
     }
 }
 
@@ -70,16 +70,16 @@ impl<D: Damper + ?Sized> Damper for Box<D> {
     fn state_names(&self) -> &'static [&'static str] {
         (**self).state_names()
     }
-    fn rest_state(&self, x: f64, v: f64) -> Self::State {
-        (**self).rest_state(x, v)
+    fn rest_state(&self, x: f64, voltage: f64) -> Self::State {
+        (**self).rest_state(x, voltage)
     }
-    fn evaluate(&self, s: &Self::State, k: DamperKinematics, v: f64) -> DamperEval<Self::State> {
-        (**self).evaluate(s, k, v)
+    fn evaluate(&self, s: &Self::State, k: DamperKinematics, voltage: f64) -> DamperEval<Self::State> {
+        (**self).evaluate(s, k, voltage)
     }
     fn max_rate(&self, max_speed: f64) -> f64 {
         (**self).max_rate(max_speed)
     }
-    fn on_sample(&mut self, s: &mut Self::State, k: DamperKinematics, v: f64) {
-        (**self).on_sample(s, k, v)
+    fn on_sample(&mut self, s: &mut Self::State, k: DamperKinematics, voltage: f64) {
+        (**self).on_sample(s, k, voltage)
     }
 }

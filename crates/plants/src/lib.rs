@@ -1,11 +1,9 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
-mod actuator;
 mod quarter_car;
 mod seat;
 
-pub use actuator::Actuator;
 pub use quarter_car::{QuarterCar, QuarterCarParams};
 pub use seat::{Seat, SeatParams};
 

@@ -127,10 +127,33 @@ pub fn train_on_rig(cfg: &NetworksConfig, kind: NetworkKind, temperature: f64) -
     )
     .map_err(|e| Error::data("rig settings", e.to_string()))?;
     let data = format!("virtual rig, Table 5.1 record (program seed {}), {temperature} degC", cfg.seed);
+    let tc = cfg.train_config(kind);
     let mut net =
-        mrdamp_nn::train(NarxSpec::thesis(kind), &damper_record(&rec), &data, &cfg.train_config(kind))?;
+        train_reporting(cfg, kind.name(), NarxSpec::thesis(kind), &damper_record(&rec), &data, &tc)?;
     net.provenance.data_settings = settings;
     Ok(net)
+}
+
+/// [`mrdamp_nn::train`], printing one line per Levenberg–Marquardt iteration on stderr when
+/// `cfg.progress` is set (`cargo xtask train-networks`); the network is the same either way.
+pub(crate) fn train_reporting(
+    cfg: &NetworksConfig,
+    name: &str,
+    spec: NarxSpec,
+    record: &DamperRecord,
+    data: &str,
+    tc: &TrainConfig,
+) -> Result<Narx> {
+    if !cfg.progress {
+        return mrdamp_nn::train(spec, record, data, tc);
+    }
+    mrdamp_nn::train_with_observer(spec, record, data, tc, &mut |p| {
+        let validation = p.log.validation_mse.map_or(String::new(), |v| format!(", validation MSE {v:.3e}"));
+        eprintln!(
+            "{name} {}: iteration {}, training MSE {:.3e}{validation}, mu {:.1e}",
+            p.stage, p.log.iteration, p.log.train_mse, p.log.mu
+        );
+    })
 }
 
 /// Errors of a network on one record.

@@ -46,7 +46,7 @@ pub fn train(cfg: &NetworksConfig, path: &Path) -> Result<Narx> {
         100.0 * cfg.dyke_train_fraction,
         train_rec.len()
     );
-    let mut net = mrdamp_nn::train(spec, &train_rec, &data, &tc)?;
+    let mut net = super::train_reporting(cfg, "dyke-direct-rnn", spec, &train_rec, &data, &tc)?;
     let v = validate(&net, &val_rec)?;
     net.provenance.errors.insert("dyke_validation_free_run_nrmse".into(), v.nrmse);
     net.provenance.errors.insert("dyke_validation_one_step_nrmse".into(), v.one_step_nrmse);

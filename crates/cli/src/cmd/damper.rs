@@ -5,6 +5,8 @@ use std::io::Write;
 use clap::ValueEnum;
 use mrdamp_bouc_wen::MODEL_NAMES;
 use mrdamp_experiments::damper_test::{self, DamperTest, Sine};
+use mrdamp_records::Channel::{Displacement, Force, Time, Velocity, Voltage};
+use mrdamp_records::to_csv;
 use mrdamp_sim::SimConfig;
 
 use crate::error::CliError;
@@ -13,7 +15,7 @@ use crate::output::print_json;
 /// What `damper` prints: the time series or its metrics.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum DamperOutput {
-    /// CSV on stdout: `t,x,xdot,v,force`.
+    /// CSV on stdout: `t,x,xdot,voltage,force` (the one record writer, `mrdamp_records::to_csv`).
     Csv,
     /// One JSON object `{"scenario", "metrics"}`.
     Json,
@@ -73,14 +75,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             print_json(&serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics }))
         }
         DamperOutput::Csv => {
-            let r = &result.record;
-            let mut out = std::io::stdout().lock();
-            writeln!(out, "t,x,xdot,v,force")?;
-            let t = r.times();
-            let rows = t.iter().zip(&r.x).zip(&r.xdot).zip(&r.voltage).zip(&r.force);
-            for ((((t, x), xdot), v), f) in rows {
-                writeln!(out, "{t},{x},{xdot},{v},{f}")?;
-            }
+            let text = to_csv(&result.record, &[Time, Displacement, Velocity, Voltage, Force])
+                .map_err(|e| CliError::from_core(e, FLAGS))?;
+            std::io::stdout().lock().write_all(text.as_bytes())?;
             Ok(())
         }
     }

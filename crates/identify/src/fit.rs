@@ -8,7 +8,8 @@ use mrdamp_core::{Error, ensure_positive};
 use serde::{Deserialize, Serialize};
 
 use crate::model::{
-    ModelKind, ParamSpec, Sign, Substeps, from_values, replay_model, specs, voltage_parameters,
+    ModelKind, ParamSpec, Sign, Substeps, from_values, model_substeps, replay_model, replay_model_scheduled,
+    specs, voltage_parameters,
 };
 use mrdamp_optim::{
     DeConfig, ForwardDifference, GenerationReport, IterationReport, LmConfig, LmResult, Strategy,
@@ -47,7 +48,8 @@ pub struct FitConfig {
     /// Local fits started from the best distinct global candidates (each polished on the
     /// global stage's segment; the best of them is then fitted on the whole fit part).
     pub starts: usize,
-    /// Integration accuracy target `h·λ` of the local stage (see [`Substeps::Auto`]).
+    /// Integration accuracy target `h·λ` of the local stage, at each sample interval's own
+    /// speed (see [`Substeps::Local`]); the global stage uses twice this.
     pub h_lambda: f64,
     /// Most RK4 sub-steps per sample.
     pub max_substeps: usize,
@@ -133,7 +135,8 @@ pub struct FitResult {
     pub samples_holdout: usize,
     /// Residual standard deviation σ (N).
     pub residual_std: f64,
-    /// RK4 sub-steps per sample of the final replay.
+    /// The most RK4 sub-steps of any sample interval in the final replay (each interval has
+    /// as many as `h·λ` at its own speed needs, see [`Substeps::Local`]).
     pub substeps: usize,
     /// NRMSE of the best global candidate on the global stage's segment.
     pub global_nrmse: f64,
@@ -279,7 +282,7 @@ pub fn identify_with_observer(
     let n_de = (((cfg.de_duration / rec.dt).round() as usize).max(warm + 3)).min(split);
     let seg = fit.slice(0..n_de);
     let seg_ref: f64 = seg.force[warm..].iter().map(|f| f * f).sum::<f64>().max(1e-300);
-    let de_sub = Substeps::Auto { h_lambda: 2.0 * cfg.h_lambda, min: 2, max: cfg.max_substeps / 2 + 1 };
+    let de_sub = Substeps::Local { h_lambda: 2.0 * cfg.h_lambda, min: 2, max: cfg.max_substeps / 2 + 1 };
     let cost = |theta: &[f64]| -> f64 {
         match replay_model(&codec.model(theta), &seg, de_sub) {
             Ok((f, _)) => {
@@ -312,14 +315,19 @@ pub fn identify_with_observer(
             starts.push(m);
         }
     }
-    let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
-    let mut local = |data: &DamperRecord, theta0: &[f64], stage: &str| -> Option<(LmResult, usize)> {
-        let (_, mut sub) = replay_model(&codec.model(theta0), data, auto).ok()?;
+    // The sub-steps of each sample interval are chosen at the start of a local fit and held
+    // while it runs (a count that moved with θ would make the residuals jump under the
+    // finite differences).
+    let schedule = |t: &[f64], data: &DamperRecord| {
+        model_substeps(&codec.model(t), data, cfg.h_lambda, 4, cfg.max_substeps).ok()
+    };
+    let mut local = |data: &DamperRecord, theta0: &[f64], stage: &str| -> Option<(LmResult, Vec<usize>)> {
+        let mut sub = schedule(theta0, data)?;
         let mut theta = theta0.to_vec();
         let mut best = None;
         for _ in 0..2 {
             let resid = |t: &[f64]| -> Option<Vec<f64>> {
-                let (f, _) = replay_model(&codec.model(t), data, Substeps::Fixed(sub)).ok()?;
+                let f = replay_model_scheduled(&codec.model(t), data, &sub).ok()?;
                 Some(f[warm..].iter().zip(&data.force[warm..]).map(|(a, b)| a - b).collect())
             };
             let problem = ForwardDifference::new(resid, theta.len(), data.len() - warm, cfg.jacobian_step);
@@ -327,13 +335,15 @@ pub fn identify_with_observer(
                 observer(&FitProgress::Local { stage, report })
             })?;
             theta = r.theta.clone();
-            best = Some((r, sub));
             // Re-fit once if the optimum is stiffer than the sub-steps chosen at the start.
-            let (_, need) = replay_model(&codec.model(&theta), data, auto).ok()?;
-            if need <= sub {
+            let need = schedule(&theta, data)?;
+            let stiffer = need.iter().zip(&sub).any(|(n, s)| n > s);
+            let merged = need.iter().zip(&sub).map(|(n, s)| *n.max(s)).collect();
+            best = Some((r, sub));
+            if !stiffer {
                 break;
             }
-            sub = need;
+            sub = merged;
         }
         best
     };
@@ -362,7 +372,7 @@ pub fn identify_with_observer(
     let model = codec.model(theta);
     model.validate()?;
     let resid = |t: &[f64]| -> Option<Vec<f64>> {
-        let (f, _) = replay_model(&codec.model(t), &fit, Substeps::Fixed(sub)).ok()?;
+        let f = replay_model_scheduled(&codec.model(t), &fit, &sub).ok()?;
         Some(f[warm..].iter().zip(&fit.force[warm..]).map(|(a, b)| a - b).collect())
     };
     let n_res = split - warm;
@@ -400,7 +410,13 @@ pub fn identify_with_observer(
         .collect();
 
     // Scores.
-    let (f_all, _) = replay_model(&model, rec, Substeps::Fixed(sub))?;
+    // The whole record: the fit part with the fit's own sub-steps, the hold-out with the
+    // model's at its local speed.
+    let mut sub_all = model_substeps(&model, rec, cfg.h_lambda, 4, cfg.max_substeps)?;
+    for (a, s) in sub_all.iter_mut().zip(&sub) {
+        *a = (*a).max(*s);
+    }
+    let f_all = replay_model_scheduled(&model, rec, &sub_all)?;
     let nrmse_fit = mrdamp_signal::nrmse(&f_all[warm..split], &rec.force[warm..split])?;
     let nrmse_holdout = if split < rec.len() {
         Some(mrdamp_signal::nrmse(&f_all[split..], &rec.force[split..])?)
@@ -417,7 +433,7 @@ pub fn identify_with_observer(
         samples_fit: n_res,
         samples_holdout: rec.len() - split,
         residual_std: sigma2.sqrt(),
-        substeps: sub,
+        substeps: sub_all.iter().copied().max().unwrap_or(4),
         global_nrmse: global.costs[0].sqrt(),
         global_evaluations: global.evaluations,
         lm_iterations: best.iterations,

@@ -6,8 +6,9 @@ use mrdamp_bouc_wen::{
 use mrdamp_core::{Damper, Error};
 use serde::{Deserialize, Serialize};
 
-use crate::replay::{replay_from, substeps_for};
+use crate::replay::{DIVERGENCE_LIMIT, replay_from, substeps_for};
 use mrdamp_records::DamperRecord;
+use mrdamp_sim::prescribed;
 
 /// Which parametric model to fit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -195,7 +196,18 @@ pub fn from_values(kind: ModelKind, p: &[f64]) -> ParametricModel {
 pub enum Substeps {
     /// Exactly this many RK4 steps per sample.
     Fixed(usize),
-    /// `h·λ ≤ h_lambda` with the model's rate bound, within `[min, max]` sub-steps.
+    /// `h·λ ≤ h_lambda` at each interval's own speed, within `[min, max]` sub-steps
+    /// ([`model_substeps`]); [`replay_model`] returns the most of any interval.
+    Local {
+        /// Target `h·λ`.
+        h_lambda: f64,
+        /// Fewest sub-steps.
+        min: usize,
+        /// Most sub-steps.
+        max: usize,
+    },
+    /// `h·λ ≤ h_lambda` with the model's rate bound at 1.2 × the record's peak speed, within
+    /// `[min, max]` sub-steps.
     Auto {
         /// Target `h·λ` (RK4 is stable up to ≈ 2.8).
         h_lambda: f64,
@@ -210,9 +222,62 @@ fn run<D: Damper>(d: &D, rec: &DamperRecord, sub: Substeps) -> Result<(Vec<f64>,
     let n = match sub {
         Substeps::Fixed(n) => n,
         Substeps::Auto { h_lambda, min, max } => substeps_for(d, rec, h_lambda, min, max),
+        Substeps::Local { h_lambda, min, max } => {
+            let schedule = prescribed::record_substeps(d, rec, h_lambda, min, max);
+            let most = schedule.iter().copied().max().unwrap_or(min);
+            return Ok((run_scheduled(d, rec, &schedule)?, most));
+        }
     };
     let s0 = d.rest_state(rec.x[0], rec.voltage[0]);
     Ok((replay_from(d, rec, n, s0)?.0, n))
+}
+
+fn run_scheduled<D: Damper>(d: &D, rec: &DamperRecord, schedule: &[usize]) -> Result<Vec<f64>, Error> {
+    let s0 = d.rest_state(rec.x[0], rec.voltage[0]);
+    Ok(prescribed::drive_record_scheduled(d, rec, schedule, DIVERGENCE_LIMIT, s0)?.force)
+}
+
+/// The model's sub-steps of each interval of `rec` at its local speed
+/// ([`prescribed::record_substeps`]).
+///
+/// # Errors
+/// The model's validation error.
+pub fn model_substeps(
+    model: &ParametricModel,
+    rec: &DamperRecord,
+    h_lambda: f64,
+    min: usize,
+    max: usize,
+) -> Result<Vec<usize>, Error> {
+    Ok(match model {
+        ParametricModel::ModifiedBoucWen(p) => {
+            prescribed::record_substeps(&ModifiedBoucWen::new(*p)?, rec, h_lambda, min, max)
+        }
+        ParametricModel::BoucWen(p) => {
+            prescribed::record_substeps(&BoucWen::new(*p)?, rec, h_lambda, min, max)
+        }
+        ParametricModel::Bingham(p) => {
+            prescribed::record_substeps(&Bingham::new(*p)?, rec, h_lambda, min, max)
+        }
+    })
+}
+
+/// The force of `model` replayed over `rec` from rest with `schedule[k]` RK4 sub-steps over
+/// interval `k` ([`model_substeps`]).
+///
+/// # Errors
+/// The model's validation error, [`Error::Diverged`], or [`Error::InvalidParameter`] for a
+/// schedule shorter than `rec.len() − 1` or with a zero.
+pub fn replay_model_scheduled(
+    model: &ParametricModel,
+    rec: &DamperRecord,
+    schedule: &[usize],
+) -> Result<Vec<f64>, Error> {
+    match model {
+        ParametricModel::ModifiedBoucWen(p) => run_scheduled(&ModifiedBoucWen::new(*p)?, rec, schedule),
+        ParametricModel::BoucWen(p) => run_scheduled(&BoucWen::new(*p)?, rec, schedule),
+        ParametricModel::Bingham(p) => run_scheduled(&Bingham::new(*p)?, rec, schedule),
+    }
 }
 
 /// The force of `model` replayed over `rec` from rest, monomorphised per model; returns the

@@ -14,7 +14,7 @@ use mrdamp_core::{Damper, DamperKinematics, Error, Excitation, Road, StateVector
 use mrdamp_records::{DamperRecord, Motion};
 use serde::{Deserialize, Serialize};
 
-use crate::integrate::{Node, rk4};
+use crate::integrate::{self, Node, rk4};
 
 /// A motion of the damper's ends known at the samples and between them.
 pub trait PrescribedMotion {
@@ -240,11 +240,24 @@ pub fn drive<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
     settings: DriveSettings,
     s0: D::State,
 ) -> Result<Driven<D::State>, Error> {
-    let DriveSettings { t0, dt, substeps, divergence_limit } = settings;
-    mrdamp_core::ensure_positive("dt", dt, "s")?;
-    if substeps == 0 {
+    if settings.substeps == 0 {
         return Err(Error::invalid("substeps", 0, "must be >= 1"));
     }
+    drive_with(d, motion, voltage, settings, s0, |_| settings.substeps)
+}
+
+/// [`drive`] with `substeps_of(k)` RK4 sub-steps over interval `k` (each ≥ 1, checked by
+/// the caller); `settings.substeps` is not used.
+fn drive_with<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
+    d: &D,
+    motion: &M,
+    voltage: &[f64],
+    settings: DriveSettings,
+    s0: D::State,
+    substeps_of: impl Fn(usize) -> usize,
+) -> Result<Driven<D::State>, Error> {
+    let DriveSettings { t0, dt, divergence_limit, .. } = settings;
+    mrdamp_core::ensure_positive("dt", dt, "s")?;
     if voltage.is_empty() {
         return Err(Error::invalid("voltage.len", 0, "must be >= 1 (samples)"));
     }
@@ -260,7 +273,7 @@ pub fn drive<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
         if k + 1 == n {
             break;
         }
-        s = advance(d, &s, u, dt, substeps, |theta| motion.between(k, theta));
+        s = advance(d, &s, u, dt, substeps_of(k), |theta| motion.between(k, theta));
         check_state(d, &s, t0 + (k + 1) as f64 * dt, divergence_limit)?;
     }
     Ok(Driven { force, state: s })
@@ -279,6 +292,61 @@ pub fn drive_record<D: Damper + ?Sized>(
 ) -> Result<Driven<D::State>, Error> {
     let settings = DriveSettings { t0: rec.t0, dt: rec.dt, substeps, divergence_limit };
     drive(d, &Sampled::along(rec), &rec.voltage, settings, s0)
+}
+
+/// The RK4 sub-steps of each interval `k` (from sample `k` to `k + 1`) of a record from the
+/// damper's rate bound at the interval's own speed: `h·λ ≤ h_lambda` with
+/// `λ = d.max_rate(1.2·v_k)` by the one rule [`integrate::substeps`], within `[min, max]`,
+/// where `v_k` is the largest speed of the interval's ends, `max(|ẋ_k|, |ẋ_{k+1}|)`
+/// ([`Motion::Hermite`]), or its ramp speed `|x_{k+1} − x_k|/dt` ([`Motion::Linear`]).
+/// Most intervals of a random record move far slower than its peak, so this is much cheaper
+/// than one count from the peak speed at the same accuracy target; it depends on the record
+/// and the damper only, so replays stay deterministic. `rec.len() − 1` counts (none for a
+/// single sample).
+pub fn record_substeps<D: Damper + ?Sized>(
+    d: &D,
+    rec: &DamperRecord,
+    h_lambda: f64,
+    min: usize,
+    max: usize,
+) -> Vec<usize> {
+    (1..rec.len())
+        .map(|k| {
+            let speed = match rec.motion {
+                Motion::Hermite => rec.xdot[k - 1].abs().max(rec.xdot[k].abs()),
+                Motion::Linear => (rec.x[k] - rec.x[k - 1]).abs() / rec.dt,
+            };
+            integrate::substeps(rec.dt, d.max_rate(1.2 * speed), h_lambda, min, max)
+        })
+        .collect()
+}
+
+/// [`drive_record`] with `schedule[k]` RK4 sub-steps over interval `k` (from
+/// [`record_substeps`], say).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] when `schedule` has fewer than `rec.len() − 1` entries or a
+/// zero; otherwise as [`drive`].
+pub fn drive_record_scheduled<D: Damper + ?Sized>(
+    d: &D,
+    rec: &DamperRecord,
+    schedule: &[usize],
+    divergence_limit: f64,
+    s0: D::State,
+) -> Result<Driven<D::State>, Error> {
+    let intervals = rec.len().saturating_sub(1);
+    if schedule.len() < intervals {
+        return Err(Error::invalid(
+            "schedule.len",
+            schedule.len(),
+            format!("must be >= {intervals} (one per sample interval)"),
+        ));
+    }
+    if schedule[..intervals].contains(&0) {
+        return Err(Error::invalid("schedule", 0, "every entry must be >= 1 (sub-steps)"));
+    }
+    let settings = DriveSettings { t0: rec.t0, dt: rec.dt, substeps: 1, divergence_limit };
+    drive_with(d, &Sampled::along(rec), &rec.voltage, settings, s0, |k| schedule[k])
 }
 
 #[cfg(test)]
@@ -330,6 +398,48 @@ mod tests {
         let rec = DamperRecord::from_ramps(dt, 0.0, x, vec![2.0; n], vec![0.0; n]).unwrap();
         let r = drive_record(&Lag, &rec, 4, 1e6, [0.0]).unwrap();
         assert!((r.state[0] - out.state[0]).abs() < 1e-12);
+    }
+
+    /// [`Lag`] whose rate bound grows with speed, to exercise [`record_substeps`].
+    struct FastLag;
+    impl Damper for FastLag {
+        type State = [f64; 1];
+        fn state_names(&self) -> &'static [&'static str] {
+            &["z"]
+        }
+        fn rest_state(&self, x: f64, voltage: f64) -> [f64; 1] {
+            Lag.rest_state(x, voltage)
+        }
+        fn evaluate(&self, s: &[f64; 1], k: DamperKinematics, voltage: f64) -> DamperEval<[f64; 1]> {
+            Lag.evaluate(s, k, voltage)
+        }
+        fn max_rate(&self, max_speed: f64) -> f64 {
+            100.0 + 1e5 * max_speed
+        }
+    }
+
+    #[test]
+    fn a_schedule_follows_the_local_speed_and_a_uniform_one_matches_drive() {
+        let dt = 1e-3;
+        let n = 200;
+        let x: Vec<f64> = (0..n).map(|k| 0.01 * (2.0 * PI * 2.0 * k as f64 * dt).sin()).collect();
+        let rec = DamperRecord::new(dt, 0.0, x, None, vec![1.5; n], vec![0.0; n]).unwrap();
+        let schedule = record_substeps(&FastLag, &rec, 0.5, 2, 50);
+        assert_eq!(schedule.len(), n - 1);
+        // At t = 0 the sine is at its peak speed 2π·2·0.01 ≈ 0.126 m/s:
+        // ⌈1e-3·(100 + 1e5·1.2·0.126)/0.5⌉ = 31 (a little less from sampled velocities);
+        // at t = 0.125 s it is at rest: the floor 2.
+        assert!((28..=31).contains(&schedule[0]), "{}", schedule[0]);
+        assert_eq!(schedule[125], 2);
+        assert!(schedule.iter().all(|&m| (2..=31).contains(&m)));
+        let uniform = drive_record_scheduled(&Lag, &rec, &vec![4; n - 1], 1e6, [0.0]).unwrap();
+        assert_eq!(uniform, drive_record(&Lag, &rec, 4, 1e6, [0.0]).unwrap());
+        // The local schedule is as accurate as the fixed count from the peak speed.
+        let local = drive_record_scheduled(&Lag, &rec, &schedule, 1e6, [0.0]).unwrap();
+        let peak = drive_record(&Lag, &rec, 31, 1e6, [0.0]).unwrap();
+        assert!(local.force.iter().zip(&peak.force).all(|(a, b)| (a - b).abs() < 1e-9));
+        assert!(drive_record_scheduled(&Lag, &rec, &schedule[1..], 1e6, [0.0]).is_err());
+        assert!(drive_record_scheduled(&Lag, &rec, &vec![0; n - 1], 1e6, [0.0]).is_err());
     }
 
     #[test]

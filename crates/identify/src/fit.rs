@@ -48,6 +48,11 @@ pub struct FitConfig {
     /// Local fits started from the best distinct global candidates (each polished on the
     /// global stage's segment; the best of them is then fitted on the whole fit part).
     pub starts: usize,
+    /// Most Levenberg–Marquardt iterations of each start's polish on the global stage's
+    /// segment: enough to rank the starts (the best then continues on the whole fit part
+    /// for up to `lm.max_iterations`).
+    #[serde(default = "default_polish_iterations")]
+    pub polish_iterations: usize,
     /// Integration accuracy target `h·λ` of the local stage, at each sample interval's own
     /// speed (see [`Substeps::Local`]); the global stage uses twice this.
     pub h_lambda: f64,
@@ -55,9 +60,15 @@ pub struct FitConfig {
     pub max_substeps: usize,
 }
 
+fn default_polish_iterations() -> usize {
+    20
+}
+
 impl FitConfig {
     /// The defaults for `model`: no hold-out, seed 1, `A = 58`, `n = 2`, no warm-up, a global
-    /// stage of 48 members × 100 generations on the first 4 s, four local starts, `h·λ ≤ 0.5`,
+    /// stage of 48 members × 100 generations on the first 4 s, four local starts polished for
+    /// up to 20 iterations each (on the Dyke record the four reached the same cost to
+    /// 2·10⁻⁴ and their ranking after 20 iterations named the same best as after 60), `h·λ ≤ 0.5`,
     /// local fits ending at a relative cost decrease below 10⁻⁶.
     pub fn new(model: ModelKind) -> Self {
         Self {
@@ -81,6 +92,7 @@ impl FitConfig {
             lm: LmConfig { ftol: 1e-6, ..LmConfig::marquardt() },
             jacobian_step: 1e-6,
             starts: 4,
+            polish_iterations: default_polish_iterations(),
             h_lambda: 0.5,
             max_substeps: 200,
         }
@@ -97,6 +109,9 @@ impl FitConfig {
         ensure_positive("jacobian_step", self.jacobian_step, "θ units")?;
         if !(self.warmup.is_finite() && self.warmup >= 0.0) {
             return Err(Error::invalid("warmup", self.warmup, "must be finite and >= 0 (s)"));
+        }
+        if self.polish_iterations == 0 {
+            return Err(Error::invalid("polish_iterations", 0, "must be >= 1"));
         }
         if self.de.population < 4 {
             return Err(Error::invalid("de.population", self.de.population, "must be >= 4"));
@@ -321,7 +336,12 @@ pub fn identify_with_observer(
     let schedule = |t: &[f64], data: &DamperRecord| {
         model_substeps(&codec.model(t), data, cfg.h_lambda, 4, cfg.max_substeps).ok()
     };
-    let mut local = |data: &DamperRecord, theta0: &[f64], stage: &str| -> Option<(LmResult, Vec<usize>)> {
+    let polish_lm = LmConfig { max_iterations: cfg.polish_iterations, ..cfg.lm.clone() };
+    let mut local = |data: &DamperRecord,
+                     theta0: &[f64],
+                     stage: &str,
+                     lm_cfg: &LmConfig|
+     -> Option<(LmResult, Vec<usize>)> {
         let mut sub = schedule(theta0, data)?;
         let mut theta = theta0.to_vec();
         let mut best = None;
@@ -331,7 +351,7 @@ pub fn identify_with_observer(
                 Some(f[warm..].iter().zip(&data.force[warm..]).map(|(a, b)| a - b).collect())
             };
             let problem = ForwardDifference::new(resid, theta.len(), data.len() - warm, cfg.jacobian_step);
-            let r = lm::minimise(&problem, &theta, &cfg.lm, &mut |report| {
+            let r = lm::minimise(&problem, &theta, lm_cfg, &mut |report| {
                 observer(&FitProgress::Local { stage, report })
             })?;
             theta = r.theta.clone();
@@ -353,7 +373,7 @@ pub fn identify_with_observer(
         starts
             .iter()
             .enumerate()
-            .filter_map(|(i, s)| local(&seg, s, &format!("polish {}", i + 1)))
+            .filter_map(|(i, s)| local(&seg, s, &format!("polish {}", i + 1), &polish_lm))
             .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
             .map(|(r, _)| r.theta)
             .into_iter()
@@ -363,7 +383,7 @@ pub fn identify_with_observer(
     };
     let (best, sub) = polished
         .iter()
-        .filter_map(|s| local(&fit, s, "fit"))
+        .filter_map(|s| local(&fit, s, "fit", &cfg.lm))
         .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
         .ok_or_else(|| Error::data("identify", "every local fit failed to replay the record"))?;
 

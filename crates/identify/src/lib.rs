@@ -7,5 +7,5 @@ pub mod replay;
 pub mod synthetic;
 
 pub use fit::{FitConfig, FitProgress, FitResult, evaluate, identify, identify_with_observer};
-pub use model::{ModelKind, Substeps, replay_model};
+pub use model::{ModelKind, Substeps, model_substeps, replay_model, replay_model_scheduled};
 pub use mrdamp_records::{DamperRecord, Motion, VelocitySource};

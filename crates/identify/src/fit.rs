@@ -8,7 +8,8 @@ use mrdamp_core::{Error, ensure_positive};
 use serde::{Deserialize, Serialize};
 
 use crate::model::{
-    ModelKind, ParamSpec, Sign, Substeps, from_values, replay_model, specs, voltage_parameters,
+    ModelKind, ParamSpec, Sign, Substeps, from_values, model_substeps, replay_model, replay_model_scheduled,
+    specs, voltage_parameters,
 };
 use mrdamp_optim::{
     DeConfig, ForwardDifference, GenerationReport, IterationReport, LmConfig, LmResult, Strategy,
@@ -47,15 +48,27 @@ pub struct FitConfig {
     /// Local fits started from the best distinct global candidates (each polished on the
     /// global stage's segment; the best of them is then fitted on the whole fit part).
     pub starts: usize,
-    /// Integration accuracy target `h·λ` of the local stage (see [`Substeps::Auto`]).
+    /// Most Levenberg–Marquardt iterations of each start's polish on the global stage's
+    /// segment: enough to rank the starts (the best then continues on the whole fit part
+    /// for up to `lm.max_iterations`).
+    #[serde(default = "default_polish_iterations")]
+    pub polish_iterations: usize,
+    /// Integration accuracy target `h·λ` of the local stage, at each sample interval's own
+    /// speed (see [`Substeps::Local`]); the global stage uses twice this.
     pub h_lambda: f64,
     /// Most RK4 sub-steps per sample.
     pub max_substeps: usize,
 }
 
+fn default_polish_iterations() -> usize {
+    20
+}
+
 impl FitConfig {
     /// The defaults for `model`: no hold-out, seed 1, `A = 58`, `n = 2`, no warm-up, a global
-    /// stage of 48 members × 100 generations on the first 4 s, four local starts, `h·λ ≤ 0.5`,
+    /// stage of 48 members × 100 generations on the first 4 s, four local starts polished for
+    /// up to 20 iterations each (on the Dyke record the four reached the same cost to
+    /// 2·10⁻⁴ and their ranking after 20 iterations named the same best as after 60), `h·λ ≤ 0.5`,
     /// local fits ending at a relative cost decrease below 10⁻⁶.
     pub fn new(model: ModelKind) -> Self {
         Self {
@@ -79,6 +92,7 @@ impl FitConfig {
             lm: LmConfig { ftol: 1e-6, ..LmConfig::marquardt() },
             jacobian_step: 1e-6,
             starts: 4,
+            polish_iterations: default_polish_iterations(),
             h_lambda: 0.5,
             max_substeps: 200,
         }
@@ -95,6 +109,9 @@ impl FitConfig {
         ensure_positive("jacobian_step", self.jacobian_step, "θ units")?;
         if !(self.warmup.is_finite() && self.warmup >= 0.0) {
             return Err(Error::invalid("warmup", self.warmup, "must be finite and >= 0 (s)"));
+        }
+        if self.polish_iterations == 0 {
+            return Err(Error::invalid("polish_iterations", 0, "must be >= 1"));
         }
         if self.de.population < 4 {
             return Err(Error::invalid("de.population", self.de.population, "must be >= 4"));
@@ -133,7 +150,8 @@ pub struct FitResult {
     pub samples_holdout: usize,
     /// Residual standard deviation σ (N).
     pub residual_std: f64,
-    /// RK4 sub-steps per sample of the final replay.
+    /// The most RK4 sub-steps of any sample interval in the final replay (each interval has
+    /// as many as `h·λ` at its own speed needs, see [`Substeps::Local`]).
     pub substeps: usize,
     /// NRMSE of the best global candidate on the global stage's segment.
     pub global_nrmse: f64,
@@ -279,7 +297,7 @@ pub fn identify_with_observer(
     let n_de = (((cfg.de_duration / rec.dt).round() as usize).max(warm + 3)).min(split);
     let seg = fit.slice(0..n_de);
     let seg_ref: f64 = seg.force[warm..].iter().map(|f| f * f).sum::<f64>().max(1e-300);
-    let de_sub = Substeps::Auto { h_lambda: 2.0 * cfg.h_lambda, min: 2, max: cfg.max_substeps / 2 + 1 };
+    let de_sub = Substeps::Local { h_lambda: 2.0 * cfg.h_lambda, min: 2, max: cfg.max_substeps / 2 + 1 };
     let cost = |theta: &[f64]| -> f64 {
         match replay_model(&codec.model(theta), &seg, de_sub) {
             Ok((f, _)) => {
@@ -312,28 +330,40 @@ pub fn identify_with_observer(
             starts.push(m);
         }
     }
-    let auto = Substeps::Auto { h_lambda: cfg.h_lambda, min: 4, max: cfg.max_substeps };
-    let mut local = |data: &DamperRecord, theta0: &[f64], stage: &str| -> Option<(LmResult, usize)> {
-        let (_, mut sub) = replay_model(&codec.model(theta0), data, auto).ok()?;
+    // The sub-steps of each sample interval are chosen at the start of a local fit and held
+    // while it runs (a count that moved with θ would make the residuals jump under the
+    // finite differences).
+    let schedule = |t: &[f64], data: &DamperRecord| {
+        model_substeps(&codec.model(t), data, cfg.h_lambda, 4, cfg.max_substeps).ok()
+    };
+    let polish_lm = LmConfig { max_iterations: cfg.polish_iterations, ..cfg.lm.clone() };
+    let mut local = |data: &DamperRecord,
+                     theta0: &[f64],
+                     stage: &str,
+                     lm_cfg: &LmConfig|
+     -> Option<(LmResult, Vec<usize>)> {
+        let mut sub = schedule(theta0, data)?;
         let mut theta = theta0.to_vec();
         let mut best = None;
         for _ in 0..2 {
             let resid = |t: &[f64]| -> Option<Vec<f64>> {
-                let (f, _) = replay_model(&codec.model(t), data, Substeps::Fixed(sub)).ok()?;
+                let f = replay_model_scheduled(&codec.model(t), data, &sub).ok()?;
                 Some(f[warm..].iter().zip(&data.force[warm..]).map(|(a, b)| a - b).collect())
             };
             let problem = ForwardDifference::new(resid, theta.len(), data.len() - warm, cfg.jacobian_step);
-            let r = lm::minimise(&problem, &theta, &cfg.lm, &mut |report| {
+            let r = lm::minimise(&problem, &theta, lm_cfg, &mut |report| {
                 observer(&FitProgress::Local { stage, report })
             })?;
             theta = r.theta.clone();
-            best = Some((r, sub));
             // Re-fit once if the optimum is stiffer than the sub-steps chosen at the start.
-            let (_, need) = replay_model(&codec.model(&theta), data, auto).ok()?;
-            if need <= sub {
+            let need = schedule(&theta, data)?;
+            let stiffer = need.iter().zip(&sub).any(|(n, s)| n > s);
+            let merged = need.iter().zip(&sub).map(|(n, s)| *n.max(s)).collect();
+            best = Some((r, sub));
+            if !stiffer {
                 break;
             }
-            sub = need;
+            sub = merged;
         }
         best
     };
@@ -343,7 +373,7 @@ pub fn identify_with_observer(
         starts
             .iter()
             .enumerate()
-            .filter_map(|(i, s)| local(&seg, s, &format!("polish {}", i + 1)))
+            .filter_map(|(i, s)| local(&seg, s, &format!("polish {}", i + 1), &polish_lm))
             .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
             .map(|(r, _)| r.theta)
             .into_iter()
@@ -353,7 +383,7 @@ pub fn identify_with_observer(
     };
     let (best, sub) = polished
         .iter()
-        .filter_map(|s| local(&fit, s, "fit"))
+        .filter_map(|s| local(&fit, s, "fit", &cfg.lm))
         .min_by(|a, b| a.0.cost.total_cmp(&b.0.cost))
         .ok_or_else(|| Error::data("identify", "every local fit failed to replay the record"))?;
 
@@ -362,7 +392,7 @@ pub fn identify_with_observer(
     let model = codec.model(theta);
     model.validate()?;
     let resid = |t: &[f64]| -> Option<Vec<f64>> {
-        let (f, _) = replay_model(&codec.model(t), &fit, Substeps::Fixed(sub)).ok()?;
+        let f = replay_model_scheduled(&codec.model(t), &fit, &sub).ok()?;
         Some(f[warm..].iter().zip(&fit.force[warm..]).map(|(a, b)| a - b).collect())
     };
     let n_res = split - warm;
@@ -400,7 +430,13 @@ pub fn identify_with_observer(
         .collect();
 
     // Scores.
-    let (f_all, _) = replay_model(&model, rec, Substeps::Fixed(sub))?;
+    // The whole record: the fit part with the fit's own sub-steps, the hold-out with the
+    // model's at its local speed.
+    let mut sub_all = model_substeps(&model, rec, cfg.h_lambda, 4, cfg.max_substeps)?;
+    for (a, s) in sub_all.iter_mut().zip(&sub) {
+        *a = (*a).max(*s);
+    }
+    let f_all = replay_model_scheduled(&model, rec, &sub_all)?;
     let nrmse_fit = mrdamp_signal::nrmse(&f_all[warm..split], &rec.force[warm..split])?;
     let nrmse_holdout = if split < rec.len() {
         Some(mrdamp_signal::nrmse(&f_all[split..], &rec.force[split..])?)
@@ -417,7 +453,7 @@ pub fn identify_with_observer(
         samples_fit: n_res,
         samples_holdout: rec.len() - split,
         residual_std: sigma2.sqrt(),
-        substeps: sub,
+        substeps: sub_all.iter().copied().max().unwrap_or(4),
         global_nrmse: global.costs[0].sqrt(),
         global_evaluations: global.evaluations,
         lm_iterations: best.iterations,

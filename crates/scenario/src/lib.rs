@@ -217,32 +217,24 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;
     let net = scenario.network.as_deref();
+    // The quarter car runs with the scenario's suspension, or under a seat with the base's.
+    let vehicle_suspension = match scenario.plant {
+        PlantKind::QuarterCar => scenario.suspension,
+        PlantKind::Seat => scenario.base.unwrap_or(Suspension::Passive),
+    };
+    let body = run_plant(
+        quarter,
+        road,
+        vehicle_suspension,
+        LinearViscous::table_6_1(),
+        mr,
+        Target::Vehicle,
+        net,
+        sim,
+    )?;
     let (record, names) = match scenario.plant {
-        PlantKind::QuarterCar => {
-            let r = run_plant(
-                quarter,
-                road,
-                scenario.suspension,
-                LinearViscous::table_6_1(),
-                mr,
-                Target::Vehicle,
-                net,
-                sim,
-            )?;
-            (r, quarter.output_names())
-        }
+        PlantKind::QuarterCar => (body, quarter.output_names()),
         PlantKind::Seat => {
-            let base_susp = scenario.base.unwrap_or(Suspension::Passive);
-            let body = run_plant(
-                quarter,
-                road,
-                base_susp,
-                LinearViscous::table_6_1(),
-                mr,
-                Target::Vehicle,
-                net,
-                sim,
-            )?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
             let base = body_motion(&body)?;
             let r = run_plant(

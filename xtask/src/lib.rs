@@ -5,7 +5,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use mrdamp_report::reproduce::{Artifact, Sources, all, report};
+use mrdamp_report::reproduce::{Artifact, Generator, Sources, all, report};
 use serde_json::Value;
 
 /// Drift allowed by `--check` between a regenerated and a committed number, relative to the
@@ -67,7 +67,8 @@ pub fn write(root: &Path, arts: &[Artifact]) -> Result<()> {
         fs::create_dir_all(&figures)?;
         fs::write(figures.join(name), svg).with_context(|| format!("writing docs/figures/{name}"))?;
     }
-    fs::write(root.join("docs/reproduction.md"), report(arts)).context("writing docs/reproduction.md")?;
+    fs::write(root.join("docs/reproduction.md"), report(arts, Generator::Xtask))
+        .context("writing docs/reproduction.md")?;
     Ok(())
 }
 
@@ -132,7 +133,7 @@ pub fn check(root: &Path, arts: &[Artifact]) -> Result<()> {
         }
     }
     let md = fs::read_to_string(root.join("docs/reproduction.md")).unwrap_or_default();
-    if md != report(arts) {
+    if md != report(arts, Generator::Xtask) {
         problems.push("docs/reproduction.md: differs from a fresh run".to_string());
     }
     if problems.is_empty() {

@@ -123,3 +123,14 @@ mod tests {
         );
     }
 }
+
+/// How the Dyke 1996 record shipped inside the binary is named in fit files and messages.
+pub const DYKE_1996: &str = "dyke-1996 (shipped)";
+
+/// The Dyke 1996 record (`fixtures/data/dyke-1996/ranran_50_converted.csv`, a real MR
+/// damper's measured force; see that folder's README for its source and citation), the
+/// default data of `chebyshev fit --set dyke`.
+pub const DYKE_1996_CSV: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../fixtures/data/dyke-1996/ranran_50_converted.csv"
+));

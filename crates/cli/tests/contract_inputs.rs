@@ -281,6 +281,10 @@ const CASES: &[(&[&str], &[&str])] = &[
         &["--data", "missing.csv"],
     ),
     (&["chebyshev", "validate", "--fit", "missing.json", "--set", "1"], &["--fit", "missing.json"]),
+    (
+        &["identify", "--model", "bingham", "--data", "rec.csv", "--out", "i.json", "--warmup", "1e9"],
+        &["--warmup", "1000000000", "half of the fitted part"],
+    ),
     // reproduce, away from a checkout
     (&["reproduce", "--out", "rep"], &["--repository", "fixtures/networks/inverse-rnn.json"]),
     (&["reproduce", "--out", "existing-file"], &["--out", "not a directory"]),

@@ -463,7 +463,7 @@ pub fn markdown(r: &Chapter4Results) -> String {
             format!("{} / {} N, {:.2} %", p.reference_rms, p.predicted_rms, 100.0 * p.rms_difference)
         });
         s.push_str(&format!(
-            "| {} | {} | {} | set {} | {terms} | {:?} | {:.2} | {:.2} | {:+.2} % | {:.2} % | {printed} |\n",
+            "| {} | {} | {} | set {} | {terms} | {} | {:.2} | {:.2} | {:+.2} % | {:.2} % | {printed} |\n",
             c.section,
             c.figure,
             c.source.name(),
@@ -477,8 +477,8 @@ pub fn markdown(r: &Chapter4Results) -> String {
     }
     if let Some(d) = &r.dyke {
         s.push_str(&format!(
-            "\nDyke 1996 (real damper), least squares {:?} terms: training NRMSE {:.2} %, validation NRMSE {:.2} % (RMS {:.1} vs {:.1} N).\n",
-            d.config.terms,
+            "\nDyke 1996 (real damper), least squares {} terms: training NRMSE {:.2} %, validation NRMSE {:.2} % (RMS {:.1} vs {:.1} N).\n",
+            d.config.terms.iter().map(|t| t.to_string()).collect::<Vec<_>>().join("×"),
             100.0 * d.train.nrmse,
             100.0 * d.validation.nrmse,
             d.validation.reference_rms,

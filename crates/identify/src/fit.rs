@@ -224,7 +224,7 @@ fn codec(cfg: &FitConfig, fit: &DamperRecord) -> Result<Codec, Error> {
             held.push(("n".into(), 2.0));
         }
     }
-    if fit.voltage_span() < 0.05 {
+    if fit.voltage_span() < crate::identifiability::CONSTANT_VOLTAGE_SPAN {
         // A constant voltage cannot separate `c0a` from `c0b·u` nor reveal η.
         for &name in voltage_parameters(cfg.model) {
             held.push((name.into(), if name == "eta" { 190.0 } else { 0.0 }));
@@ -296,6 +296,18 @@ pub fn identify_with_observer(
     rec.validate()?;
     let split = rec.split_index(cfg.holdout)?;
     let fit = rec.slice(0..split);
+    let fitted_duration = split as f64 * rec.dt;
+    if cfg.warmup > 0.5 * fitted_duration {
+        return Err(Error::invalid(
+            "warmup",
+            format!("{} s", cfg.warmup),
+            format!(
+                "must leave at least half of the fitted part of the record: <= {:.3} s (the fitted part lasts {:.3} s)",
+                0.5 * fitted_duration,
+                fitted_duration
+            ),
+        ));
+    }
     let warm = ((cfg.warmup / rec.dt).round() as usize).min(split.saturating_sub(3));
     let mut data_quality = assess(rec, &QualityConfig::default());
     let scored = data_quality.scored(!cfg.keep_saturated);

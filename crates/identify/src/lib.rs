@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 mod fit;
+pub mod identifiability;
 pub mod model;
 pub mod replay;
 pub mod synthetic;

@@ -7,7 +7,7 @@ use std::path::Path;
 use mrdamp_core::Error;
 use serde_json::Value;
 
-pub use crate::artifact::{Artifact, GENERATED};
+pub use crate::artifact::{Artifact, GENERATED, Generator, stamp};
 pub use crate::sources::Sources;
 
 /// Rewrites, in place, every string of `json` that is a path under `root` as the path
@@ -41,16 +41,17 @@ pub fn all(sources: &Sources, progress: &mut dyn FnMut(&str)) -> Result<Vec<Arti
     Ok(out)
 }
 
-/// The whole report, `docs/reproduction.md`, from the artifacts.
-pub fn report(artifacts: &[Artifact]) -> String {
+/// The whole report, `docs/reproduction.md`, from the artifacts, with `generator`'s notice.
+pub fn report(artifacts: &[Artifact], generator: Generator) -> String {
     let mut s = format!(
-        "# Reproduction report\n\n<!-- {GENERATED} -->\n\n\
+        "# Reproduction report\n\n<!-- {} -->\n\n\
          Printed values are transcribed in `fixtures/thesis/`; reproduced values are in \
          `fixtures/reproduced/`. Relative differences are `(reproduced − printed)/printed`.\n\n\
          The thesis's experiments used a real Lord RD-1005-3 damper on a servo-hydraulic test \
          machine and a hardware-in-the-loop rig. mrdamp has no such machine: wherever the thesis \
          says \"experimental\" or \"HILS\", a virtual test rig (the Table 4.1 modified Bouc-Wen \
-         model with sensor, actuator and temperature models) stands in for it.\n\n"
+         model with sensor, actuator and temperature models) stands in for it.\n\n",
+        generator.notice()
     );
     for a in artifacts {
         s.push_str(&a.markdown);

@@ -12,9 +12,7 @@ use mrdamp_report::chebyshev_plots as plots;
 
 use crate::error::CliError;
 use crate::output::{OutDir, OutFile, OutputFormat, Staging, print_json};
-
-/// Default location of the Dyke 1996 record, relative to the repository root.
-const DYKE_DEFAULT: &str = "fixtures/data/dyke-1996/ranran_50_converted.csv";
+use crate::shipped;
 
 /// Arguments of `mrdamp chebyshev`.
 #[derive(Debug, clap::Args)]
@@ -53,9 +51,10 @@ pub struct FitArgs {
     /// Seed of the rig's noise (and of validation set 5's voltage, stored in the fit).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// The Dyke 1996 CSV (for `--set dyke`).
-    #[arg(long, default_value = DYKE_DEFAULT)]
-    pub data: PathBuf,
+    /// The Dyke 1996 CSV (for `--set dyke`); default: the record shipped inside mrdamp
+    /// (`fixtures/data/dyke-1996/ranran_50_converted.csv`), named `dyke-1996 (shipped)` in the fit.
+    #[arg(long)]
+    pub data: Option<PathBuf>,
     /// Output JSON file.
     #[arg(long)]
     pub out: PathBuf,
@@ -130,9 +129,10 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
             terms: terms.unwrap_or_else(|| DykeChebyshevConfig::default().terms),
             ..DykeChebyshevConfig::default()
         };
-        let rec = read_data(&a.data, config.decimate)?;
+        let data = a.data.clone().unwrap_or_else(|| PathBuf::from(shipped::DYKE_1996));
+        let rec = read_data(&data, None, config.decimate)?;
         let f = chebyshev::fit_dyke(&rec, &config).map_err(core(&[]))?;
-        ChebyshevFitFile::Dyke { data: a.data.clone(), config, series: f.series }
+        ChebyshevFitFile::Dyke { data, config, series: f.series }
     } else {
         if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
             return Err(CliError::usage(
@@ -160,15 +160,31 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
     out.write(|w| w.write_all(text.as_bytes()))
 }
 
-fn read_data(path: &Path, decimate: usize) -> Result<mrdamp_records::DamperRecord, CliError> {
+/// Reads the Dyke record `data` names: the shipped one, or a file — as given, or, for a
+/// relative path written into a fit file, relative to that file's directory (`fit_file`).
+fn read_data(
+    data: &Path,
+    fit_file: Option<&Path>,
+    decimate: usize,
+) -> Result<mrdamp_records::DamperRecord, CliError> {
+    if data == Path::new(shipped::DYKE_1996) {
+        return chebyshev::dyke::parse_dyke(shipped::DYKE_1996_CSV, shipped::DYKE_1996, decimate)
+            .map_err(core(&[]));
+    }
+    let beside_fit = fit_file.and_then(Path::parent).map(|dir| dir.join(data));
+    let path = match beside_fit {
+        Some(p) if !data.is_file() && data.is_relative() && p.is_file() => p,
+        _ => data.to_path_buf(),
+    };
     if !path.is_file() {
+        let flag = if fit_file.is_some() { "--fit (its `data`)" } else { "--data" };
         return Err(CliError::usage(
-            "--data",
+            flag,
             path.display(),
-            "must be the Dyke 1996 CSV (ranran_50_converted.csv)",
+            "must be the Dyke 1996 CSV (ranran_50_converted.csv); leave --data out for the shipped record",
         ));
     }
-    chebyshev::read_dyke(path, decimate).map_err(core(&[]))
+    chebyshev::read_dyke(&path, decimate).map_err(core(&[]))
 }
 
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
@@ -212,7 +228,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                     "a Dyke fit validates only on `dyke` (its validation split)",
                 ));
             }
-            let rec = read_data(data, config.decimate)?;
+            let rec = read_data(data, Some(&a.fit), config.decimate)?;
             let (_, val) = chebyshev::split_dyke(&rec, config).map_err(core(&[]))?;
             let predicted = chebyshev::dyke::predict(series, &val);
             let m = FigureOfMerit::of(&val.force, &predicted).map_err(core(&[]))?;

@@ -35,11 +35,18 @@ pub struct Args {
     /// Motion between samples.
     #[arg(long, value_enum, default_value_t = Motion::Hermite)]
     pub motion: Motion,
+    /// Score saturated samples too (runs of a channel's extreme value, see `data_quality` in
+    /// the output); by default they are left out of the NRMSE.
+    #[arg(long)]
+    pub keep_saturated: bool,
     /// Output format.
     #[arg(
         long,
         default_value = "json",
-        value_parser = OutputFormat::parser("`{\"nrmse\": f, \"samples\": n}`", "A one-row table")
+        value_parser = OutputFormat::parser(
+            "`{\"nrmse\": f, \"samples\": n, \"data_quality\": {…}}`",
+            "A one-row table"
+        )
     )]
     pub format: OutputFormat,
 }
@@ -53,10 +60,18 @@ pub fn run(a: Args) -> Result<(), CliError> {
         other => CliError::Usage(format!("--params {other}")),
     })?;
     let rec = load_record(&a.data, a.units, a.columns.as_deref(), a.decimate, a.motion)?;
-    let (nrmse, samples) =
-        mrdamp_identify::evaluate(&model, &rec, a.warmup).map_err(|e| CliError::from_core(e, &["warmup"]))?;
+    let score = mrdamp_identify::evaluate_scored(&model, &rec, a.warmup, a.keep_saturated)
+        .map_err(|e| CliError::from_core(e, &["warmup"]))?;
+    for warning in score.data_quality.warnings() {
+        note!("{warning}");
+    }
+    let (nrmse, samples) = (score.nrmse, score.samples);
     match a.format {
-        OutputFormat::Json => print_json(&serde_json::json!({ "nrmse": nrmse, "samples": samples })),
+        OutputFormat::Json => print_json(&serde_json::json!({
+            "nrmse": nrmse,
+            "samples": samples,
+            "data_quality": score.data_quality,
+        })),
         OutputFormat::Table => {
             let mut t = comfy_table::Table::new();
             t.set_header(["NRMSE", "samples scored"]);

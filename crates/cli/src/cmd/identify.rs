@@ -64,6 +64,10 @@ pub struct Args {
     /// Fit the exponent n too (default: held at 2).
     #[arg(long)]
     pub fit_n: bool,
+    /// Fit saturated samples too (runs of a channel's extreme value, see `data_quality` in the
+    /// output); by default they are left out of the fit and of the NRMSEs.
+    #[arg(long)]
+    pub keep_saturated: bool,
     /// Generations of the global search, within [1, 100000].
     #[arg(long, default_value_t = 100)]
     pub generations: usize,
@@ -159,6 +163,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     cfg.warmup = a.warmup;
     cfg.a_gauge = a.a_gauge;
     cfg.fit_n = a.fit_n;
+    cfg.keep_saturated = a.keep_saturated;
     cfg.de.generations = a.generations;
     cfg.de.population = a.population;
     let mut progress = |p: &FitProgress<'_>| match p {
@@ -206,6 +211,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         map.remove("wall_time");
     }
     note!("identify: wall time {:.1} s", fit.wall_time);
+    for warning in fit.data_quality.warnings() {
+        note!("{warning}");
+    }
+    for warning in mrdamp_identify::identifiability::warnings(&rec, &cfg, &fit) {
+        note!("warning: {warning}");
+    }
     let text = serde_json::to_string_pretty(&json).map_err(anyhow::Error::from)?;
     let mut staging = Staging::default();
     staging.file(&out, |w| writeln!(w, "{text}"))?;

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use mrdamp_report::reproduce::{Sources, all, report};
+use mrdamp_report::reproduce::{Generator, Sources, all, report, stamp};
 
 use crate::error::CliError;
 use crate::output::{OutDir, Staging};
@@ -71,8 +71,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .unwrap_or_else(|_| ProgressStyle::default_spinner()),
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
-    let artifacts = all(&sources, &mut |study| bar.set_message(study.to_string()))
+    let mut artifacts = all(&sources, &mut |study| bar.set_message(study.to_string()))
         .map_err(|e| CliError::Other(e.into()))?;
+    stamp(&mut artifacts, Generator::Cli);
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
     let figs = mrdamp_report::figures::figures(&sources.vehicle(), &sources.seat())
         .map_err(|e| CliError::Other(e.into()))?;
@@ -82,10 +83,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         staging.file(&out.file(&art.file)?, |w| w.write_all(text.as_bytes()))?;
         outln!("{}", art.markdown);
     }
+    let study_figures = artifacts.iter().flat_map(|art| art.figures.iter().cloned());
+    let figs: Vec<(String, String)> = figs.into_iter().chain(study_figures).collect();
     for (name, svg) in &figs {
         staging.file(&out.file(&format!("figures/{name}"))?, |w| w.write_all(svg.as_bytes()))?;
     }
-    let md = report(&artifacts);
+    let md = report(&artifacts, Generator::Cli);
     staging.file(&out.file("reproduction.md")?, |w| w.write_all(md.as_bytes()))?;
     staging.commit()?;
     outln!(

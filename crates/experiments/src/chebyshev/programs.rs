@@ -138,6 +138,30 @@ pub enum ValidationProgram {
     },
 }
 
+/// The programme as the report's tables show it, e.g. `x = 7.0 mm sin(4πt), v = 1.5 V`.
+impl std::fmt::Display for ValidationProgram {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let stroke = self.motion();
+        let mm = 1e3 * stroke.amplitude;
+        let x = if stroke.frequency == 2.0 {
+            format!("x = {mm:.1} mm sin(4πt)")
+        } else {
+            format!("x = {mm:.1} mm sin(2π·{}t)", stroke.frequency)
+        };
+        match *self {
+            Self::Set1 { .. } | Self::Set2 { .. } => {
+                write!(f, "{x}, v = {} V", mrdamp_chebyshev::SET_2D_VOLTAGE)
+            }
+            Self::Set3 { voltage, .. } => write!(f, "{x}, v = {voltage} V"),
+            Self::Set4 { frequency, .. } => write!(f, "{x}, v = 2 + 2 sin(2π·{frequency}t) V"),
+            Self::Set5 { offset, seed, .. } => {
+                let (lo, hi) = SET_5_NOISE_BAND;
+                write!(f, "{x}, v = GWN({lo}–{hi} Hz, ± {SET_5_NOISE_PEAK} V) + {offset} V (seed {seed})")
+            }
+        }
+    }
+}
+
 impl ValidationProgram {
     /// The Table 4.3 set number.
     pub fn set(&self) -> u8 {

@@ -1,6 +1,6 @@
 //! System- and damper-controller traits, and the trivial controllers of passive suspensions.
 
-use crate::{Observation, StateVector};
+use crate::{Observation, StateVector, VoltageCommand};
 
 /// A system controller: reads the sensed observation each sample and asks for a damper force.
 ///
@@ -18,15 +18,6 @@ pub trait SystemController {
     fn derivative(&self, s: &Self::State, obs: &Observation) -> Self::State;
     /// Desired damper force (N) for this sample, positive resisting extension.
     fn desired_force(&mut self, s: &Self::State, obs: &Observation) -> f64;
-}
-
-/// What a damper controller commands for one sample.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct VoltageCommand {
-    /// Command voltage (V), within [0, V_max].
-    pub voltage: f64,
-    /// True when a sensor value was missing or non-finite and the fail-safe (0 V) was used.
-    pub fail_safe: bool,
 }
 
 /// A damper controller: turns a desired force into a command voltage each sample.

@@ -48,6 +48,13 @@ impl Error {
     }
 }
 
+/// The no_std controllers' parameter error, with the same text.
+impl From<mrdamp_embedded_control::ParameterError> for Error {
+    fn from(e: mrdamp_embedded_control::ParameterError) -> Self {
+        Self::invalid(e.field, e.value, e.expected.to_string())
+    }
+}
+
 /// `Ok` when `value` is finite.
 pub fn ensure_finite(field: &str, value: f64) -> Result<()> {
     if value.is_finite() { Ok(()) } else { Err(Error::invalid(field, value, "must be finite")) }

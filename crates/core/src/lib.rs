@@ -4,15 +4,19 @@
 mod control;
 mod damper;
 mod error;
+mod laws;
 mod plant;
 mod road;
 mod sensors;
 mod state;
 mod vehicle;
 
-pub use control::{ConstantVoltage, DamperController, NoController, SystemController, VoltageCommand};
+pub use control::{ConstantVoltage, DamperController, NoController, SystemController};
 pub use damper::{Damper, DamperEval, DamperKinematics};
 pub use error::{Error, Result, ensure_finite, ensure_non_negative, ensure_positive, ensure_range};
+/// What a damper controller commands for one sample; defined with the controllers that run
+/// on an ECU (`mrdamp-embedded-control`).
+pub use mrdamp_embedded_control::VoltageCommand;
 pub use plant::{Excitation, Observation, Plant, PlantDynamics, PlantOutputs};
 pub use road::Road;
 pub use sensors::{IdealSensors, Sensors};

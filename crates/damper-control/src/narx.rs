@@ -3,9 +3,8 @@
 use std::path::Path;
 
 use mrdamp_core::Error;
+use mrdamp_embedded_control::{InverseModel, InverseRnn, InverseRnnParams, NarxWeights, ThesisNarxWeights};
 use mrdamp_nn::{Direction, Feedback, Narx, NarxState};
-
-use crate::{InverseModel, InverseRnn, InverseRnnParams};
 
 /// The inverse-RNN damper controller of the thesis: an [`InverseRnn`] around a NARX network.
 pub type InverseRnnController = InverseRnn<NarxInverse>;
@@ -66,7 +65,42 @@ impl NarxInverse {
     /// # Errors
     /// When `p` is invalid.
     pub fn into_controller(self, p: InverseRnnParams) -> Result<InverseRnnController, Error> {
-        InverseRnn::new(self, p)
+        Ok(InverseRnn::new(self, p)?)
+    }
+    /// The network's weights as an ECU holds them ([`NarxWeights`] of
+    /// `mrdamp-embedded-control`: fixed-size arrays, `IN` inputs, two tanh layers of `H1` and
+    /// `H2` neurons), for `mrdamp_embedded_control::InverseNarx`, which then computes the same
+    /// voltages bit for bit.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `mlp.sizes` when the network is not `IN-H1-H2-1`.
+    pub fn fixed_weights<const IN: usize, const H1: usize, const H2: usize>(
+        &self,
+    ) -> Result<NarxWeights<IN, H1, H2>, Error> {
+        let sizes = &self.net.mlp.sizes;
+        if sizes.as_slice() != [IN, H1, H2, 1] {
+            return Err(Error::invalid(
+                "mlp.sizes",
+                format!("{sizes:?}"),
+                format!("must be [{IN}, {H1}, {H2}, 1] for this fixed-size network"),
+            ));
+        }
+        let n = &self.net.normalisation;
+        let spec = &self.net.spec;
+        Ok(NarxWeights::from_slices(
+            &self.net.mlp.weights,
+            n.mean,
+            n.std,
+            spec.exogenous_taps,
+            spec.feedback,
+        )?)
+    }
+    /// [`NarxInverse::fixed_weights`] for the thesis's size (12-18-18-1), boxed (4.8 kB).
+    ///
+    /// # Errors
+    /// As [`NarxInverse::fixed_weights`].
+    pub fn thesis_weights(&self) -> Result<Box<ThesisNarxWeights>, Error> {
+        Ok(Box::new(self.fixed_weights()?))
     }
 }
 

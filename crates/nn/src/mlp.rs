@@ -1,6 +1,7 @@
 //! A multilayer perceptron with tanh hidden layers and one linear output (thesis eq 5.3).
 
 use mrdamp_core::Error;
+use mrdamp_embedded_control::narx::dense_layer;
 use serde::{Deserialize, Serialize};
 
 /// A fully connected network `a⁽ʲ⁾ = tanh(W⁽ʲ⁾ a⁽ʲ⁻¹⁾ + b⁽ʲ⁾)` for the hidden layers and a
@@ -105,11 +106,7 @@ impl Mlp {
             let a_out = &mut rest[0];
             let w = &self.weights[off..off + nout * nin];
             let b = &self.weights[off + nout * nin..off + nout * (nin + 1)];
-            for i in 0..nout {
-                let row = &w[i * nin..(i + 1) * nin];
-                let z = b[i] + dot(row, a_in);
-                a_out[i] = if l == nl { z } else { tanh(z) };
-            }
+            dense_layer(w, b, a_in, a_out, l != nl);
             off += nout * (nin + 1);
         }
         s.act[nl][0]
@@ -157,35 +154,6 @@ impl Mlp {
     }
 }
 
-/// `tanh z = 1 − 2/(e^{2z} + 1)`: one `exp` (≈ 8 ns here against ≈ 16 ns for `f64::tanh`),
-/// exact to a few ulps in absolute terms, saturating to ±1.
-///
-/// `z` is first clamped to ±20, where the formula already rounds to exactly ±1, so the
-/// result is bit-for-bit the unclamped one; the clamp keeps `exp` off its overflow and
-/// underflow paths, which cost ≈ 15× a normal call (measured: a series-parallel error pass
-/// over 21 000 samples took 125 ms with saturated neurons and 10 ms with the clamp).
-#[inline]
-pub fn tanh(z: f64) -> f64 {
-    1.0 - 2.0 / ((2.0 * z.clamp(-20.0, 20.0)).exp() + 1.0)
-}
-
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    // Four independent accumulators let the compiler pipeline the multiply-adds.
-    let mut acc = [0.0; 4];
-    let n4 = a.len() / 4 * 4;
-    for (ca, cb) in a[..n4].chunks_exact(4).zip(b[..n4].chunks_exact(4)) {
-        for k in 0..4 {
-            acc[k] += ca[k] * cb[k];
-        }
-    }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, y) in a[n4..].iter().zip(&b[n4..]) {
-        s += x * y;
-    }
-    s
-}
-
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)]
 mod tests {
@@ -204,31 +172,6 @@ mod tests {
         assert_eq!(Mlp::weight_count(&[12, 18, 18, 1]), 595);
         assert!(Mlp::zeros(&[3, 0, 1]).is_err());
         assert!(Mlp::zeros(&[3, 2]).is_err());
-    }
-
-    #[test]
-    fn fast_tanh_matches_std() {
-        for i in -4000..=4000 {
-            let z = i as f64 * 0.01;
-            // Absolute error of the exp form: a few ulps of 1 (≈ 4e-16); 1e-15 allows that.
-            assert!((tanh(z) - z.tanh()).abs() < 1e-15, "{z}");
-        }
-        assert_eq!(tanh(1e6), 1.0);
-        assert_eq!(tanh(-1e6), -1.0);
-    }
-
-    #[test]
-    fn clamp_does_not_change_a_bit() {
-        // The clamp at ±20 must give exactly the unclamped formula's value everywhere.
-        let unclamped = |z: f64| 1.0 - 2.0 / ((2.0 * z).exp() + 1.0);
-        for i in -100_000..=100_000 {
-            let z = i as f64 * 1e-3 * std::f64::consts::PI;
-            assert_eq!(tanh(z).to_bits(), unclamped(z).to_bits(), "{z}");
-        }
-        for z in [19.999, 20.0, 20.001, 1e3, 1e300, f64::MAX] {
-            assert_eq!(tanh(z).to_bits(), unclamped(z).to_bits(), "{z}");
-            assert_eq!(tanh(-z).to_bits(), unclamped(-z).to_bits(), "{z}");
-        }
     }
 
     #[test]

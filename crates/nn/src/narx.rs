@@ -6,6 +6,11 @@ use std::str::FromStr;
 use mrdamp_core::Error;
 use serde::{Deserialize, Serialize};
 
+pub use mrdamp_embedded_control::Feedback;
+use mrdamp_embedded_control::narx::{
+    from_normalised, push_exogenous, push_output, set_newest_output, to_normalised,
+};
+
 use crate::mlp::{Mlp, MlpScratch};
 
 /// What the network maps.
@@ -16,16 +21,6 @@ pub enum Direction {
     Direct,
     /// Inverse model: force `F` (N) and displacement `x` (m) in, voltage `v` (V) out.
     Inverse,
-}
-
-/// Where the fed-back output taps come from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Feedback {
-    /// FNN (series-parallel, eqs 5.1a/5.2a): the taps hold the *true* (measured) output.
-    SeriesParallel,
-    /// RNN (parallel, eqs 5.1b/5.2b): the taps hold the network's own past outputs.
-    Parallel,
 }
 
 /// The four network kinds of thesis chapter 5, by their CLI names.
@@ -223,13 +218,13 @@ impl Normalisation {
     /// `(s − mean[c]) / std[c]`.
     #[inline]
     pub fn to_norm(&self, c: usize, s: f64) -> f64 {
-        (s - self.mean[c]) / self.std[c]
+        to_normalised(s, self.mean[c], self.std[c])
     }
 
     /// `s'·std[c] + mean[c]`.
     #[inline]
     pub fn from_norm(&self, c: usize, s: f64) -> f64 {
-        s * self.std[c] + self.mean[c]
+        from_normalised(s, self.mean[c], self.std[c])
     }
 }
 
@@ -261,30 +256,18 @@ impl NarxState {
 
     #[inline]
     pub(crate) fn push_exogenous(&mut self, e0: f64, x: f64) {
-        let n = self.n_exo;
-        shift_in(&mut self.p[..n], e0);
-        shift_in(&mut self.p[n..2 * n], x);
+        push_exogenous(&mut self.p, self.n_exo, e0, x);
     }
 
     #[inline]
     pub(crate) fn push_output(&mut self, y: f64) {
-        let n = 2 * self.n_exo;
-        shift_in(&mut self.p[n..], y);
+        push_output(&mut self.p, self.n_exo, y);
     }
 
     #[inline]
     pub(crate) fn set_newest_output(&mut self, y: f64) {
-        let n = 2 * self.n_exo;
-        self.p[n] = y;
+        set_newest_output(&mut self.p, self.n_exo, y);
     }
 }
 
-/// Shifts `taps` one place towards the old end and puts `v` at the front (newest).
-#[inline]
-pub(crate) fn shift_in(taps: &mut [f64], v: f64) {
-    if taps.is_empty() {
-        return;
-    }
-    taps.copy_within(..taps.len() - 1, 1);
-    taps[0] = v;
-}
+pub(crate) use mrdamp_embedded_control::narx::shift_in;

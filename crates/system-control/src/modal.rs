@@ -3,7 +3,7 @@
 use mrdamp_core::{Error, VehicleController, VehicleObservation, ensure_finite, ensure_non_negative};
 use serde::{Deserialize, Serialize};
 
-use crate::hooks::PRESET_ZETA;
+use crate::PRESET_ZETA;
 
 /// Modal skyhook gains.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

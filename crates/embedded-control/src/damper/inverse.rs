@@ -1,9 +1,7 @@
 //! The inverse-RNN damper controller, thesis Fig 5.20 and eqs 6.13–6.14.
 
-use mrdamp_core::{DamperController, Error, Observation, VoltageCommand};
-use serde::{Deserialize, Serialize};
-
-use crate::{FAIL_SAFE, VEHICLE_V_MAX, clamped, validate_v_max};
+use crate::ParameterError;
+use crate::command::{FAIL_SAFE, VEHICLE_V_MAX, VoltageCommand, clamped, validate_v_max};
 
 /// A free-running inverse damper model: each sample it reads the desired force and the
 /// damper's relative displacement and estimates the voltage that makes the damper deliver
@@ -24,7 +22,8 @@ pub trait InverseModel {
     }
 }
 
-impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
+#[cfg(feature = "std")]
+impl<M: InverseModel + ?Sized> InverseModel for std::boxed::Box<M> {
     #[inline]
     fn step(&mut self, f_desired: f64, x: f64) -> f64 {
         (**self).step(f_desired, x)
@@ -38,8 +37,8 @@ impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
 }
 
 /// Parameters of the inverse-RNN controller (the network itself is the model).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct InverseRnnParams {
     /// `V_max` (V), > 0: the network's estimate is clamped to `[0, V_max]`.
     pub v_max: f64,
@@ -53,8 +52,8 @@ impl InverseRnnParams {
     /// Checks `v_max` finite and > 0 (V).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming `v_max`.
-    pub fn validate(&self) -> Result<(), Error> {
+    /// [`ParameterError`] naming `v_max`.
+    pub fn validate(&self) -> Result<(), ParameterError> {
         validate_v_max(self.v_max)
     }
 }
@@ -78,7 +77,7 @@ impl<M: InverseModel> InverseRnn<M> {
     ///
     /// # Errors
     /// When `p` is invalid ([`InverseRnnParams::validate`]).
-    pub fn new(mut model: M, p: InverseRnnParams) -> Result<Self, Error> {
+    pub fn new(mut model: M, p: InverseRnnParams) -> Result<Self, ParameterError> {
         p.validate()?;
         model.reset();
         Ok(Self { model, p })
@@ -108,16 +107,6 @@ impl<M: InverseModel> InverseRnn<M> {
     }
 }
 
-impl<M: InverseModel> DamperController for InverseRnn<M> {
-    #[inline]
-    fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand {
-        self.step(desired, obs.damper.x)
-    }
-    fn v_max(&self) -> f64 {
-        self.p.v_max
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,11 +124,10 @@ mod tests {
     }
 
     #[test]
-    fn clamps_feeds_back_raw_and_ignores_the_force_sensor() {
+    fn clamps_and_feeds_back_raw() {
         let mut c = InverseRnn::new(Linear(7.0), InverseRnnParams::vehicle()).unwrap();
         assert_eq!(c.model().0, 0.0, "reset on construction");
-        let obs = Observation { damper_force: f64::NAN, ..Default::default() };
-        let cmd = c.command(100.0, &obs);
+        let cmd = c.step(100.0, 0.0);
         assert_eq!(cmd, VoltageCommand { voltage: 1.0, fail_safe: false });
         // Raw 3.0 + 0.5 → clamped to 2 V; the model keeps its raw 3.5.
         assert_eq!(c.step(300.0, 0.0).voltage, 2.0);

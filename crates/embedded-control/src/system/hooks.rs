@@ -1,29 +1,30 @@
 //! The classical skyhook, groundhook and hybrid desired-force laws (thesis §2.4.2.2, after
 //! Karnopp and Ahmadian; the thesis gives no gains for them, see the presets).
 
-use mrdamp_core::{Error, Observation, SystemController, ensure_non_negative, ensure_range};
-use serde::{Deserialize, Serialize};
+use crate::ParameterError;
+use crate::maths::sqrt;
 
 /// Damping ratio `ζ = 0.7` of the presets' gains.
 pub const PRESET_ZETA: f64 = 0.7;
 
-/// `σ_sky = ẋ_u` and `σ_gnd = −ẋ_l` (m/s), each gated to zero when the damper cannot deliver
-/// it (`f·ẋ_rel < 0` would need an active force), or left ungated.
+/// `σ_sky = ẋ_u` (m/s), gated to zero when the damper cannot deliver it (`ẋ_u·ẋ_rel < 0`
+/// would need an active force, and when the product is NaN), or left ungated.
 #[inline]
-fn hook_velocities(obs: &Observation, clipped: bool) -> (f64, f64) {
-    let (v_u, v_l, v_rel) = (obs.upper_velocity, obs.lower_velocity, obs.damper.xdot);
-    let sky = v_u;
-    let gnd = -v_l;
-    if clipped {
-        (if sky * v_rel >= 0.0 { sky } else { 0.0 }, if gnd * v_rel >= 0.0 { gnd } else { 0.0 })
-    } else {
-        (sky, gnd)
-    }
+fn sky_velocity(upper_velocity: f64, relative_velocity: f64, clipped: bool) -> f64 {
+    let sky = upper_velocity;
+    if !clipped || sky * relative_velocity >= 0.0 { sky } else { 0.0 }
+}
+
+/// `σ_gnd = −ẋ_l` (m/s), gated as [`sky_velocity`].
+#[inline]
+fn ground_velocity(lower_velocity: f64, relative_velocity: f64, clipped: bool) -> f64 {
+    let gnd = -lower_velocity;
+    if !clipped || gnd * relative_velocity >= 0.0 { gnd } else { 0.0 }
 }
 
 /// Skyhook parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct SkyhookParams {
     /// Skyhook damping `c_sky` (N·s/m), ≥ 0.
     pub c_sky: f64,
@@ -36,14 +37,14 @@ impl SkyhookParams {
     /// mass): the gain that would give the body mode on the suspension spring a damping ratio
     /// of 0.7 if the skyhook force were ideal; clipped. Not a thesis value.
     pub fn quarter_car() -> Self {
-        Self { c_sky: 2.0 * PRESET_ZETA * (16_000.0_f64 * 200.0).sqrt(), clipped: true }
+        Self { c_sky: 2.0 * PRESET_ZETA * sqrt(16_000.0_f64 * 200.0), clipped: true }
     }
     /// Checks `c_sky` finite and ≥ 0.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming `c_sky`.
-    pub fn validate(&self) -> Result<(), Error> {
-        ensure_non_negative("c_sky", self.c_sky, "N·s/m")
+    /// [`ParameterError`] naming `c_sky`.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::ensure_non_negative("c_sky", self.c_sky, "N·s/m")
     }
 }
 
@@ -63,7 +64,7 @@ impl Skyhook {
     ///
     /// # Errors
     /// When `p` is invalid.
-    pub fn new(p: SkyhookParams) -> Result<Self, Error> {
+    pub fn new(p: SkyhookParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p })
     }
@@ -71,11 +72,17 @@ impl Skyhook {
     pub fn params(&self) -> &SkyhookParams {
         &self.p
     }
+    /// The desired force `f_d = c_sky·σ_sky` (N) for the upper mass's velocity `ẋ_u` (m/s)
+    /// and the damper's relative velocity `ẋ_rel` (m/s).
+    #[inline]
+    pub fn force(&self, upper_velocity: f64, relative_velocity: f64) -> f64 {
+        self.p.c_sky * sky_velocity(upper_velocity, relative_velocity, self.p.clipped)
+    }
 }
 
 /// Groundhook parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct GroundhookParams {
     /// Groundhook damping `c_gnd` (N·s/m), ≥ 0.
     pub c_gnd: f64,
@@ -88,14 +95,14 @@ impl GroundhookParams {
     /// ratio 0.7 of the wheel-hop mode if the groundhook force were ideal; clipped. Not a
     /// thesis value.
     pub fn quarter_car() -> Self {
-        Self { c_gnd: 2.0 * PRESET_ZETA * (176_000.0_f64 * 36.0).sqrt(), clipped: true }
+        Self { c_gnd: 2.0 * PRESET_ZETA * sqrt(176_000.0_f64 * 36.0), clipped: true }
     }
     /// Checks `c_gnd` finite and ≥ 0.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming `c_gnd`.
-    pub fn validate(&self) -> Result<(), Error> {
-        ensure_non_negative("c_gnd", self.c_gnd, "N·s/m")
+    /// [`ParameterError`] naming `c_gnd`.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::ensure_non_negative("c_gnd", self.c_gnd, "N·s/m")
     }
 }
 
@@ -114,7 +121,7 @@ impl Groundhook {
     ///
     /// # Errors
     /// When `p` is invalid.
-    pub fn new(p: GroundhookParams) -> Result<Self, Error> {
+    pub fn new(p: GroundhookParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p })
     }
@@ -122,11 +129,17 @@ impl Groundhook {
     pub fn params(&self) -> &GroundhookParams {
         &self.p
     }
+    /// The desired force `f_d = c_gnd·σ_gnd` (N) for the lower mass's velocity `ẋ_l` (m/s)
+    /// and the damper's relative velocity `ẋ_rel` (m/s).
+    #[inline]
+    pub fn force(&self, lower_velocity: f64, relative_velocity: f64) -> f64 {
+        self.p.c_gnd * ground_velocity(lower_velocity, relative_velocity, self.p.clipped)
+    }
 }
 
 /// Hybrid parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct HybridParams {
     /// Skyhook damping `c_sky` (N·s/m), ≥ 0.
     pub c_sky: f64,
@@ -152,11 +165,11 @@ impl HybridParams {
     /// Checks the gains finite and ≥ 0 and `alpha` within [0, 1].
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), Error> {
-        ensure_non_negative("c_sky", self.c_sky, "N·s/m")?;
-        ensure_non_negative("c_gnd", self.c_gnd, "N·s/m")?;
-        ensure_range("alpha", self.alpha, 0.0, 1.0, "dimensionless")
+    /// [`ParameterError`] naming the first offending field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::ensure_non_negative("c_sky", self.c_sky, "N·s/m")?;
+        ParameterError::ensure_non_negative("c_gnd", self.c_gnd, "N·s/m")?;
+        ParameterError::ensure_range("alpha", self.alpha, 0.0, 1.0, "dimensionless")
     }
 }
 
@@ -172,7 +185,7 @@ impl Hybrid {
     ///
     /// # Errors
     /// When `p` is invalid.
-    pub fn new(p: HybridParams) -> Result<Self, Error> {
+    pub fn new(p: HybridParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p })
     }
@@ -180,75 +193,55 @@ impl Hybrid {
     pub fn params(&self) -> &HybridParams {
         &self.p
     }
+    /// The desired force (N) for the upper and lower masses' velocities `ẋ_u`, `ẋ_l` and the
+    /// damper's relative velocity `ẋ_rel` (m/s).
+    #[inline]
+    pub fn force(&self, upper_velocity: f64, lower_velocity: f64, relative_velocity: f64) -> f64 {
+        let p = &self.p;
+        let sky = sky_velocity(upper_velocity, relative_velocity, p.clipped);
+        let gnd = ground_velocity(lower_velocity, relative_velocity, p.clipped);
+        p.alpha * p.c_sky * sky + (1.0 - p.alpha) * p.c_gnd * gnd
+    }
 }
-
-macro_rules! stateless_system_controller {
-    ($t:ty, |$s:ident, $o:ident| $body:expr) => {
-        impl SystemController for $t {
-            type State = [f64; 0];
-            fn state_names(&self) -> &'static [&'static str] {
-                &[]
-            }
-            fn initial_state(&self, _: &Observation) -> [f64; 0] {
-                []
-            }
-            fn derivative(&self, _: &[f64; 0], _: &Observation) -> [f64; 0] {
-                []
-            }
-            #[inline]
-            fn desired_force(&mut self, _: &[f64; 0], obs: &Observation) -> f64 {
-                let ($s, $o) = (&*self, obs);
-                $body
-            }
-        }
-    };
-}
-
-stateless_system_controller!(Skyhook, |c, obs| c.p.c_sky * hook_velocities(obs, c.p.clipped).0);
-stateless_system_controller!(Groundhook, |c, obs| c.p.c_gnd * hook_velocities(obs, c.p.clipped).1);
-stateless_system_controller!(Hybrid, |c, obs| {
-    let (sky, gnd) = hook_velocities(obs, c.p.clipped);
-    c.p.alpha * c.p.c_sky * sky + (1.0 - c.p.alpha) * c.p.c_gnd * gnd
-});
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mrdamp_core::DamperKinematics;
+    use std::string::ToString;
 
-    fn obs(v_u: f64, v_l: f64) -> Observation {
-        Observation {
-            upper_velocity: v_u,
-            lower_velocity: v_l,
-            damper: DamperKinematics { x: 0.0, xdot: v_u - v_l },
-            ..Default::default()
-        }
+    /// `(ẋ_u, ẋ_l, ẋ_rel = ẋ_u − ẋ_l)`.
+    fn motion(v_u: f64, v_l: f64) -> (f64, f64, f64) {
+        (v_u, v_l, v_u - v_l)
     }
 
     #[test]
     fn skyhook_gates_and_signs() {
-        let mut c = Skyhook::new(SkyhookParams { c_sky: 1000.0, clipped: true }).unwrap();
+        let c = Skyhook::new(SkyhookParams { c_sky: 1000.0, clipped: true }).unwrap();
+        let sky = |(u, _, rel): (f64, f64, f64)| c.force(u, rel);
         // Body up, extending: the damper resists extension, pulling the body down: f > 0.
-        assert_eq!(c.desired_force(&[], &obs(0.2, 0.1)), 200.0);
+        assert_eq!(sky(motion(0.2, 0.1)), 200.0);
         // Body up but compressing: would need an active push: 0.
-        assert_eq!(c.desired_force(&[], &obs(0.2, 0.3)), 0.0);
-        let mut u = Skyhook::new(SkyhookParams { c_sky: 1000.0, clipped: false }).unwrap();
-        assert_eq!(u.desired_force(&[], &obs(0.2, 0.3)), 200.0);
+        assert_eq!(sky(motion(0.2, 0.3)), 0.0);
+        let u = Skyhook::new(SkyhookParams { c_sky: 1000.0, clipped: false }).unwrap();
+        let (v_u, _, rel) = motion(0.2, 0.3);
+        assert_eq!(u.force(v_u, rel), 200.0);
         assert!((SkyhookParams::quarter_car().c_sky - 2504.4).abs() < 0.1);
     }
 
     #[test]
     fn groundhook_and_hybrid() {
-        let mut g = Groundhook::new(GroundhookParams { c_gnd: 1000.0, clipped: true }).unwrap();
+        let g = Groundhook::new(GroundhookParams { c_gnd: 1000.0, clipped: true }).unwrap();
+        let gnd = |(_, l, rel): (f64, f64, f64)| g.force(l, rel);
         // Wheel moving down, damper extending: resisting extension pulls the wheel up: f > 0.
-        assert_eq!(g.desired_force(&[], &obs(0.0, -0.1)), 100.0);
+        assert_eq!(gnd(motion(0.0, -0.1)), 100.0);
         // Wheel moving up, damper compressing: resisting compression pushes the wheel down.
-        assert_eq!(g.desired_force(&[], &obs(0.0, 0.1)), -100.0);
+        assert_eq!(gnd(motion(0.0, 0.1)), -100.0);
         // Wheel moving up while extending: would need an active pull-down: 0.
-        assert_eq!(g.desired_force(&[], &obs(0.3, 0.1)), 0.0);
+        assert_eq!(gnd(motion(0.3, 0.1)), 0.0);
         let p = HybridParams { c_sky: 1000.0, c_gnd: 2000.0, alpha: 0.25, clipped: true };
-        let mut h = Hybrid::new(p).unwrap();
-        assert!((h.desired_force(&[], &obs(0.2, -0.1)) - (0.25 * 200.0 + 0.75 * 200.0)).abs() < 1e-12);
+        let h = Hybrid::new(p).unwrap();
+        let (u, l, rel) = motion(0.2, -0.1);
+        assert!((h.force(u, l, rel) - (0.25 * 200.0 + 0.75 * 200.0)).abs() < 1e-12);
         let e = Hybrid::new(HybridParams { alpha: 1.5, ..p }).unwrap_err();
         assert!(e.to_string().starts_with("alpha = 1.5"), "{e}");
     }

@@ -1,9 +1,9 @@
 //! Presets for one corner of a vehicle: the quarter-car presets' rules applied to the
 //! corner's share of the body mass, its spring and its wheel, so that every system
-//! controller can run per corner ([`crate::PerCorner`]) on a half or full car.
+//! controller can run per corner (`PerCorner` of `mrdamp-system-control`) on a half or full car.
 
-use crate::hooks::PRESET_ZETA;
-use crate::{GroundhookParams, HybridParams, SkyhookParams, SlidingModeParams};
+use crate::maths::sqrt;
+use crate::{GroundhookParams, HybridParams, PRESET_ZETA, SkyhookParams, SlidingModeParams};
 
 /// One corner of a vehicle as its controllers see it: a quarter car whose upper mass is the
 /// body's static share at that corner.
@@ -23,7 +23,7 @@ impl SkyhookParams {
     /// [`SkyhookParams::quarter_car`]'s rule at a corner: `c_sky = 2ζ√(k_s·m)`, ζ = 0.7,
     /// clipped. Not from a source.
     pub fn corner(c: &CornerProperties) -> Self {
-        Self { c_sky: 2.0 * PRESET_ZETA * (c.stiffness * c.mass).sqrt(), clipped: true }
+        Self { c_sky: 2.0 * PRESET_ZETA * sqrt(c.stiffness * c.mass), clipped: true }
     }
 }
 
@@ -32,7 +32,7 @@ impl GroundhookParams {
     /// ζ = 0.7, clipped. Not from a source.
     pub fn corner(c: &CornerProperties) -> Self {
         Self {
-            c_gnd: 2.0 * PRESET_ZETA * ((c.stiffness + c.tyre_stiffness) * c.wheel_mass).sqrt(),
+            c_gnd: 2.0 * PRESET_ZETA * sqrt((c.stiffness + c.tyre_stiffness) * c.wheel_mass),
             clipped: true,
         }
     }

@@ -1,13 +1,11 @@
 //! The Heaviside step function damper controller (HSF, "on-off"), thesis eq 5.8.
 
-use mrdamp_core::{DamperController, Error, Observation, VoltageCommand};
-use serde::{Deserialize, Serialize};
-
-use crate::{FAIL_SAFE, VEHICLE_V_MAX, clamped, validate_v_max};
+use crate::ParameterError;
+use crate::command::{FAIL_SAFE, VEHICLE_V_MAX, VoltageCommand, clamped, validate_v_max};
 
 /// Parameters of the Heaviside controller.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct HeavisideParams {
     /// The "on" voltage `V_max` (V), > 0.
     pub v_max: f64,
@@ -21,8 +19,8 @@ impl HeavisideParams {
     /// Checks `v_max` finite and > 0 (V).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming `v_max`.
-    pub fn validate(&self) -> Result<(), Error> {
+    /// [`ParameterError`] naming `v_max`.
+    pub fn validate(&self) -> Result<(), ParameterError> {
         validate_v_max(self.v_max)
     }
 }
@@ -44,7 +42,7 @@ impl Heaviside {
     ///
     /// # Errors
     /// When `p` is invalid ([`HeavisideParams::validate`]).
-    pub fn new(p: HeavisideParams) -> Result<Self, Error> {
+    pub fn new(p: HeavisideParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p, held: 0.0 })
     }
@@ -73,19 +71,10 @@ impl Heaviside {
     }
 }
 
-impl DamperController for Heaviside {
-    #[inline]
-    fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand {
-        self.step(desired, obs.damper_force)
-    }
-    fn v_max(&self) -> f64 {
-        self.p.v_max
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::string::ToString;
 
     #[test]
     fn on_off_and_hold() {

@@ -1,17 +1,17 @@
 //! Model-reference sliding-mode control with an ideal skyhook reference (thesis eqs 6.4–6.11,
 //! Table 6.2; seat form eqs 7.10–7.15).
 
-use mrdamp_core::{Error, Observation, SystemController, ensure_non_negative, ensure_positive};
-use serde::{Deserialize, Serialize};
+use crate::{Expected, ParameterError};
 
-use crate::sgn0;
+use crate::maths::abs;
+use crate::system::sgn0;
 
 /// Parameters of the sliding-mode controller and its ideal skyhook reference model.
 ///
 /// The symbols are the quarter car's (§6.3.1); for the seat (§7.3.1) read `m_b0 → m_s0`,
 /// `μ → ψ`, and "body/wheel" as "seat/seat base".
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct SlidingModeParams {
     /// Nominal upper mass `m_b0` (`m_s0` for the seat) (kg), > 0.
     pub m_0: f64,
@@ -76,19 +76,19 @@ impl SlidingModeParams {
     /// Checks every field (see the field docs for the ranges).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("m_0", self.m_0, "kg")?;
-        ensure_positive("m_ref", self.m_ref, "kg")?;
-        ensure_positive("c_ref", self.c_ref, "N·s/m")?;
-        ensure_positive("k_ref", self.k_ref, "N/m")?;
-        ensure_positive("k_s", self.k_s, "N/m")?;
+    /// [`ParameterError`] naming the first offending field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::ensure_positive("m_0", self.m_0, "kg")?;
+        ParameterError::ensure_positive("m_ref", self.m_ref, "kg")?;
+        ParameterError::ensure_positive("c_ref", self.c_ref, "N·s/m")?;
+        ParameterError::ensure_positive("k_ref", self.k_ref, "N/m")?;
+        ParameterError::ensure_positive("k_s", self.k_s, "N/m")?;
         if !(self.mu.is_finite() && self.mu >= 1.0) {
-            return Err(Error::invalid("mu", self.mu, "must be finite and >= 1"));
+            return Err(ParameterError::new("mu", self.mu, Expected::AtLeast { lo: 1.0 }));
         }
-        ensure_non_negative("lambda", self.lambda, "1/s")?;
-        ensure_non_negative("phi", self.phi, "m/s^2")?;
-        ensure_non_negative("boundary", self.boundary, "m/s")
+        ParameterError::ensure_non_negative("lambda", self.lambda, "1/s")?;
+        ParameterError::ensure_non_negative("phi", self.phi, "m/s^2")?;
+        ParameterError::ensure_non_negative("boundary", self.boundary, "m/s")
     }
 
     /// Whether a true mass `m` (kg) is within the design's uncertainty bound
@@ -121,11 +121,11 @@ pub struct SlidingTerms {
 /// Model-reference sliding-mode control with the ideal skyhook reference (Fig 6.3).
 ///
 /// **Reference model** (eq 6.4), states `[x_b,ref (m), ẋ_b,ref (m/s)]`, integrated by the
-/// engine: `m_ref·ẍ_ref = −c_ref·ẋ_ref − k_ref·(x_ref − x_w)`, whose lower end moves with the
-/// lower mass `x_w = obs.lower_displacement` (the wheel; the seat base for the seat).
+/// caller ([`SlidingMode::reference_derivative`]): `m_ref·ẍ_ref = −c_ref·ẋ_ref − k_ref·(x_ref − x_w)`, whose lower end moves with the
+/// lower mass `x_w` (the wheel; the seat base for the seat).
 /// It starts at the plant's state (`x_ref = x_b`, `ẋ_ref = ẋ_b`), so `e = ė = 0` at `t = 0`.
 ///
-/// **Control law** (eqs 6.5–6.9), with `x_b = obs.upper_displacement`, `ẋ_b = obs.upper_velocity`:
+/// **Control law** (eqs 6.5–6.9), with the upper mass's displacement `x_b` and velocity `ẋ_b`:
 /// `e = x_b − x_ref`, `S = ė + λe`,
 /// `f_d0 = −k_s(x_b − x_w) − m_0·ẍ_ref + m_0·λ·ė`,
 /// `K = (μ − 1)(|f_d0| + k_s|x_b| + k_s|x_w|) + m_0·μ·φ`,
@@ -154,7 +154,7 @@ impl SlidingMode {
     ///
     /// # Errors
     /// When `p` is invalid ([`SlidingModeParams::validate`]).
-    pub fn new(p: SlidingModeParams) -> Result<Self, Error> {
+    pub fn new(p: SlidingModeParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p })
     }
@@ -168,51 +168,63 @@ impl SlidingMode {
         let p = &self.p;
         (-p.c_ref * s[1] - p.k_ref * (s[0] - x_w)) / p.m_ref
     }
-    /// Every term of the control law for the reference state `s` and the observation `obs`.
+    /// Every term of the control law for the reference state `s = [x_ref (m), ẋ_ref (m/s)]`,
+    /// the upper mass's displacement `x_b` (m) and velocity `ẋ_b` (m/s) and the lower mass's
+    /// displacement `x_w` (m).
     #[inline]
-    pub fn terms(&self, s: &[f64; 2], obs: &Observation) -> SlidingTerms {
+    pub fn terms(
+        &self,
+        s: &[f64; 2],
+        upper_displacement: f64,
+        upper_velocity: f64,
+        lower_displacement: f64,
+    ) -> SlidingTerms {
         let p = &self.p;
-        let (x_b, x_w) = (obs.upper_displacement, obs.lower_displacement);
+        let (x_b, x_w) = (upper_displacement, lower_displacement);
         let e = x_b - s[0];
-        let e_dot = obs.upper_velocity - s[1];
+        let e_dot = upper_velocity - s[1];
         let sv = e_dot + p.lambda * e;
         let x_ref_ddot = self.reference_acceleration(s, x_w);
         let f_d0 = -p.k_s * (x_b - x_w) - p.m_0 * x_ref_ddot + p.m_0 * p.lambda * e_dot;
-        let gain = (p.mu - 1.0) * (f_d0.abs() + p.k_s * x_b.abs() + p.k_s * x_w.abs()) + p.m_0 * p.mu * p.phi;
-        let switching = if sv.abs() <= p.boundary { sv } else { sgn0(sv) };
+        let gain = (p.mu - 1.0) * (abs(f_d0) + p.k_s * abs(x_b) + p.k_s * abs(x_w)) + p.m_0 * p.mu * p.phi;
+        let switching = if abs(sv) <= p.boundary { sv } else { sgn0(sv) };
         SlidingTerms { e, e_dot, s: sv, x_ref_ddot, f_d0, gain, f_d: f_d0 + gain * switching }
     }
-}
-
-impl SystemController for SlidingMode {
-    type State = [f64; 2];
-    fn state_names(&self) -> &'static [&'static str] {
-        &["x_ref", "xdot_ref"]
-    }
-    fn initial_state(&self, obs: &Observation) -> [f64; 2] {
-        [obs.upper_displacement, obs.upper_velocity]
-    }
+    /// The desired force `f_d` (N) of eq 6.7: [`SlidingMode::terms`]`.f_d`.
     #[inline]
-    fn derivative(&self, s: &[f64; 2], obs: &Observation) -> [f64; 2] {
-        [s[1], self.reference_acceleration(s, obs.lower_displacement)]
+    pub fn force(
+        &self,
+        s: &[f64; 2],
+        upper_displacement: f64,
+        upper_velocity: f64,
+        lower_displacement: f64,
+    ) -> f64 {
+        self.terms(s, upper_displacement, upper_velocity, lower_displacement).f_d
     }
+    /// The names of the reference model's states, in order.
+    pub const STATE_NAMES: [&'static str; 2] = ["x_ref", "xdot_ref"];
+    /// The reference's initial state: the upper mass's displacement (m) and velocity (m/s), so
+    /// that `e = ė = 0` at `t = 0`.
+    pub fn initial_reference(upper_displacement: f64, upper_velocity: f64) -> [f64; 2] {
+        [upper_displacement, upper_velocity]
+    }
+    /// The reference model's rates `[ẋ_ref, ẍ_ref]` (eq 6.4) with its lower end at the lower
+    /// mass's displacement `x_w` (m); the caller integrates them (on an ECU, one step per
+    /// sample of whatever integrator it runs; on the desktop, the engine's RK4).
     #[inline]
-    fn desired_force(&mut self, s: &[f64; 2], obs: &Observation) -> f64 {
-        self.terms(s, obs).f_d
+    pub fn reference_derivative(&self, s: &[f64; 2], lower_displacement: f64) -> [f64; 2] {
+        [s[1], self.reference_acceleration(s, lower_displacement)]
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::string::ToString;
 
-    fn obs(x_b: f64, v_b: f64, x_w: f64) -> Observation {
-        Observation {
-            upper_displacement: x_b,
-            upper_velocity: v_b,
-            lower_displacement: x_w,
-            ..Default::default()
-        }
+    /// `(x_b, ẋ_b, x_w)`, spread into [`SlidingMode::terms`].
+    fn terms(c: &SlidingMode, s: &[f64; 2], (x_b, v_b, x_w): (f64, f64, f64)) -> SlidingTerms {
+        c.terms(s, x_b, v_b, x_w)
     }
 
     #[test]
@@ -228,7 +240,7 @@ mod tests {
     fn hand_computed_terms() {
         let c = SlidingMode::new(SlidingModeParams::table_6_2()).unwrap();
         // x_b = 0.01, ẋ_b = 0.1, x_w = 0.002, reference at rest at 0.
-        let t = c.terms(&[0.0, 0.0], &obs(0.01, 0.1, 0.002));
+        let t = terms(&c, &[0.0, 0.0], (0.01, 0.1, 0.002));
         let x_ref_ddot: f64 = -50_000.0 * (0.0 - 0.002) / 200.0; // 0.5 m/s²
         let f_d0: f64 = -16_000.0 * 0.008 - 200.0 * x_ref_ddot + 200.0 * 120.0 * 0.1; // 2172 N
         let k = 0.25 * (f_d0.abs() + 160.0 + 32.0) + 250.0;
@@ -239,7 +251,7 @@ mod tests {
         assert!((t.s - s).abs() < 1e-12);
         assert!((t.f_d - (f_d0 + k)).abs() < 1e-9);
         // Inside the boundary layer: K·val(S).
-        let t = c.terms(&[0.0, 0.0], &obs(0.001, 0.05, 0.0));
+        let t = terms(&c, &[0.0, 0.0], (0.001, 0.05, 0.0));
         assert!((t.f_d - (t.f_d0 + t.gain * 0.17)).abs() < 1e-9, "{t:?}");
     }
 
@@ -260,7 +272,7 @@ mod tests {
             let kp = (p.mu - 1.0) * (u0.abs() + p.k_s / p.m_0 * x_b.abs() + p.k_s / p.m_0 * x_s.abs())
                 + p.mu * p.phi;
             let f = -p.m_0 * (u0 - kp * sv.signum());
-            let got = c.terms(&s, &obs(x_s, v_s, x_b)).f_d;
+            let got = terms(&c, &s, (x_s, v_s, x_b)).f_d;
             assert!((got - f).abs() < 1e-9 * f.abs().max(1.0), "{got} vs {f}");
         }
     }
@@ -271,7 +283,7 @@ mod tests {
         let p = SlidingModeParams::table_6_2();
         let c = SlidingMode::new(p).unwrap();
         let (x_b, v_b, x_w, s) = (0.004, 0.03, 0.001, [0.001, -0.01]);
-        let t = c.terms(&s, &obs(x_b, v_b, x_w));
+        let t = terms(&c, &s, (x_b, v_b, x_w));
         let a_b = (-p.k_s * (x_b - x_w) - t.f_d) / p.m_0;
         let s_dot = a_b - t.x_ref_ddot + p.lambda * t.e_dot;
         assert!((s_dot + t.gain * t.s / p.m_0).abs() < 1e-9, "{s_dot}");

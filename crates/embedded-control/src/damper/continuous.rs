@@ -1,13 +1,11 @@
 //! The continuous-state damper controller (CS), thesis eqs 5.10 and 6.12.
 
-use mrdamp_core::{DamperController, Error, Observation, VoltageCommand, ensure_positive};
-use serde::{Deserialize, Serialize};
-
-use crate::{FAIL_SAFE, VEHICLE_V_MAX, clamped, thesis_sgn, validate_v_max};
+use crate::ParameterError;
+use crate::command::{FAIL_SAFE, VEHICLE_V_MAX, VoltageCommand, clamped, thesis_sgn, validate_v_max};
 
 /// Parameters of the continuous-state controller.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct ContinuousStateParams {
     /// Gain `G` (V/N), > 0.
     pub g: f64,
@@ -26,10 +24,10 @@ impl ContinuousStateParams {
     /// Checks `g`, `h`, `v_max` finite and > 0.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("g", self.g, "V/N")?;
-        ensure_positive("h", self.h, "dimensionless")?;
+    /// [`ParameterError`] naming the first offending field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        ParameterError::ensure_positive("g", self.g, "V/N")?;
+        ParameterError::ensure_positive("h", self.h, "dimensionless")?;
         validate_v_max(self.v_max)
     }
 }
@@ -46,7 +44,7 @@ impl ContinuousState {
     ///
     /// # Errors
     /// When `p` is invalid ([`ContinuousStateParams::validate`]).
-    pub fn new(p: ContinuousStateParams) -> Result<Self, Error> {
+    pub fn new(p: ContinuousStateParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p })
     }
@@ -64,19 +62,10 @@ impl ContinuousState {
     }
 }
 
-impl DamperController for ContinuousState {
-    #[inline]
-    fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand {
-        self.step(desired, obs.damper_force)
-    }
-    fn v_max(&self) -> f64 {
-        self.p.v_max
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::string::ToString;
 
     #[test]
     fn proportional_then_saturated() {

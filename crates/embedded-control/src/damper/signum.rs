@@ -1,16 +1,14 @@
 //! The signum function damper controller (SFM), thesis eq 5.9.
 
-use mrdamp_core::{DamperController, Error, Observation, VoltageCommand, ensure_finite};
-use serde::{Deserialize, Serialize};
-
-use crate::{FAIL_SAFE, VEHICLE_V_MAX, clamped, thesis_sgn, validate_v_max};
+use crate::command::{FAIL_SAFE, VEHICLE_V_MAX, VoltageCommand, clamped, thesis_sgn, validate_v_max};
+use crate::{Expected, ParameterError};
 
 /// Largest accepted number of voltage levels `N`.
 pub const MAX_LEVELS: u32 = 1000;
 
 /// Parameters of the signum function method.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
 pub struct SignumParams {
     /// Number of voltage levels `N` (dimensionless), 1 ≤ N ≤ 1000.
     pub n: u32,
@@ -36,21 +34,17 @@ impl SignumParams {
     /// Checks `1 ≤ n ≤ 1000`, `k` finite and < 0 with `1 + (n−1)k > 0`, `v_max` finite and > 0.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), Error> {
+    /// [`ParameterError`] naming the first offending field.
+    pub fn validate(&self) -> Result<(), ParameterError> {
         if !(1..=MAX_LEVELS).contains(&self.n) {
-            return Err(Error::invalid("n", self.n, format!("must be within [1, {MAX_LEVELS}]")));
+            let expected = Expected::Within { lo: 1.0, hi: f64::from(MAX_LEVELS), unit: None };
+            return Err(ParameterError::new("n", f64::from(self.n), expected));
         }
-        ensure_finite("k", self.k)?;
+        ParameterError::ensure_finite("k", self.k)?;
         let lowest = 1.0 + f64::from(self.n - 1) * self.k;
         if self.k >= 0.0 || lowest <= 0.0 {
-            return Err(Error::invalid(
-                "k",
-                self.k,
-                format!("must be < 0 and > -1/(n-1) = {} (so that every threshold 1 + jK is > 0)", {
-                    if self.n > 1 { -1.0 / f64::from(self.n - 1) } else { f64::NEG_INFINITY }
-                }),
-            ));
+            let bound = if self.n > 1 { -1.0 / f64::from(self.n - 1) } else { f64::NEG_INFINITY };
+            return Err(ParameterError::new("k", self.k, Expected::NegativeAbove { bound }));
         }
         validate_v_max(self.v_max)
     }
@@ -85,7 +79,7 @@ impl Signum {
     ///
     /// # Errors
     /// When `p` is invalid ([`SignumParams::validate`]).
-    pub fn new(p: SignumParams) -> Result<Self, Error> {
+    pub fn new(p: SignumParams) -> Result<Self, ParameterError> {
         p.validate()?;
         Ok(Self { p, prev_force: None })
     }
@@ -125,19 +119,10 @@ impl Signum {
     }
 }
 
-impl DamperController for Signum {
-    #[inline]
-    fn command(&mut self, desired: f64, obs: &Observation) -> VoltageCommand {
-        self.step(desired, obs.damper_force)
-    }
-    fn v_max(&self) -> f64 {
-        self.p.v_max
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::string::ToString;
 
     #[test]
     fn levels_between_thresholds() {

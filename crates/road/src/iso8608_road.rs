@@ -231,6 +231,7 @@ impl Iso8608Wheel {
 
 impl Road for Iso8608Wheel {
     /// `x_r = z(s)`, `ẋ_r = V z'(s)`, `ẍ_r = V² z''(s)` at `s = V (t − delay)` (m, m/s, m/s²).
+    #[inline]
     fn excitation(&self, t: f64) -> Excitation {
         let p = self.track.at(self.speed * (t - self.delay));
         Excitation {

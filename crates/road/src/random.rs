@@ -108,6 +108,7 @@ impl RandomRoad {
 }
 
 impl Road for RandomRoad {
+    #[inline]
     fn excitation(&self, t: f64) -> Excitation {
         self.series.eval(t)
     }

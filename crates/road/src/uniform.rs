@@ -55,7 +55,9 @@ impl UniformSeries {
     /// Linear interpolation at `t` (s): displacement (m) on the segment `[t_k, t_{k+1}]`
     /// containing `t`, velocity (m/s) the segment slope (right-continuous at the samples),
     /// acceleration 0. Before `t_0 = 0` and after the last sample the end value is held with
-    /// zero velocity. A `NaN` time gives a `NaN` displacement.
+    /// zero velocity. A `NaN` time gives a `NaN` displacement. Inlined: a car evaluates it
+    /// under every wheel at two times per RK4 sub-step.
+    #[inline]
     pub(crate) fn eval(&self, t: f64) -> Excitation {
         let n = self.x.len();
         let last = self.x.last().copied().unwrap_or(0.0);

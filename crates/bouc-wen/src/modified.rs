@@ -173,19 +173,45 @@ impl ModifiedBoucWenParams {
 pub struct ModifiedBoucWen {
     p: ModifiedBoucWenParams,
     n_int: Option<i32>,
+    rate: RateBound,
+}
+
+/// The parts of [`Damper::max_rate`] that do not depend on the speed, computed once from the
+/// parameters: the engines ask for the bound at every corner at every sample, and the
+/// `powf` calls in it cost more than the rest of the sample's damper bookkeeping. The bound is
+/// `max(η, max over u ∈ VOLTAGE_RANGE of (A·α/c_s + slope·speed + k0/c_s))`, evaluated in the
+/// same order as before, so it is bit for bit the same number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct RateBound {
+    /// `(A·α/c_s, k0/c_s)` (s⁻¹) at the two ends of [`VOLTAGE_RANGE`].
+    per_voltage: [(f64, f64); 2],
+    /// `(β + γ)·n·z_b^(n−1)` (s⁻¹ per m/s).
+    slope: f64,
+}
+
+impl RateBound {
+    fn new(p: &ModifiedBoucWenParams) -> Self {
+        let zb = p.z_bound();
+        let per_voltage = [VOLTAGE_RANGE.0, VOLTAGE_RANGE.1].map(|u| {
+            let alpha = p.alpha_a + p.alpha_b * u;
+            let cs = p.c0a + p.c0b * u + p.c1a + p.c1b * u;
+            (p.a * alpha / cs, p.k0 / cs)
+        });
+        Self { per_voltage, slope: (p.beta + p.gamma) * p.n * zb.powf(p.n - 1.0) }
+    }
 }
 
 impl ModifiedBoucWen {
     /// A validated model.
     pub fn new(p: ModifiedBoucWenParams) -> Result<Self, Error> {
         p.validate()?;
-        Ok(Self { p, n_int: integer_exponent(p.n) })
+        Ok(Self { p, n_int: integer_exponent(p.n), rate: RateBound::new(&p) })
     }
 
     /// The Table 4.1 model.
     pub fn table_4_1() -> Self {
         let p = ModifiedBoucWenParams::table_4_1();
-        Self { p, n_int: integer_exponent(p.n) }
+        Self { p, n_int: integer_exponent(p.n), rate: RateBound::new(&p) }
     }
 
     /// Its parameters.
@@ -227,15 +253,12 @@ impl Damper for ModifiedBoucWen {
         DamperEval { force: c1 * ydot + p.k1 * (k.x - p.x0), derivative: [ydot, zdot, udot] }
     }
 
+    #[inline]
     fn max_rate(&self, max_speed: f64) -> f64 {
-        let p = &self.p;
-        let zb = self.p.z_bound();
-        let mut rate = p.eta;
-        for u in [VOLTAGE_RANGE.0, VOLTAGE_RANGE.1] {
-            let alpha = p.alpha_a + p.alpha_b * u;
-            let cs = p.c0a + p.c0b * u + p.c1a + p.c1b * u;
+        let mut rate = self.p.eta;
+        for (through_ydot, through_y) in self.rate.per_voltage {
             // Linearisation of eqs 4.2–4.3: ∂ż/∂z through ẏ and through |z|^n, ∂ẏ/∂y.
-            let r = p.a * alpha / cs + (p.beta + p.gamma) * p.n * zb.powf(p.n - 1.0) * max_speed + p.k0 / cs;
+            let r = through_ydot + self.rate.slope * max_speed + through_y;
             rate = rate.max(r);
         }
         rate
@@ -245,6 +268,25 @@ impl Damper for ModifiedBoucWen {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_precomputed_rate_bound_is_the_formula_bit_for_bit() {
+        for p in [ModifiedBoucWenParams::table_4_1(), ModifiedBoucWenParams::spencer_1997()] {
+            let d = ModifiedBoucWen::new(p).unwrap();
+            let zb = p.z_bound();
+            for speed in [0.0, 0.1, 1.0, 2.3, 7.7] {
+                let mut want = p.eta;
+                for u in [VOLTAGE_RANGE.0, VOLTAGE_RANGE.1] {
+                    let alpha = p.alpha_a + p.alpha_b * u;
+                    let cs = p.c0a + p.c0b * u + p.c1a + p.c1b * u;
+                    let r =
+                        p.a * alpha / cs + (p.beta + p.gamma) * p.n * zb.powf(p.n - 1.0) * speed + p.k0 / cs;
+                    want = want.max(r);
+                }
+                assert_eq!(d.max_rate(speed).to_bits(), want.to_bits(), "{speed}");
+            }
+        }
+    }
 
     #[test]
     fn preload_is_k1_x0() {

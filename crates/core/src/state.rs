@@ -23,9 +23,14 @@ pub trait StateVector: Copy + Debug + Send + Sync + 'static {
 }
 
 /// `x`, or a zero of its sign when `x` is subnormal.
+///
+/// Written as `|x| < MIN_POSITIVE` rather than `x.is_subnormal()`: the same result for every
+/// input (a zero maps to itself, NaN and infinities fail the comparison), but a compare and
+/// a blend the compiler vectorises over a state array instead of a classification per
+/// element — the RK4 step flushes every state after every sub-step.
 #[inline(always)]
 pub fn flush_subnormal(x: f64) -> f64 {
-    if x.is_subnormal() { 0.0_f64.copysign(x) } else { x }
+    if x.abs() < f64::MIN_POSITIVE { 0.0_f64.copysign(x) } else { x }
 }
 
 impl<const N: usize> StateVector for [f64; N] {
@@ -112,6 +117,18 @@ mod tests {
         assert_eq!(<([f64; 2], [f64; 1]) as StateVector>::LEN, 3);
         assert_eq!((b.get(0), b.get(1), b.get(2)), (3.0, 6.0, 9.0));
         assert!(b.get(3).is_nan());
+    }
+
+    #[test]
+    fn flushing_is_the_identity_except_on_subnormals() {
+        let specials =
+            [0.0, -0.0, f64::MIN_POSITIVE, -f64::MIN_POSITIVE, f64::INFINITY, f64::NEG_INFINITY, f64::NAN];
+        let tiny = [f64::MIN_POSITIVE / 2.0, -f64::from_bits(1), f64::from_bits(0x000f_ffff_ffff_ffff)];
+        let normal = [1.0, -3.5e-300, 2.2250738585072014e-308 * 1.5, 1e308];
+        for x in specials.into_iter().chain(tiny).chain(normal) {
+            let want = if x.is_subnormal() { 0.0_f64.copysign(x) } else { x };
+            assert_eq!(flush_subnormal(x).to_bits(), want.to_bits(), "{x:e}");
+        }
     }
 
     #[test]

@@ -28,7 +28,7 @@ impl<R: Road> Delayed<R> {
 }
 
 impl<R: Road> Road for Delayed<R> {
-    #[inline]
+    #[inline(always)]
     fn excitation(&self, t: f64) -> Excitation {
         if t >= self.delay {
             self.road.excitation(t - self.delay)
@@ -70,7 +70,7 @@ impl<R: Road + Clone> SingleTrack<R> {
 }
 
 impl<R: Road> WheelRoad<2> for SingleTrack<R> {
-    #[inline]
+    #[inline(always)]
     fn excitations(&self, t: f64) -> [Excitation; 2] {
         [self.front.excitation(t), self.rear.excitation(t)]
     }
@@ -99,7 +99,7 @@ impl<L: Road + Clone, R: Road + Clone> TwoTracks<L, R> {
 }
 
 impl<L: Road, R: Road> WheelRoad<4> for TwoTracks<L, R> {
-    #[inline]
+    #[inline(always)]
     fn excitations(&self, t: f64) -> [Excitation; 4] {
         let [fl, rl] = self.left.excitations(t);
         let [fr, rr] = self.right.excitations(t);

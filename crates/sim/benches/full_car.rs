@@ -5,13 +5,37 @@
 //! skyhook; measured with CS damper controllers and, when the shipped network loads, with
 //! inverse-RNN ones. Criterion reports control steps (elements) per second.
 //!
-//! Measured (release profile, 2 cores shared, load average ≈ 5): ≈ 57 k (CS) and ≈ 71 k
-//! (inverse RNN) control steps/s, short of the target. Callgrind on this run (≈ 100 k
-//! instructions per control step): the stability rule cuts a sample into 18.6 sub-steps on
-//! average (the stiffest of the four Bouc-Wen dampers at its stroke speed sets it; 10 is the
-//! floor), so each step makes ≈ 74 RK4 stage evaluations of four dampers and the car:
-//! Bouc-Wen ≈ 24 %, car equations ≈ 15 %, the road under four wheels ≈ 11 %, the four
-//! inverse RNNs (once per sample each) ≈ 20 %, state sums, recording and checks the rest.
+//! Measured on the shared 2-core machine (release profile). Method: instructions per control
+//! step from `valgrind --tool=callgrind --toggle-collect='*simulate_vehicle*'` on one 2 s run
+//! of this loop (2000 control steps; deterministic, unlike wall-clock under a load of 5–17),
+//! and this bench's criterion figure once with `uptime`'s load average beside it.
+//!
+//! | | instructions / step (inverse RNN) | criterion (RNN, CS) | load |
+//! |---|---|---|---|
+//! | before (main 56d6599) | 107.5 k (CS 93.7 k) | 70.9 k, 56.8 k steps/s | ≈ 5 |
+//! | after (branch `fullcar`) | 100.1 k (CS 84.8 k) | 7.9 k, 10.4 k steps/s | ≈ 21 |
+//!
+//! The criterion figure after was taken at a load average of 21 on the 2 cores (each process
+//! gets about a tenth of a core), so it measures the contention, not the loop; compare the
+//! instruction counts, which fell 7 % (RNN) and 9 % (CS).
+//!
+//! The record is bit-identical before and after (every column of both runs hashed). What
+//! changed: the Bouc-Wen rate bound's three `powf` per corner per sample computed once at
+//! construction; subnormal flushing as a vectorisable compare; the roads under the wheels
+//! inlined into the RK4 step (−7 % together). Tried and dropped: always inlining the car's
+//! derivative into the stage (+7 %, register spills) and a fused RK4 closing update (−0.5 %,
+//! not worth a new `StateVector` method).
+//!
+//! Why 150 k is not reached: the stability rule cuts a sample into 18.6 sub-steps on average
+//! (the stiffest of the four Bouc-Wen dampers at twice its stroke speed sets it; 10 is the
+//! floor), and a sub-step costs ≈ 3.7 k instructions (four RK4 stages of four dampers and the
+//! car, the road under four wheels at two times, the state sums); the rest, ≈ 32 k per step,
+//! is per sample, of which the four inverse RNNs take ≈ 17.7 k (36 `exp` each). At the
+//! ≈ 7 G instructions/s this loop runs at, 150 k steps/s needs ≤ ≈ 48 k instructions per step.
+//! Even at the floor of 10 sub-steps (which diverges on this road: the rule is needed) the
+//! loop would cost ≈ 69 k. A study of the rule (not adopted; docs/architecture.md) ran it
+//! with the stroke speed counted once instead of twice: 11.2 sub-steps, ≈ 73 k instructions
+//! per step, every output within 0.001 % (RMS of the difference) of a 200-sub-step reference.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::DamperController;

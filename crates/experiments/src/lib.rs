@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 pub mod chebyshev;
+pub mod comfort_study;
 pub mod damper_test;
 pub mod identification;
 pub mod networks;

@@ -54,6 +54,14 @@ pub fn artifacts() -> Result<Vec<Artifact>> {
     Ok(arts)
 }
 
+/// The bytes of a figure: the SVG itself, or its PNG for a name ending in `.png`.
+fn figure_bytes(name: &str, svg: &str) -> Result<Vec<u8>> {
+    if name.ends_with(".png") {
+        return mrdamp_report::png::svg_to_png(svg).with_context(|| format!("rasterising {name}"));
+    }
+    Ok(svg.as_bytes().to_vec())
+}
+
 /// Writes `fixtures/reproduced/*.json`, the figures `docs/figures/*.svg` and
 /// `docs/reproduction.md` under `root`.
 pub fn write(root: &Path, arts: &[Artifact]) -> Result<()> {
@@ -65,7 +73,8 @@ pub fn write(root: &Path, arts: &[Artifact]) -> Result<()> {
     let figures = root.join("docs/figures");
     for (name, svg) in arts.iter().flat_map(|a| &a.figures) {
         fs::create_dir_all(&figures)?;
-        fs::write(figures.join(name), svg).with_context(|| format!("writing docs/figures/{name}"))?;
+        fs::write(figures.join(name), figure_bytes(name, svg)?)
+            .with_context(|| format!("writing docs/figures/{name}"))?;
     }
     fs::write(root.join("docs/reproduction.md"), report(arts)).context("writing docs/reproduction.md")?;
     Ok(())
@@ -127,7 +136,7 @@ pub fn check(root: &Path, arts: &[Artifact]) -> Result<()> {
         }
     }
     for (name, svg) in arts.iter().flat_map(|a| &a.figures) {
-        if fs::read_to_string(root.join("docs/figures").join(name)).ok().as_deref() != Some(svg.as_str()) {
+        if fs::read(root.join("docs/figures").join(name)).ok() != Some(figure_bytes(name, svg)?) {
             problems.push(format!("docs/figures/{name}: missing or differs from a fresh run"));
         }
     }

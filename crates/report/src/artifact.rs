@@ -14,6 +14,7 @@ pub struct Artifact {
     pub json: Value,
     /// The report section (Markdown).
     pub markdown: String,
-    /// SVG figures the section shows: `(file name under docs/figures/, SVG document)`.
+    /// SVG figures the section shows: `(file name under docs/figures/, SVG document)`; a name
+    /// ending in `.png` is written as the PNG of its SVG (`crate::png::svg_to_png`).
     pub figures: Vec<(String, String)>,
 }

@@ -5,7 +5,8 @@
 //! `… -- sweep [THREADS…]` (default `1 2`) runs the whole sweep once per thread count, side by
 //! side in one process, and prints the wall time, the process's user and system CPU time
 //! spent in it (from `/proc/self/stat`, Linux, in 1/100 s) and the speed-up against the first;
-//! it fails when the results differ between thread counts.
+//! it fails when the results differ between thread counts. `MRDAMP_COMFORT_SEEDS=N` keeps the
+//! first N seeds.
 
 use std::time::Instant;
 
@@ -29,7 +30,11 @@ fn network() -> std::path::PathBuf {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let cfg = ComfortStudyConfig::standard(network());
+    let mut cfg = ComfortStudyConfig::standard(network());
+    // `MRDAMP_COMFORT_SEEDS=N` runs the sweep on the first N seeds only (a shorter measurement).
+    if let Some(n) = std::env::var("MRDAMP_COMFORT_SEEDS").ok().and_then(|n| n.parse::<usize>().ok()) {
+        cfg.seeds.truncate(n);
+    }
     match args.first().map(String::as_str) {
         Some("single") => {
             for plant in [ComfortPlant::QuarterCar, ComfortPlant::FullCar] {

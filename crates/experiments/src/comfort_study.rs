@@ -272,14 +272,9 @@ pub fn run_one(cfg: &ComfortStudyConfig, key: &RunKey) -> Result<RunMetrics, Err
     let skip = (cfg.warm_up / dt).round() as usize;
     match key.plant {
         ComfortPlant::QuarterCar => {
-            let scenario = Scenario::new(
-                PlantKind::Seat,
-                road,
-                Suspension::Passive,
-                Some(key.suspension),
-                cfg.sim.clone(),
-            )
-            .with_network(network);
+            let scenario =
+                Scenario::new(PlantKind::Seat, road, Suspension::Passive, Some(key.suspension), cfg.sim)
+                    .with_network(network);
             let result = run(&scenario)?;
             let body = result
                 .vehicle_record
@@ -301,8 +296,8 @@ pub fn run_one(cfg: &ComfortStudyConfig, key: &RunKey) -> Result<RunMetrics, Err
             })
         }
         ComfortPlant::FullCar => {
-            let scenario = Scenario::new(PlantKind::FullCar, road, key.suspension, None, cfg.sim.clone())
-                .with_network(network);
+            let scenario =
+                Scenario::new(PlantKind::FullCar, road, key.suspension, None, cfg.sim).with_network(network);
             let result = run(&scenario)?;
             let r = &result.record;
             let seat = acceleration_metrics(column(r, "seat_acceleration")?, dt, skip)?;
@@ -532,6 +527,37 @@ mod tests {
         // One swapped pair of three: (2 − 1)/3.
         assert!((kendall_tau(&[1.0, 2.0, 3.0], &[2.0, 1.0, 3.0]) - 1.0 / 3.0).abs() < 1e-15);
         assert!(kendall_tau(&[1.0], &[1.0]).is_nan());
+    }
+
+    /// A small sweep (both vehicles, class C, one speed, two seeds, passive and skyhook, 3 s):
+    /// the same results on one thread and on two, and passive's paired ratio exactly 1.
+    #[test]
+    fn results_do_not_depend_on_the_thread_count() {
+        let cfg = ComfortStudyConfig {
+            suspensions: vec![Suspension::Passive, "skyhook+cs".parse().unwrap()],
+            classes: vec![Iso8608Class::C],
+            speeds: vec![20.0],
+            seeds: vec![1, 2],
+            road_length: 100.0,
+            sim: SimConfig { duration: 3.0, ..SimConfig::default() },
+            warm_up: 1.0,
+            ..ComfortStudyConfig::standard("unused.json")
+        };
+        let on = |n: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+            pool.install(|| comfort_study(&cfg)).unwrap()
+        };
+        let (one, two) = (on(1), on(2));
+        assert_eq!(serde_json::to_string(&one).unwrap(), serde_json::to_string(&two).unwrap());
+        assert_eq!(one.cells.len(), 4);
+        for c in one.cells.iter().filter(|c| c.suspension == "passive") {
+            assert!(c.ratio_mean.values().iter().all(|r| *r == 1.0), "{c:?}");
+        }
+        // The seat filters the body's motion and every metric is a positive number.
+        for c in &one.cells {
+            assert!(c.mean.values().iter().all(|v| v.is_finite() && *v > 0.0), "{c:?}");
+        }
+        assert_eq!(one.rank_comparisons().len(), 4);
     }
 
     #[test]

@@ -2,6 +2,8 @@
 #![warn(missing_docs)]
 
 mod dispatch;
+mod grid;
+mod in_order;
 mod network;
 mod suspension;
 mod vehicle;
@@ -18,6 +20,8 @@ use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use grid::{Axis, AxisValues, ExpandOptions, Grid, GridRun, Range, expand};
+pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
 pub use suspension::{DamperKind, Suspension, SystemKind};

@@ -207,6 +207,49 @@ impl OutFile {
     }
 }
 
+impl OutFile {
+    /// Opens the file for appending whole lines (a resumable output, `mrdamp sweep`):
+    /// created when absent, else first cut to `keep` bytes (`None`: kept whole), so that a
+    /// torn last line of an interrupted run is dropped. The destination is checked again.
+    pub fn append(&self, keep: Option<u64>) -> Result<AppendFile, CliError> {
+        check_replaceable_file(self.flag, &self.path)?;
+        let file = fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&self.path)
+            .map_err(|e| write_error(&self.path, e))?;
+        if let Some(len) = keep {
+            let now = file.metadata().map_err(|e| write_error(&self.path, e))?.len();
+            if len < now {
+                file.set_len(len).map_err(|e| write_error(&self.path, e))?;
+            }
+        }
+        Ok(AppendFile { file, path: self.path.clone() })
+    }
+}
+
+/// A file appended to line by line ([`OutFile::append`]). Each line is written whole while
+/// the signal registry is held, so SIGINT, SIGTERM or SIGHUP ([`install_signal_cleanup`])
+/// exit between lines, never inside one: an interrupted file ends with a complete line (a
+/// torn one only after a crash or SIGKILL, which its reader drops).
+pub struct AppendFile {
+    file: fs::File,
+    path: PathBuf,
+}
+
+impl AppendFile {
+    /// Appends `line` (which ends with its newline).
+    pub fn write_line(&mut self, line: &str) -> Result<(), CliError> {
+        let _held = live();
+        self.file.write_all(line.as_bytes()).map_err(|e| write_error(&self.path, e))
+    }
+
+    /// Flushes the file to disk.
+    pub fn finish(self) -> Result<(), CliError> {
+        self.file.sync_all().map_err(|e| write_error(&self.path, e))
+    }
+}
+
 /// An output directory, checked before any work.
 #[derive(Clone, Debug)]
 pub struct OutDir {

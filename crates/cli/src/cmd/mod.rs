@@ -15,6 +15,7 @@ pub mod reproduce;
 pub mod rig;
 pub mod road;
 pub mod simulate;
+pub mod sweep;
 pub mod track;
 pub mod train;
 pub mod validate;
@@ -26,6 +27,8 @@ pub enum Command {
     Chebyshev(chebyshev::Args),
     /// Simulate a quarter car or a seat on a road with a suspension.
     Simulate(simulate::Args),
+    /// Sweep a grid over the scenario's fields (rayon, resumable JSON lines, a summary table).
+    Sweep(sweep::Args),
     /// Drive a damper model with x = A·sin(2πft) at a constant voltage.
     Damper(damper::Args),
     /// Fit a parametric damper model (modified Bouc-Wen, Bouc-Wen, Bingham) to a test record.
@@ -55,6 +58,7 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
     match command {
         Command::Chebyshev(a) => chebyshev::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::Sweep(a) => sweep::run(a),
         Command::Damper(a) => damper::run(a),
         Command::Identify(a) => identify::run(a),
         Command::Evaluate(a) => evaluate::run(a),

@@ -1,4 +1,4 @@
-//! Sweeps over a scenario's fields: a [`Grid`] (a partial base scenario and axes of values
+//! Sweeps over a scenario's fields: a [`SweepGrid`] (a partial base scenario and axes of values
 //! for any field by its path) and its expansion into runs ([`expand`]).
 //!
 //! Expansion works on the scenario's serde value tree, not on its Rust fields, so a field
@@ -40,16 +40,16 @@ pub const MAX_RUNS: usize = 10_000_000;
 
 /// A sweep: a partial base scenario and the axes swept over it.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Grid {
+pub struct SweepGrid {
     /// The base scenario's fields as given (any subset of a [`Scenario`]'s value tree).
     pub base: Map<String, Value>,
     /// The axes, in order: the first varies slowest, the last fastest.
-    pub axes: Vec<Axis>,
+    pub axes: Vec<GridAxis>,
 }
 
-/// One axis of a [`Grid`]: a scenario field and the values it takes.
+/// One axis of a [`SweepGrid`]: a scenario field and the values it takes.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Axis {
+pub struct GridAxis {
     /// The key as written in the grid (`suspension`, `road.speed`, `seeds`).
     pub key: String,
     /// The field it sets, by its dotted path in the scenario (`seeds` sets `road.seed`).
@@ -58,7 +58,7 @@ pub struct Axis {
     pub values: Vec<Value>,
 }
 
-impl Axis {
+impl GridAxis {
     /// True for the axis of the road's seed (`seeds` or `road.seed`): replicates of a point.
     pub fn is_seed(&self) -> bool {
         self.path == "road.seed"
@@ -86,7 +86,7 @@ pub struct ExpandOptions {
     pub default_network: Option<NetworkSource>,
 }
 
-impl Grid {
+impl SweepGrid {
     /// The number of runs: the product of the axes' lengths (1 with no axes).
     pub fn len(&self) -> usize {
         self.axes.iter().fold(1usize, |n, a| n.saturating_mul(a.values.len()))
@@ -122,7 +122,7 @@ impl Grid {
     /// [`Error::InvalidParameter`] naming the key: an empty list, a bad range, a field set
     /// twice, or more than [`MAX_RUNS`] runs.
     pub fn new(base: Map<String, Value>, axes: Vec<(String, AxisValues)>) -> Result<Self, Error> {
-        let mut out: Vec<Axis> = Vec::with_capacity(axes.len());
+        let mut out: Vec<GridAxis> = Vec::with_capacity(axes.len());
         for (key, spec) in axes {
             let path = if key == SEEDS { "road.seed".to_string() } else { key.clone() };
             if path.is_empty() || path.split('.').any(str::is_empty) {
@@ -139,7 +139,7 @@ impl Grid {
             if values.is_empty() {
                 return Err(Error::invalid(&key, "[]", "must list at least one value"));
             }
-            out.push(Axis { key, path, values });
+            out.push(GridAxis { key, path, values });
         }
         let grid = Self { base, axes: out };
         let runs = grid.axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.values.len()));
@@ -159,7 +159,7 @@ pub enum AxisValues {
     /// Each value as given.
     List(Vec<Value>),
     /// `start, start + step, …` up to `stop` (exclusive) or `through` (inclusive).
-    Range(Range),
+    Range(GridRange),
 }
 
 /// A range of numbers: `start + i·step` for `i = 0, 1, …` while short of `stop` (exclusive)
@@ -168,7 +168,7 @@ pub enum AxisValues {
 /// `0.3`, not `0.30000000000000004`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Range {
+pub struct GridRange {
     /// The first value.
     pub start: Number,
     /// The step (≠ 0; negative for a falling range).
@@ -197,7 +197,7 @@ impl AxisValues {
     }
 }
 
-impl Range {
+impl GridRange {
     /// The values, in order.
     ///
     /// # Errors
@@ -249,12 +249,12 @@ fn round12(x: f64) -> f64 {
 // ---------------------------------------------------------------------------------------
 // The file form: `[base]` and `[grid]`, the grid's keys in the order written.
 
-impl<'de> Deserialize<'de> for Grid {
+impl<'de> Deserialize<'de> for SweepGrid {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let file = FileForm::deserialize(d)?;
         let mut axes = Vec::new();
         flatten("", file.grid, &mut axes).map_err(de::Error::custom)?;
-        Grid::new(file.base, axes).map_err(de::Error::custom)
+        SweepGrid::new(file.base, axes).map_err(de::Error::custom)
     }
 }
 
@@ -269,9 +269,9 @@ struct FileForm {
 
 /// A table whose keys keep the order the format gives them in.
 #[derive(Default)]
-struct Ordered(Vec<(String, Node)>);
+struct Ordered(Vec<(String, TreeNode)>);
 
-enum Node {
+enum TreeNode {
     Leaf(Value),
     Table(Ordered),
 }
@@ -281,8 +281,8 @@ fn flatten(prefix: &str, table: Ordered, out: &mut Vec<(String, AxisValues)>) ->
     for (name, node) in table.0 {
         let key = if prefix.is_empty() { name } else { format!("{prefix}.{name}") };
         match node {
-            Node::Leaf(Value::Array(values)) => out.push((key, AxisValues::List(values))),
-            Node::Leaf(v) => {
+            TreeNode::Leaf(Value::Array(values)) => out.push((key, AxisValues::List(values))),
+            TreeNode::Leaf(v) => {
                 return Err(Error::invalid(
                     &key,
                     v,
@@ -290,12 +290,12 @@ fn flatten(prefix: &str, table: Ordered, out: &mut Vec<(String, AxisValues)>) ->
                      put single values in [base]",
                 ));
             }
-            Node::Table(t)
+            TreeNode::Table(t)
                 if t.0.iter().any(|(k, _)| ["start", "step", "stop", "through"].contains(&k.as_str())) =>
             {
                 let map: Map<String, Value> = t.0.into_iter().map(|(k, n)| (k, n.into_value())).collect();
                 let text = Value::Object(map.clone()).to_string();
-                let range: Range = serde_json::from_value(Value::Object(map)).map_err(|e| {
+                let range: GridRange = serde_json::from_value(Value::Object(map)).map_err(|e| {
                     Error::invalid(
                         &key,
                         &text,
@@ -304,13 +304,13 @@ fn flatten(prefix: &str, table: Ordered, out: &mut Vec<(String, AxisValues)>) ->
                 })?;
                 out.push((key, AxisValues::Range(range)));
             }
-            Node::Table(t) => flatten(&key, t, out)?,
+            TreeNode::Table(t) => flatten(&key, t, out)?,
         }
     }
     Ok(())
 }
 
-impl Node {
+impl TreeNode {
     fn into_value(self) -> Value {
         match self {
             Self::Leaf(v) => v,
@@ -321,61 +321,61 @@ impl Node {
 
 impl<'de> Deserialize<'de> for Ordered {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        match Node::deserialize(d)? {
-            Node::Table(t) => Ok(t),
-            Node::Leaf(_) => Err(de::Error::custom("[grid] must be a table")),
+        match TreeNode::deserialize(d)? {
+            TreeNode::Table(t) => Ok(t),
+            TreeNode::Leaf(_) => Err(de::Error::custom("[grid] must be a table")),
         }
     }
 }
 
-impl<'de> Deserialize<'de> for Node {
+impl<'de> Deserialize<'de> for TreeNode {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(NodeVisitor)
+        d.deserialize_any(TreeNodeVisitor)
     }
 }
 
-struct NodeVisitor;
+struct TreeNodeVisitor;
 
-impl<'de> Visitor<'de> for NodeVisitor {
-    type Value = Node;
+impl<'de> Visitor<'de> for TreeNodeVisitor {
+    type Value = TreeNode;
 
     fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("a table, a list or a value")
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Node, A::Error> {
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<TreeNode, A::Error> {
         let mut entries = Vec::new();
-        while let Some((k, v)) = map.next_entry::<String, Node>()? {
+        while let Some((k, v)) = map.next_entry::<String, TreeNode>()? {
             entries.push((k, v));
         }
-        Ok(Node::Table(Ordered(entries)))
+        Ok(TreeNode::Table(Ordered(entries)))
     }
 
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Node, A::Error> {
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<TreeNode, A::Error> {
         let mut values = Vec::new();
         while let Some(v) = seq.next_element::<Value>()? {
             values.push(v);
         }
-        Ok(Node::Leaf(Value::Array(values)))
+        Ok(TreeNode::Leaf(Value::Array(values)))
     }
 
-    fn visit_bool<E>(self, v: bool) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::Bool(v)))
+    fn visit_bool<E>(self, v: bool) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::Bool(v)))
     }
-    fn visit_i64<E>(self, v: i64) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::from(v)))
+    fn visit_i64<E>(self, v: i64) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::from(v)))
     }
-    fn visit_u64<E>(self, v: u64) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::from(v)))
+    fn visit_u64<E>(self, v: u64) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::from(v)))
     }
-    fn visit_f64<E>(self, v: f64) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::from(v)))
+    fn visit_f64<E>(self, v: f64) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::from(v)))
     }
-    fn visit_str<E>(self, v: &str) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::from(v)))
+    fn visit_str<E>(self, v: &str) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::from(v)))
     }
-    fn visit_unit<E>(self) -> Result<Node, E> {
-        Ok(Node::Leaf(Value::Null))
+    fn visit_unit<E>(self) -> Result<TreeNode, E> {
+        Ok(TreeNode::Leaf(Value::Null))
     }
 }
 
@@ -388,7 +388,7 @@ impl<'de> Visitor<'de> for NodeVisitor {
 /// [`Error::InvalidParameter`] whose field is the grid key (or `[base] FIELD`, or the run's
 /// point when no one key is to blame), whose value is that key's value in the first run that
 /// fails, and whose expectation says the valid range — before any run starts.
-pub fn expand(grid: &Grid, options: &ExpandOptions) -> Result<Vec<GridRun>, Error> {
+pub fn expand(grid: &SweepGrid, options: &ExpandOptions) -> Result<Vec<GridRun>, Error> {
     (0..grid.len())
         .map(|index| {
             let point = grid.point(index);

@@ -20,7 +20,7 @@ use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
-pub use grid::{Axis, AxisValues, ExpandOptions, Grid, GridRun, Range, expand};
+pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;

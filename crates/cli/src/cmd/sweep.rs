@@ -1,5 +1,5 @@
 //! `mrdamp sweep GRID.toml --out results.jsonl`: every run of a grid over the scenario's
-//! fields ([`mrdamp_scenario::Grid`]), on a rayon pool, one JSON line per run in grid order
+//! fields ([`mrdamp_scenario::SweepGrid`]), on a rayon pool, one JSON line per run in grid order
 //! (so the file is the same bytes for any thread count), resumable, and a summary table.
 
 use std::io::IsTerminal;
@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use mrdamp_scenario::{ExpandOptions, Grid, GridRun, expand, run_in_order};
+use mrdamp_scenario::{ExpandOptions, GridRun, SweepGrid, expand, run_in_order};
 
 use crate::error::CliError;
 use crate::output::OutFile;
@@ -53,11 +53,11 @@ fn network_options() -> ExpandOptions {
 }
 
 /// Reads and expands the grid file: every error exits 2 naming the grid key.
-fn load_grid(path: &std::path::Path) -> Result<(Grid, Vec<GridRun>), CliError> {
+fn load_grid(path: &std::path::Path) -> Result<(SweepGrid, Vec<GridRun>), CliError> {
     let shown = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::usage("GRID", &shown, format!("cannot be read: {e}")))?;
-    let grid: Grid = toml::from_str(&text).map_err(|e| {
+    let grid: SweepGrid = toml::from_str(&text).map_err(|e| {
         let message: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
         CliError::Usage(format!("{shown}: {}", message.join(" ")))
     })?;

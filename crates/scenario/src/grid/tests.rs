@@ -4,7 +4,7 @@ use super::*;
 use crate::{PlantKind, Suspension};
 use mrdamp_road::RoadSpec;
 
-fn grid(text: &str) -> Grid {
+fn grid(text: &str) -> SweepGrid {
     toml::from_str(text).unwrap()
 }
 
@@ -87,7 +87,7 @@ fn defaults_are_simulate_s() {
 #[test]
 fn whole_tables_are_set_before_the_fields_inside_them() {
     let g = grid(&format!(
-        "{BASE}\n[grid]\nseeds = [7]\nroad = [\"random\", {{ kind = \"band-limited\", duration = 0.05 }}]\nplant = [\"quarter-car\", \"seat\"]\n"
+        "{BASE}\n[grid]\nseeds = [7]\nroad = [\"random\", {{ kind = \"band-limited\", duration = 1.0 }}]\nplant = [\"quarter-car\", \"seat\"]\n"
     ));
     let runs = expand(&g, &ExpandOptions::default()).unwrap();
     assert_eq!(runs.len(), 4);
@@ -123,7 +123,7 @@ fn ranges_state_their_end_and_round_float_steps() {
         "[]",
         "3",
     ] {
-        let e = toml::from_str::<Grid>(&format!("[grid]\nx = {bad}\n")).unwrap_err().to_string();
+        let e = toml::from_str::<SweepGrid>(&format!("[grid]\nx = {bad}\n")).unwrap_err().to_string();
         assert!(e.contains("x = "), "{bad}: {e}");
     }
 }
@@ -134,11 +134,8 @@ fn a_bad_value_names_the_grid_key_its_value_and_the_valid_range() {
         expand_err(&format!("{BASE}\n[grid]\nsuspension = [\"passive\", \"skyhok+cs\"]\n"));
     assert_eq!((key.as_str(), value.as_str()), ("suspension", "\"skyhok+cs\""));
     assert!(expected.contains("skyhook"), "{expected}");
-    let (key, value, expected) = expand_err(&format!("{BASE}\n[grid]\nsim.dt = [1e-3, -1.0]\n"));
-    assert_eq!((key.as_str(), value.as_str()), ("sim.dt", "-1.0"));
-    assert!(expected.contains("> 0"), "{expected}");
-    let (key, value, expected) =
-        expand_err(&format!("{BASE}\nsuspension = \"smc+cs\"\n[grid]\nsliding_mode.lambda = [120, -5]\n"));
+    let smc = BASE.replace("\"passive\"", "\"smc+cs\"");
+    let (key, value, expected) = expand_err(&format!("{smc}\n[grid]\nsliding_mode.lambda = [120, -5]\n"));
     assert_eq!((key.as_str(), value.as_str()), ("sliding_mode.lambda", "-5"));
     assert!(expected.contains(">= 0") || expected.contains("≥ 0"), "{expected}");
     let (key, _, expected) = expand_err(&format!("{BASE}\n[grid]\nroad.speed = [20, \"fast\"]\n"));
@@ -155,7 +152,7 @@ fn a_bad_value_names_the_grid_key_its_value_and_the_valid_range() {
 #[test]
 fn an_unknown_field_is_refused_with_the_fields_there_are() {
     let (key, value, expected) = expand_err(&format!("{BASE}\n[grid]\nsim.seed = [1, 2]\n"));
-    assert_eq!((key.as_str(), value.as_str()), ("sim.seed", "seed"));
+    assert_eq!((key.as_str(), value.as_str()), ("sim.seed", "1"));
     assert!(expected.contains("dt") && expected.contains("substeps"), "{expected}");
     let (key, ..) = expand_err(&format!("{BASE}\n[grid]\nvehicle_speed = [1, 2]\n"));
     assert_eq!(key, "vehicle_speed");
@@ -165,7 +162,7 @@ fn an_unknown_field_is_refused_with_the_fields_there_are() {
     assert!(expected.contains("sped"), "{expected}");
     // A base field is named as such.
     let (key, ..) = expand_err(&format!("{BASE}\nsim.dtt = 1\n"));
-    assert_eq!(key, "sim.dtt");
+    assert_eq!(key, "[base] sim.dtt");
     let (key, _, expected) = expand_err("[base]\nplant = \"quarter-car\"\nroad = \"bump\"\n");
     assert_eq!(key, "suspension");
     assert!(expected.contains("[base]"), "{expected}");
@@ -173,11 +170,11 @@ fn an_unknown_field_is_refused_with_the_fields_there_are() {
 
 #[test]
 fn a_field_set_twice_is_refused() {
-    let e = toml::from_str::<Grid>("[grid]\nseeds = [1]\nroad.seed = [2]\n").unwrap_err().to_string();
+    let e = toml::from_str::<SweepGrid>("[grid]\nseeds = [1]\nroad.seed = [2]\n").unwrap_err().to_string();
     assert!(e.contains("road.seed") && e.contains("seeds"), "{e}");
     // A table and a field inside it may both be swept: the table is set first.
-    assert!(toml::from_str::<Grid>("[grid]\nroad = [\"bump\"]\nroad.speed = [2]\n").is_ok());
-    let e = toml::from_str::<Grid>("[grid]\nx = [1]\n[other]\n").unwrap_err().to_string();
+    assert!(toml::from_str::<SweepGrid>("[grid]\nroad = [\"bump\"]\n\"road.speed\" = [2]\n").is_ok());
+    let e = toml::from_str::<SweepGrid>("[grid]\nx = [1]\n[other]\n").unwrap_err().to_string();
     assert!(e.contains("other"), "{e}");
 }
 

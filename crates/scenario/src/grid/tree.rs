@@ -8,7 +8,7 @@ use mrdamp_core::Error;
 use mrdamp_road::{RoadSpec, SampledProfile};
 use mrdamp_sim::SimConfig;
 
-use super::{ExpandOptions, Grid};
+use super::{ExpandOptions, SweepGrid};
 use crate::{NetworkSource, PlantKind, Scenario, Suspension};
 
 /// The seed of a generated road when none is given (`mrdamp simulate --seed`'s default).
@@ -27,7 +27,7 @@ const REQUIRED: [(&str, &str); 3] = [
 
 /// The complete scenario of the run at `point`.
 pub(super) fn scenario_at(
-    grid: &Grid,
+    grid: &SweepGrid,
     point: &[(String, Value)],
     options: &ExpandOptions,
 ) -> Result<Scenario, Error> {
@@ -287,7 +287,7 @@ fn merge(under: &mut Map<String, Value>, over: Map<String, Value>) {
 /// An error of the run at `point`, named by the grid key that caused it: the axis whose
 /// path is the error's field (or holds it, or lies inside it), else the base's field, else
 /// the whole point.
-pub(super) fn attribute(e: Error, grid: &Grid, point: &[(String, Value)]) -> Error {
+pub(super) fn attribute(e: Error, grid: &SweepGrid, point: &[(String, Value)]) -> Error {
     let (field, value, expected) = match e {
         Error::InvalidParameter { field, value, expected } => (field, value, expected),
         Error::Data { source_name, message } => (String::new(), source_name, message),
@@ -337,7 +337,11 @@ pub(super) fn attribute(e: Error, grid: &Grid, point: &[(String, Value)]) -> Err
 /// Checks that every path the grid sets (its axes and the base's fields) names a field of
 /// the scenario: `Scenario` takes unknown keys silently, a sweep must not. A path through a
 /// field the run leaves empty (`seat.*` on the quarter car) is fine.
-pub(super) fn known_fields(grid: &Grid, point: &[(String, Value)], scenario: &Scenario) -> Result<(), Error> {
+pub(super) fn known_fields(
+    grid: &SweepGrid,
+    point: &[(String, Value)],
+    scenario: &Scenario,
+) -> Result<(), Error> {
     let tree = Value::Object(to_object(scenario));
     let mut paths: Vec<(String, String, String)> = grid
         .axes

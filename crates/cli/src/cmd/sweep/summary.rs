@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 
 use comfy_table::Table;
-use mrdamp_scenario::{Grid, GridRun};
+use mrdamp_scenario::{GridRun, SweepGrid};
 use serde_json::Value;
 
 use super::results::metrics_of;
@@ -22,7 +22,7 @@ const DEFAULT_METRICS: [&str; 6] = [
 
 /// Prints the table of `runs` with their result `lines` (by index).
 pub fn print(
-    grid: &Grid,
+    grid: &SweepGrid,
     runs: &[GridRun],
     lines: &BTreeMap<usize, String>,
     ran: usize,

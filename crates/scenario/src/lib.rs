@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 mod dispatch;
+mod resolve;
 mod suspension;
 
 use std::collections::BTreeMap;
@@ -18,6 +19,7 @@ use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers};
+pub use resolve::{SimulateArgs, resolve, resolve_road};
 pub use suspension::{DamperKind, Suspension, SystemKind};
 
 /// Which plant to simulate.

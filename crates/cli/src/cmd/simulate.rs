@@ -3,9 +3,7 @@
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_road::{BumpParams, RoadSpec, SampledProfile};
-use mrdamp_scenario::{self as scenario, MrDamper, PlantKind, Scenario, Suspension};
-use mrdamp_sim::SimConfig;
+use mrdamp_scenario::{self as scenario, PlantKind};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json, write_atomic};
@@ -66,94 +64,30 @@ pub struct Args {
 
 const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
 
-fn parse<T: std::str::FromStr<Err = mrdamp_core::Error>>(flag: &str, s: &str) -> Result<T, CliError> {
-    s.parse().map_err(|e: mrdamp_core::Error| match e {
-        mrdamp_core::Error::InvalidParameter { value, expected, .. } => {
-            CliError::usage(flag, value, expected)
+impl Args {
+    /// The settings of the run (everything but the output flags).
+    fn settings(&self) -> scenario::SimulateArgs {
+        scenario::SimulateArgs {
+            plant: self.plant.clone(),
+            road: self.road.clone(),
+            speed: self.speed,
+            seed: self.seed,
+            suspension: self.suspension.clone(),
+            base: self.base.clone(),
+            network: self.network.clone(),
+            duration: self.duration,
+            dt: self.dt,
+            substeps: self.substeps,
+            damper_params: self.damper_params.clone(),
         }
-        other => CliError::from_core(other, FLAGS),
-    })
-}
-
-/// Resolves the road and the duration from the flags.
-fn road_and_duration(a: &Args) -> Result<(RoadSpec, f64), CliError> {
-    let speed_only_for = |kind: &str| -> Result<(), CliError> {
-        match a.speed {
-            Some(s) => {
-                Err(CliError::usage("--speed", s, format!("applies only to --road bump|random, not {kind}")))
-            }
-            None => Ok(()),
-        }
-    };
-    let check_duration = |d: f64| -> Result<f64, CliError> {
-        if d.is_finite() && d > 0.0 {
-            Ok(d)
-        } else {
-            Err(CliError::usage("--duration", d, "must be finite and > 0 (s)"))
-        }
-    };
-    if let Some(path) = a.road.strip_prefix("csv:") {
-        speed_only_for("csv")?;
-        let profile = SampledProfile::from_csv(path).map_err(|e| CliError::from_core(e, FLAGS))?;
-        let length = profile.times().last().copied().unwrap_or(0.0);
-        let d = match a.duration {
-            Some(d) => check_duration(d)?,
-            None => length,
-        };
-        if d > length + 1e-12 {
-            return Err(CliError::usage(
-                "--duration",
-                d,
-                format!("must be within (0, {length}] s, the profile's length"),
-            ));
-        }
-        return Ok((RoadSpec::Csv { path: path.into() }, d));
-    }
-    match a.road.as_str() {
-        "bump" => Ok((
-            RoadSpec::Bump { speed: a.speed.unwrap_or(BumpParams::THESIS_SPEED) },
-            check_duration(a.duration.unwrap_or(5.0))?,
-        )),
-        "random" => {
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::Random { seed: a.seed, speed: a.speed.unwrap_or(20.0), duration: d }, d))
-        }
-        "band-limited" => {
-            speed_only_for("band-limited")?;
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::BandLimited { seed: a.seed, f_max: 3.0, peak: 0.02, duration: d }, d))
-        }
-        other => Err(CliError::usage("--road", other, "must be one of bump, random, band-limited, csv:PATH")),
     }
 }
 
 /// Runs `mrdamp simulate`.
 pub fn run(a: Args) -> Result<(), CliError> {
-    let plant: PlantKind = parse("--plant", &a.plant)?;
-    let suspension: Suspension = parse("--suspension", &a.suspension)?;
-    let base: Option<Suspension> = a.base.as_deref().map(|b| parse("--base", b)).transpose()?;
-    if plant == PlantKind::QuarterCar
-        && let Some(b) = &a.base
-    {
-        return Err(CliError::usage("--base", b, "applies only to --plant seat"));
-    }
-    let (road, duration) = road_and_duration(&a)?;
-    let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
-    sim.validate().map_err(|e| CliError::from_core(e, FLAGS))?;
-    let network = a.network.clone().unwrap_or_else(|| super::shipped_networks_dir().join("inverse-rnn.json"));
-    let mut scenario = Scenario::new(plant, road, suspension, base, sim).with_network(network);
-    if let Some(p) = &a.damper_params {
-        let model = mrdamp_bouc_wen::ParametricModel::load(p)
-            .map_err(|e| CliError::Usage(format!("--damper-params {}: {e}", p.display())))?;
-        if scenario.mr_damper.is_none() {
-            return Err(CliError::usage(
-                "--damper-params",
-                p.display(),
-                "applies only to a suspension with an MR damper (not passive)",
-            ));
-        }
-        scenario.mr_damper = Some(MrDamper::from_model(model));
-    }
+    let network = super::shipped_networks_dir().join("inverse-rnn.json");
+    let scenario = scenario::resolve(&a.settings(), &network).map_err(|e| CliError::from_core(e, FLAGS))?;
+    let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
     let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, FLAGS))?;
 
     if let Some(path) = &a.out {

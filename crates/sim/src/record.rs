@@ -39,6 +39,11 @@ impl Record {
         self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
     }
 
+    /// The columns by name, `t` first, handed over without a copy.
+    pub fn into_columns(self) -> impl Iterator<Item = (String, Vec<f64>)> {
+        self.names.into_iter().zip(self.columns)
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.columns.first().map_or(0, Vec::len)

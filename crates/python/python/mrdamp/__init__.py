@@ -1,0 +1,45 @@
+"""mrdamp: magnetorheological damper models, their identification, and suspension control.
+
+The numerics are the Rust library's (this package is built from the workspace's
+``crates/python`` with PyO3 and maturin); arrays go in and out as numpy arrays.
+
+- :func:`simulate` -- one closed-loop run with ``mrdamp simulate``'s settings (same names,
+  same defaults); ``scenario`` and ``metrics`` equal ``mrdamp simulate --format json``.
+- :func:`sweep` -- a grid of such runs, locally or on any ``concurrent.futures.Executor``
+  (e.g. Dask's distributed scheduler).
+- :func:`road` -- a road of ``--road`` sampled on a time grid.
+- :func:`damper_force` -- a damper model driven along a prescribed motion.
+- :func:`identify`, :func:`evaluate` -- output-error fits and scores from arrays.
+- :func:`load_network`, :class:`NarxNetwork` -- the NARX networks.
+
+Bad input raises ``ValueError`` with the CLI's message, an unreadable file ``OSError``, a
+diverged simulation ``RuntimeError``.
+"""
+
+from ._mrdamp import (
+    SHIPPED_NETWORK,
+    NarxNetwork,
+    __version__,
+    damper_force,
+    evaluate,
+    identify,
+    load_network,
+    road,
+    simulate,
+)
+from ._sweep import SIMULATE_SETTINGS, expand_grid, sweep
+
+__all__ = [
+    "SHIPPED_NETWORK",
+    "SIMULATE_SETTINGS",
+    "NarxNetwork",
+    "__version__",
+    "damper_force",
+    "evaluate",
+    "expand_grid",
+    "identify",
+    "load_network",
+    "road",
+    "simulate",
+    "sweep",
+]

@@ -1,0 +1,86 @@
+"""Sweeps: a grid of :func:`mrdamp.simulate` runs, in grid order, on any executor."""
+
+from __future__ import annotations
+
+import concurrent.futures
+import itertools
+from typing import Any, Iterable, Mapping
+
+from ._mrdamp import simulate
+
+#: The keyword names of :func:`mrdamp.simulate` a grid may vary (its settings; ``signals``
+#: is always off in a sweep).
+SIMULATE_SETTINGS = (
+    "plant",
+    "road",
+    "suspension",
+    "speed",
+    "seed",
+    "duration",
+    "dt",
+    "substeps",
+    "base",
+    "damper_params",
+    "network",
+)
+
+
+def _values(name: str, values: Any) -> list:
+    if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
+        return [values]
+    values = list(values)
+    if not values:
+        raise ValueError(f"grid[{name!r}] = []: must hold at least one value")
+    return values
+
+
+def expand_grid(grid: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """The runs of ``grid``: every combination of its values, as keyword dicts of
+    :func:`mrdamp.simulate`, in grid order (the product over the keys in the dict's order,
+    the last key varying fastest). A value that is not a list is one value."""
+    unknown = [k for k in grid if k not in SIMULATE_SETTINGS]
+    if unknown:
+        raise ValueError(
+            f"grid keys {unknown}: must be keyword names of simulate ({', '.join(SIMULATE_SETTINGS)})"
+        )
+    for required in ("plant", "road", "suspension"):
+        if required not in grid:
+            raise ValueError(f"grid: has no {required!r} (simulate requires it)")
+    names = list(grid)
+    columns = [_values(n, grid[n]) for n in names]
+    return [dict(zip(names, combo)) for combo in itertools.product(*columns)]
+
+
+def run_one(settings: Mapping[str, Any]) -> dict[str, Any]:
+    """One run of a sweep: ``{"scenario", "metrics"}`` of :func:`mrdamp.simulate`. A
+    module-level function, so that process pools and Dask workers can unpickle it."""
+    result = simulate(**settings, signals=False)
+    return {"scenario": result["scenario"], "metrics": result["metrics"]}
+
+
+def sweep(grid: Mapping[str, Any], executor: Any = None) -> list[dict[str, Any]]:
+    """Runs every combination of ``grid`` (see :func:`expand_grid`) and returns one
+    ``{"scenario", "metrics"}`` dict per run, in grid order, whatever order they finish in.
+
+    ``grid`` maps :func:`mrdamp.simulate`'s keyword names to lists of values, e.g.
+    ``{"plant": ["quarter-car"], "road": ["random"], "suspension": ["passive",
+    "skyhook+cs"], "seed": [1, 2]}``.
+
+    ``executor`` is ``None`` (run here, one after another), any
+    ``concurrent.futures.Executor`` (a ``ThreadPoolExecutor`` runs in parallel, since each
+    run releases the GIL; a ``ProcessPoolExecutor``), or a ``dask.distributed.Client``
+    (``Client(LocalCluster(...))``, or ``Client("tcp://scheduler:8786")`` for a cluster whose
+    workers have ``mrdamp`` installed), which is used through ``client.get_executor()``.
+    Each run is deterministic, so every executor gives identical results.
+    """
+    runs = expand_grid(grid)
+    if executor is None:
+        return [run_one(r) for r in runs]
+    if not isinstance(executor, concurrent.futures.Executor) and hasattr(executor, "get_executor"):
+        executor = executor.get_executor()
+    if not isinstance(executor, concurrent.futures.Executor):
+        raise TypeError(
+            f"executor = {executor!r}: must be None, a concurrent.futures.Executor "
+            "or a dask.distributed.Client"
+        )
+    return list(executor.map(run_one, runs))

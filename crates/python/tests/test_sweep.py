@@ -52,6 +52,9 @@ def test_thread_and_process_pools_give_identical_results():
         assert mrdamp.sweep(GRID, executor=pool) == expected
     with concurrent.futures.ProcessPoolExecutor(max_workers=2) as pool:
         assert mrdamp.sweep(GRID, executor=pool) == expected
+        assert mrdamp.sweep(GRID, executor=pool, chunksize=3) == expected
+        with pytest.raises(ValueError, match="chunksize"):
+            mrdamp.sweep(GRID, executor=pool, chunksize=0)
     with pytest.raises(TypeError, match="executor"):
         mrdamp.sweep(GRID, executor=object())
 
@@ -64,4 +67,5 @@ def test_dask_local_cluster_gives_identical_results():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
             assert mrdamp.sweep(GRID, executor=client) == expected
+            assert mrdamp.sweep(GRID, executor=client, chunksize=3) == expected
             assert mrdamp.sweep(GRID, executor=client.get_executor()) == expected

@@ -58,7 +58,12 @@ def run_one(settings: Mapping[str, Any]) -> dict[str, Any]:
     return {"scenario": result["scenario"], "metrics": result["metrics"]}
 
 
-def sweep(grid: Mapping[str, Any], executor: Any = None) -> list[dict[str, Any]]:
+def run_chunk(chunk: list[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """Several runs of a sweep in one task (see :func:`run_one`)."""
+    return [run_one(settings) for settings in chunk]
+
+
+def sweep(grid: Mapping[str, Any], executor: Any = None, chunksize: int | None = None) -> list[dict[str, Any]]:
     """Runs every combination of ``grid`` (see :func:`expand_grid`) and returns one
     ``{"scenario", "metrics"}`` dict per run, in grid order, whatever order they finish in.
 
@@ -70,17 +75,25 @@ def sweep(grid: Mapping[str, Any], executor: Any = None) -> list[dict[str, Any]]
     ``concurrent.futures.Executor`` (a ``ThreadPoolExecutor`` runs in parallel, since each
     run releases the GIL; a ``ProcessPoolExecutor``), or a ``dask.distributed.Client``
     (``Client(LocalCluster(...))``, or ``Client("tcp://scheduler:8786")`` for a cluster whose
-    workers have ``mrdamp`` installed), which is used through ``client.get_executor()``.
-    Each run is deterministic, so every executor gives identical results.
+    workers have ``mrdamp`` installed), whose ``map``/``gather`` submit all tasks at once.
+    ``chunksize`` runs go into one task (default 1 for an Executor; for a Dask client about
+    8 tasks per worker, so that scheduling costs little per run). Each run is deterministic,
+    so every executor and chunk size gives identical results.
     """
     runs = expand_grid(grid)
     if executor is None:
         return [run_one(r) for r in runs]
-    if not isinstance(executor, concurrent.futures.Executor) and hasattr(executor, "get_executor"):
-        executor = executor.get_executor()
+    if chunksize is not None and chunksize < 1:
+        raise ValueError(f"chunksize = {chunksize}: must be >= 1")
+    if not isinstance(executor, concurrent.futures.Executor) and hasattr(executor, "gather"):
+        if chunksize is None:
+            workers = max(1, len(executor.scheduler_info().get("workers", {})))
+            chunksize = max(1, len(runs) // (8 * workers))
+        chunks = [runs[i : i + chunksize] for i in range(0, len(runs), chunksize)]
+        return [r for chunk in executor.gather(executor.map(run_chunk, chunks)) for r in chunk]
     if not isinstance(executor, concurrent.futures.Executor):
         raise TypeError(
             f"executor = {executor!r}: must be None, a concurrent.futures.Executor "
             "or a dask.distributed.Client"
         )
-    return list(executor.map(run_one, runs))
+    return list(executor.map(run_one, runs, chunksize=chunksize or 1))

@@ -1,20 +1,19 @@
 //! The enum-dispatched controllers a [`Suspension`] builds, for the edge (CLI, scenarios).
 //! Hot benchmarks use the concrete types.
 
-use std::path::Path;
-
 use mrdamp_core::{
     ConstantVoltage, DamperController, Error, NoController, Observation, SystemController, VoltageCommand,
 };
 use mrdamp_damper_control::{
     ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, InverseRnnController,
-    InverseRnnParams, NarxInverse, Signum, SignumParams,
+    InverseRnnParams, Signum, SignumParams,
 };
 use mrdamp_system_control::{
     Groundhook, GroundhookParams, Hybrid, HybridParams, Skyhook, SkyhookParams, SlidingMode,
-    SlidingModeParams,
+    SlidingModeSettings,
 };
 
+use crate::NetworkSource;
 use crate::suspension::{DamperKind, Suspension, SystemKind};
 
 /// Which plant a controller serves (the sliding mode's presets differ).
@@ -42,12 +41,18 @@ pub enum AnySystem {
 }
 
 impl AnySystem {
-    /// The preset controller of a kind for a target.
+    /// The preset controller of a kind for a target (the sliding mode of Table 6.2).
     pub fn build(kind: SystemKind, target: Target) -> Result<Self, Error> {
+        Self::build_with(kind, target, &SlidingModeSettings::table_6_2())
+    }
+
+    /// The controller of a kind for a target; a sliding mode takes `smc`
+    /// ([`SlidingModeSettings::vehicle`] or [`SlidingModeSettings::seat`]).
+    pub fn build_with(kind: SystemKind, target: Target, smc: &SlidingModeSettings) -> Result<Self, Error> {
         Ok(match kind {
             SystemKind::Smc => Self::Smc(SlidingMode::new(match target {
-                Target::Vehicle => SlidingModeParams::table_6_2(),
-                Target::Seat => SlidingModeParams::seat_chosen(),
+                Target::Vehicle => smc.vehicle()?,
+                Target::Seat => smc.seat()?,
             })?),
             SystemKind::Skyhook => Self::Skyhook(Skyhook::new(SkyhookParams::quarter_car())?),
             SystemKind::Groundhook => Self::Groundhook(Groundhook::new(GroundhookParams::quarter_car())?),
@@ -107,7 +112,7 @@ pub enum AnyDamperController {
 impl AnyDamperController {
     /// The preset controller of a kind; the inverse RNN is loaded from `network`, which it
     /// needs (the others ignore it).
-    pub fn build(kind: DamperKind, network: Option<&Path>) -> Result<Self, Error> {
+    pub fn build(kind: DamperKind, network: Option<&NetworkSource>) -> Result<Self, Error> {
         Ok(match kind {
             DamperKind::Cs => Self::Cs(ContinuousState::new(ContinuousStateParams::section_6_3_2())?),
             DamperKind::Hsf => Self::Hsf(Heaviside::new(HeavisideParams::vehicle())?),
@@ -120,7 +125,7 @@ impl AnyDamperController {
                         "an inverse network file for the inverse-rnn damper controller",
                     )
                 })?;
-                let net = NarxInverse::load(network).map_err(|e| match e {
+                let net = network.load().map_err(|e| match e {
                     Error::Data { source_name, message } => Error::data(
                         source_name,
                         format!("{message} (the inverse network; `cargo xtask train-networks` makes it)"),
@@ -160,14 +165,25 @@ impl DamperController for AnyDamperController {
 pub fn controllers(
     s: Suspension,
     target: Target,
-    network: Option<&Path>,
+    network: Option<&NetworkSource>,
+) -> Result<(AnySystem, AnyDamperController), Error> {
+    controllers_with(s, target, &SlidingModeSettings::table_6_2(), network)
+}
+
+/// [`controllers`] with the sliding mode's settings `smc`.
+pub fn controllers_with(
+    s: Suspension,
+    target: Target,
+    smc: &SlidingModeSettings,
+    network: Option<&NetworkSource>,
 ) -> Result<(AnySystem, AnyDamperController), Error> {
     Ok(match s {
         Suspension::Passive | Suspension::MrPassive => {
             (AnySystem::None, AnyDamperController::Constant(ConstantVoltage(0.0)))
         }
         Suspension::Controlled(sys, d) => {
-            (AnySystem::build(sys, target)?, AnyDamperController::build(d, network)?)
+            (AnySystem::build_with(sys, target, smc)?, AnyDamperController::build(d, network)?)
         }
+        Suspension::ModalSkyhook(_) => return Err(crate::vehicle::only_for_vehicles(s)),
     })
 }

@@ -2,13 +2,13 @@
 #![warn(missing_docs)]
 
 mod dispatch;
+mod network;
 mod resolve;
 mod suspension;
+mod vehicle;
 
 use std::collections::BTreeMap;
 use std::str::FromStr;
-
-use std::path::PathBuf;
 
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
 use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
@@ -18,9 +18,15 @@ use mrdamp_signal::Metrics;
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
-pub use dispatch::{AnyDamperController, AnySystem, Target, controllers};
+pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use mrdamp_system_control::SlidingModeSettings;
+pub use network::NetworkSource;
 pub use resolve::{SimulateArgs, resolve, resolve_road};
 pub use suspension::{DamperKind, Suspension, SystemKind};
+pub use vehicle::{
+    CarSetup, DEFAULT_SPEED, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner,
+    road_speed,
+};
 
 /// Which plant to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -30,11 +36,15 @@ pub enum PlantKind {
     QuarterCar,
     /// The seat of eqs 7.1–7.2 on the body of a separately solved quarter car.
     Seat,
+    /// The half car with a seat (`mrdamp_plants::HalfCar`), a damper at both corners.
+    HalfCar,
+    /// The full car with a seat (`mrdamp_plants::FullCar`), a damper at all four corners.
+    FullCar,
 }
 
 impl PlantKind {
     /// The command-line names.
-    pub const NAMES: &'static [&'static str] = &["quarter-car", "seat"];
+    pub const NAMES: &'static [&'static str] = &["quarter-car", "seat", "half-car", "full-car"];
 }
 
 impl FromStr for PlantKind {
@@ -43,6 +53,8 @@ impl FromStr for PlantKind {
         match s {
             "quarter-car" => Ok(Self::QuarterCar),
             "seat" => Ok(Self::Seat),
+            "half-car" => Ok(Self::HalfCar),
+            "full-car" => Ok(Self::FullCar),
             _ => Err(Error::invalid("plant", s, format!("must be one of {}", Self::NAMES.join(", ")))),
         }
     }
@@ -61,15 +73,22 @@ pub struct Scenario {
     pub base: Option<Suspension>,
     /// Engine settings.
     pub sim: SimConfig,
-    /// Quarter-car parameters (Table 6.1).
+    /// Quarter-car parameters (Table 6.1), for the quarter car and the seat's base (unused by
+    /// the half and full car, which take theirs from `vehicle`).
     pub quarter_car: QuarterCarParams,
     /// Seat parameters (section 7.2), for the seat plant.
     pub seat: Option<SeatParams>,
     /// The MR damper's model and parameters (Table 4.1 by default), when an MR damper is fitted.
     pub mr_damper: Option<MrDamper>,
-    /// The inverse network, when an inverse-RNN controller is used (the caller names it:
-    /// the shipped one is `fixtures/networks/inverse-rnn.json` of the repository).
-    pub network: Option<PathBuf>,
+    /// The inverse network, when an inverse-RNN controller is used (the caller names it: a
+    /// file, or a network shipped inside the program, shown by its name).
+    pub network: Option<NetworkSource>,
+    /// The sliding mode's settings (Table 6.2 by default; absent in older scenario files).
+    #[serde(default)]
+    pub sliding_mode: SlidingModeSettings,
+    /// For the half and full car: the vehicle's parameters and speed (absent otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<CarSetup>,
 }
 
 impl Scenario {
@@ -82,13 +101,13 @@ impl Scenario {
         sim: SimConfig,
     ) -> Self {
         let base = match plant {
-            PlantKind::QuarterCar => None,
             PlantKind::Seat => Some(base.unwrap_or(Suspension::Passive)),
+            _ => None,
         };
+        let is_car = matches!(plant, PlantKind::HalfCar | PlantKind::FullCar);
         let uses_mr = suspension.uses_mr_damper() || base.is_some_and(|b| b.uses_mr_damper());
         Self {
             plant,
-            road,
             suspension,
             base,
             sim,
@@ -96,6 +115,9 @@ impl Scenario {
             seat: (plant == PlantKind::Seat).then(SeatParams::section_7_2),
             mr_damper: uses_mr.then(|| MrDamper::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1())),
             network: None,
+            sliding_mode: SlidingModeSettings::table_6_2(),
+            vehicle: is_car.then(|| CarSetup::new(&road)),
+            road,
         }
     }
 
@@ -106,7 +128,8 @@ impl Scenario {
 
     /// The same scenario with the inverse network `network`, kept only when a suspension
     /// uses it (so that the serialised scenario names no file it does not read).
-    pub fn with_network(mut self, network: PathBuf) -> Self {
+    pub fn with_network(mut self, network: impl Into<NetworkSource>) -> Self {
+        let network = network.into();
         self.network = self.uses_network().then_some(network);
         self
     }
@@ -157,6 +180,9 @@ pub struct ScenarioResult {
     /// The names of the reported signals, in order.
     #[serde(skip)]
     pub signals: Vec<String>,
+    /// For the seat: the record of the quarter car beneath it (not serialised).
+    #[serde(skip)]
+    pub vehicle_record: Option<Record>,
 }
 
 /// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
@@ -172,6 +198,25 @@ pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
     network: Option<&std::path::Path>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
+    let smc = SlidingModeSettings::table_6_2();
+    let network = network.map(NetworkSource::from);
+    run_plant_with(plant, road, suspension, passive, mr, target, &smc, network.as_ref(), sim)
+}
+
+/// [`run_plant`] with the sliding mode's settings `smc` and the inverse network from any
+/// [`NetworkSource`].
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+) -> Result<Record, Error> {
     if suspension == Suspension::Passive {
         let mut lp = ClosedLoop {
             plant,
@@ -183,7 +228,7 @@ pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
         };
         return simulate(&mut lp, sim);
     }
-    let (system, controller) = controllers(suspension, target, network)?;
+    let (system, controller) = controllers_with(suspension, target, smc, network)?;
     simulate(
         &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
         sim,
@@ -215,59 +260,75 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 }
 
 fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+    if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
+        return vehicle::run_car(scenario, mr);
+    }
+    if let s @ Suspension::ModalSkyhook(_) = scenario.suspension {
+        return Err(vehicle::only_for_vehicles(s));
+    }
     let sim = &scenario.sim;
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;
-    let net = scenario.network.as_deref();
+    let net = scenario.network.as_ref();
+    if let Some(source) = net.filter(|_| scenario.uses_network()) {
+        source.load_at(sim.dt)?;
+    }
     // The quarter car runs with the scenario's suspension, or under a seat with the base's.
     let vehicle_suspension = match scenario.plant {
-        PlantKind::QuarterCar => scenario.suspension,
         PlantKind::Seat => scenario.base.unwrap_or(Suspension::Passive),
+        _ => scenario.suspension,
     };
-    let body = run_plant(
+    let smc = &scenario.sliding_mode;
+    let body = run_plant_with(
         quarter,
         road,
         vehicle_suspension,
         LinearViscous::table_6_1(),
         mr,
         Target::Vehicle,
+        smc,
         net,
         sim,
     )?;
+    let mut vehicle_record = None;
     let (record, names) = match scenario.plant {
-        PlantKind::QuarterCar => (body, quarter.output_names()),
         PlantKind::Seat => {
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
             let base = body_motion(&body)?;
-            let r = run_plant(
+            let r = run_plant_with(
                 seat,
                 base,
                 scenario.suspension,
                 LinearViscous::seat_section_7_2(),
                 mr,
                 Target::Seat,
+                smc,
                 net,
                 sim,
             )?;
+            vehicle_record = Some(body);
             (r, seat.output_names())
         }
+        _ => (body, quarter.output_names()),
     };
     let mut names: Vec<&str> = names.to_vec();
     if scenario.suspension.uses_mr_damper() {
         names.extend(["voltage", "desired_force"]);
     }
+    let mut result = finish(scenario, record, names.iter().map(|s| (*s).to_string()).collect());
+    result.vehicle_record = vehicle_record;
+    Ok(result)
+}
+
+/// The result of a run: the metrics of the signals `names` of `record`.
+fn finish(scenario: &Scenario, record: Record, names: Vec<String>) -> ScenarioResult {
     let mut metrics = BTreeMap::new();
     for name in &names {
         if let Some(c) = record.column(name) {
-            metrics.insert((*name).to_string(), Metrics::of(c));
+            metrics.insert(name.clone(), Metrics::of(c));
         }
     }
-    Ok(ScenarioResult {
-        scenario: scenario.clone(),
-        metrics,
-        signals: names.iter().map(|s| (*s).to_string()).collect(),
-        record,
-    })
+    ScenarioResult { scenario: scenario.clone(), metrics, signals: names, record, vehicle_record: None }
 }
 
 #[cfg(test)]

@@ -1,41 +1,23 @@
 //! The subcommands. Each lives in its own module with `Args` and `run`; register new ones
 //! here (a variant and a dispatch arm).
 
-use std::path::{Path, PathBuf};
-
 use clap::Subcommand;
 
 use crate::error::CliError;
 
 pub mod chebyshev;
+pub mod comfort;
 pub mod damper;
 pub mod evaluate;
 pub mod identify;
+pub mod plot;
 pub mod reproduce;
 pub mod rig;
+pub mod road;
 pub mod simulate;
 pub mod track;
 pub mod train;
 pub mod validate;
-
-/// The repository this binary was built from: its shipped fixtures (networks, the Dyke
-/// record) are the defaults of the commands that read them. Only the CLI and the xtask know
-/// where the repository keeps its files; the libraries take every path as an argument.
-pub fn repository_root() -> PathBuf {
-    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    crate_dir.parent().and_then(Path::parent).unwrap_or(crate_dir).to_path_buf()
-}
-
-/// The shipped networks' folder, `fixtures/networks/` of the repository.
-pub fn shipped_networks_dir() -> PathBuf {
-    repository_root().join("fixtures/networks")
-}
-
-/// The Dyke 1996 record shipped in `fixtures/data/dyke-1996/`, when present.
-pub fn shipped_dyke_record() -> Option<PathBuf> {
-    let p = repository_root().join("fixtures/data/dyke-1996/ranran_50_converted.csv");
-    p.exists().then_some(p)
-}
 
 /// The subcommands of `mrdamp`.
 #[derive(Debug, Subcommand)]
@@ -56,6 +38,12 @@ pub enum Command {
     Rig(rig::Args),
     /// Force tracking (thesis §5.7.5, Fig 5.22): each damper controller on the virtual rig.
     Track(track::Args),
+    /// An ISO 8608 road profile (n in cycles/m) as the t,x series seen at a speed.
+    Road(road::Args),
+    /// ISO 2631-1 comfort values (Wk/Wd/Wf a_w, VDV, MTVV, crest factor) of a CSV column.
+    Comfort(comfort::Args),
+    /// Plot any CSV file mrdamp writes: time series, PSDs or loops, as SVG or PNG.
+    Plot(plot::Args),
     /// Train a NARX network (direct/inverse FNN/RNN, thesis §5.4–5.5) on a CSV record.
     Train(train::Args),
     /// Free-run and one-step errors of a network on a Table 5.2 set or a CSV record.
@@ -73,6 +61,9 @@ pub fn dispatch(command: Command) -> Result<(), CliError> {
         Command::Reproduce(a) => reproduce::run(a),
         Command::Rig(a) => rig::run(a),
         Command::Track(a) => track::run(a),
+        Command::Road(a) => road::run(a),
+        Command::Comfort(a) => comfort::run(a),
+        Command::Plot(a) => plot::run(a),
         Command::Train(a) => train::run(a),
         Command::Validate(a) => validate::run(a),
     }

@@ -3,34 +3,43 @@
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_scenario::{self as scenario, PlantKind};
+use mrdamp_road::{BumpParams, RoadSpec, SampledProfile};
+use mrdamp_scenario::{self as scenario, MrDamper, PlantKind, Scenario, Suspension};
+use mrdamp_sim::SimConfig;
 
 use crate::error::CliError;
-use crate::output::{OutputFormat, print_json, write_atomic};
+use crate::output::{OutFile, OutputFormat, print_json};
+
+mod car;
+mod smc_flags;
 
 /// Arguments of `mrdamp simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The plant: quarter-car or seat.
+    /// The plant: quarter-car, seat, half-car or full-car.
     #[arg(long, value_parser = PlantKind::NAMES.to_vec())]
     pub plant: String,
-    /// The road: bump, random, band-limited, or csv:PATH (a t,x profile in s and m).
+    /// The road: bump, random, band-limited, csv:PATH (a t,x profile in s and m), or
+    /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`).
     #[arg(long)]
     pub road: String,
-    /// Vehicle speed (m/s) for bump (default 0.856) and random (default 20).
+    /// Vehicle speed (m/s) for bump (default 0.856), random and iso8608 (default 20); for the
+    /// half and full car on other roads, the forward speed that delays the rear wheels (default 20).
     #[arg(long)]
     pub speed: Option<f64>,
-    /// Seed of the random and band-limited roads.
+    /// Seed of the random, band-limited and iso8608 roads.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// The plant's own suspension: passive, mr-passive, or SYSTEM+DAMPER with SYSTEM one of
-    /// smc, skyhook, groundhook, hybrid and DAMPER one of cs, hsf, sfm, inverse-rnn.
+    /// smc, skyhook, groundhook, hybrid (per corner on a car) or modal-skyhook (cars only) and
+    /// DAMPER one of cs, hsf, sfm, inverse-rnn.
     #[arg(long)]
     pub suspension: String,
     /// For the seat: the suspension of the quarter car beneath it (default passive).
     #[arg(long)]
     pub base: Option<String>,
-    /// The inverse network for `…+inverse-rnn` (default: the shipped fixtures/networks/inverse-rnn.json).
+    /// The inverse network for `…+inverse-rnn`: a network file (JSON), trained at --dt
+    /// (default: the shipped inverse-rnn, built into the binary).
     #[arg(long)]
     pub network: Option<PathBuf>,
     /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
@@ -47,7 +56,7 @@ pub struct Args {
         long,
         default_value = "table",
         value_parser = OutputFormat::parser(
-            "One JSON object `{\"scenario\", \"metrics\"}`",
+            "One JSON object `{\"scenario\", \"metrics\", \"comfort\"}` (comfort: ISO 2631-1 Wk a_w, VDV)",
             "A human-readable table",
         )
     )]
@@ -60,43 +69,134 @@ pub struct Args {
     /// Table 4.1.
     #[arg(long)]
     pub damper_params: Option<PathBuf>,
+    /// The sliding mode's settings (`--smc-lambda`, …; Table 6.2 by default).
+    #[command(flatten)]
+    pub smc: smc_flags::SmcFlags,
+    /// For --plant half-car|full-car: the vehicle's parameters from a file (the form of
+    /// fixtures/vehicles/sedan.json) instead of the shipped sedan.
+    #[arg(long)]
+    pub vehicle_params: Option<PathBuf>,
 }
 
 const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
 
-impl Args {
-    /// The settings of the run (everything but the output flags).
-    fn settings(&self) -> scenario::SimulateArgs {
-        scenario::SimulateArgs {
-            plant: self.plant.clone(),
-            road: self.road.clone(),
-            speed: self.speed,
-            seed: self.seed,
-            suspension: self.suspension.clone(),
-            base: self.base.clone(),
-            network: self.network.clone(),
-            duration: self.duration,
-            dt: self.dt,
-            substeps: self.substeps,
-            damper_params: self.damper_params.clone(),
+fn parse<T: std::str::FromStr<Err = mrdamp_core::Error>>(flag: &str, s: &str) -> Result<T, CliError> {
+    s.parse().map_err(|e: mrdamp_core::Error| match e {
+        mrdamp_core::Error::InvalidParameter { value, expected, .. } => {
+            CliError::usage(flag, value, expected)
         }
+        other => CliError::from_core(other, FLAGS),
+    })
+}
+
+/// Resolves the road and the duration from the flags.
+fn road_and_duration(a: &Args) -> Result<(RoadSpec, f64), CliError> {
+    let speed_only_for = |kind: &str| -> Result<(), CliError> {
+        match a.speed {
+            Some(s) if !a.plant.parse().is_ok_and(car::is_car) => Err(CliError::usage(
+                "--speed",
+                s,
+                format!("applies only to --road bump|random|iso8608:…, not {kind}"),
+            )),
+            _ => Ok(()),
+        }
+    };
+    let check_duration = |d: f64| -> Result<f64, CliError> {
+        if d.is_finite() && d > 0.0 {
+            Ok(d)
+        } else {
+            Err(CliError::usage("--duration", d, "must be finite and > 0 (s)"))
+        }
+    };
+    if let Some(path) = a.road.strip_prefix("csv:") {
+        speed_only_for("csv")?;
+        let profile = SampledProfile::from_csv(path).map_err(|e| CliError::from_core(e, FLAGS))?;
+        let length = profile.times().last().copied().unwrap_or(0.0);
+        let d = match a.duration {
+            Some(d) => check_duration(d)?,
+            None => length,
+        };
+        if d > length + 1e-12 {
+            return Err(CliError::usage(
+                "--duration",
+                d,
+                format!("must be within (0, {length}] s, the profile's length"),
+            ));
+        }
+        return Ok((RoadSpec::Csv { path: path.into() }, d));
+    }
+    if let Some(text) = a.road.strip_prefix("iso8608:") {
+        return super::road::iso8608_spec(text, a.seed, a.speed, a.duration);
+    }
+    match a.road.as_str() {
+        "bump" => Ok((
+            RoadSpec::Bump { speed: a.speed.unwrap_or(BumpParams::THESIS_SPEED) },
+            check_duration(a.duration.unwrap_or(5.0))?,
+        )),
+        "random" => {
+            let d = check_duration(a.duration.unwrap_or(10.0))?;
+            Ok((RoadSpec::Random { seed: a.seed, speed: a.speed.unwrap_or(20.0), duration: d }, d))
+        }
+        "band-limited" => {
+            speed_only_for("band-limited")?;
+            let d = check_duration(a.duration.unwrap_or(10.0))?;
+            Ok((RoadSpec::BandLimited { seed: a.seed, f_max: 3.0, peak: 0.02, duration: d }, d))
+        }
+        other => Err(CliError::usage(
+            "--road",
+            other,
+            "must be one of bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…",
+        )),
     }
 }
 
 /// Runs `mrdamp simulate`.
 pub fn run(a: Args) -> Result<(), CliError> {
-    let network = super::shipped_networks_dir().join("inverse-rnn.json");
-    let scenario = scenario::resolve(&a.settings(), &network).map_err(|e| CliError::from_core(e, FLAGS))?;
-    let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
+    let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
+    let plant: PlantKind = parse("--plant", &a.plant)?;
+    let suspension: Suspension = parse("--suspension", &a.suspension)?;
+    let base: Option<Suspension> = a.base.as_deref().map(|b| parse("--base", b)).transpose()?;
+    if plant != PlantKind::Seat
+        && let Some(b) = &a.base
+    {
+        return Err(CliError::usage("--base", b, "applies only to --plant seat"));
+    }
+    let (road, duration) = road_and_duration(&a)?;
+    let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
+    sim.validate().map_err(|e| CliError::from_core(e, FLAGS))?;
+    let mut scenario = Scenario::new(plant, road, suspension, base, sim);
+    if scenario.uses_network() {
+        let (network, _) = crate::shipped::inverse_network("--network", a.network.as_deref(), a.dt)?;
+        scenario = scenario.with_network(network);
+    } else if let Some(p) = &a.network {
+        return Err(CliError::usage("--network", p.display(), "applies only to a …+inverse-rnn suspension"));
+    }
+    scenario.sliding_mode = a.smc.for_run(suspension, base)?;
+    car::configure(&a, plant, suspension, &mut scenario)?;
+    if let Some(p) = &a.damper_params {
+        let model = mrdamp_bouc_wen::ParametricModel::load(p)
+            .map_err(|e| CliError::Usage(format!("--damper-params {}: {e}", p.display())))?;
+        if scenario.mr_damper.is_none() {
+            return Err(CliError::usage(
+                "--damper-params",
+                p.display(),
+                "applies only to a suspension with an MR damper (not passive)",
+            ));
+        }
+        scenario.mr_damper = Some(MrDamper::from_model(model));
+    }
     let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, FLAGS))?;
 
-    if let Some(path) = &a.out {
+    if let Some(out) = &out {
         let cols: Vec<&str> = result.signals.iter().map(String::as_str).collect();
-        write_atomic(path, |w| result.record.write_csv(w, &cols))?;
+        out.write(|w| result.record.write_csv(w, &cols))?;
     }
     match a.format {
         OutputFormat::Json => {
-            print_json(&serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics }))
+            let comfort = super::comfort::simulate_comfort(&result.record, result.vehicle_record.as_ref());
+            print_json(
+                &serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort }),
+            )
         }
         OutputFormat::Table => {
             let mut t = Table::new();

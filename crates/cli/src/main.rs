@@ -5,7 +5,6 @@
 mod output;
 mod cmd;
 mod error;
-mod shipped;
 
 use std::process::ExitCode;
 

@@ -2,8 +2,6 @@
 //! on the random road with skyhook + continuous-state control, resolved from `mrdamp
 //! simulate`'s settings and run, exactly what `mrdamp.simulate(plant="quarter-car",
 //! road="random", suspension="skyhook+cs")` does before it converts the result to Python.
-use std::path::Path;
-
 use criterion::{Criterion, criterion_group, criterion_main};
 use mrdamp_scenario::{SimulateArgs, resolve, run};
 
@@ -12,7 +10,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("scenario");
     g.sample_size(20);
     g.bench_function("quarter_car_random_skyhook_cs_10s", |b| {
-        b.iter(|| resolve(&args, Path::new("unused.json")).and_then(|s| run(&s)).map(|r| r.record.len()))
+        b.iter(|| resolve(&args).and_then(|s| run(&s)).map(|r| r.record.len()))
     });
     g.finish();
 }

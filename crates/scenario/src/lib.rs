@@ -1,9 +1,12 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+mod comfort;
 mod dispatch;
 mod network;
 mod resolve;
+mod scenario_file;
+pub mod shipped;
 mod suspension;
 mod vehicle;
 
@@ -18,10 +21,16 @@ use mrdamp_signal::Metrics;
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
+pub use comfort::RunComfort;
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
-pub use resolve::{SimulateArgs, resolve, resolve_road};
+pub use resolve::{
+    DEFAULT_DT, DEFAULT_SEED, DEFAULT_SUBSTEPS, SIMULATE_FLAGS, SimulateArgs, SmcArgs, check_iso8608_drive,
+    is_car, resolve, resolve_onto, resolve_road,
+};
+pub use scenario_file::{read_scenario, scenario_from_toml, scenario_to_toml};
+pub use shipped::ShippedNetwork;
 pub use suspension::{DamperKind, Suspension, SystemKind};
 pub use vehicle::{
     CarSetup, DEFAULT_SPEED, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner,
@@ -45,6 +54,16 @@ pub enum PlantKind {
 impl PlantKind {
     /// The command-line names.
     pub const NAMES: &'static [&'static str] = &["quarter-car", "seat", "half-car", "full-car"];
+
+    /// Its command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::QuarterCar => "quarter-car",
+            Self::Seat => "seat",
+            Self::HalfCar => "half-car",
+            Self::FullCar => "full-car",
+        }
+    }
 }
 
 impl FromStr for PlantKind {
@@ -60,8 +79,10 @@ impl FromStr for PlantKind {
     }
 }
 
-/// Everything that defines a run. Serialised as the `scenario` of `mrdamp simulate --format json`.
+/// Everything that defines a run. Serialised as the `scenario` of `mrdamp simulate --format
+/// json` and as a scenario file (TOML, [`scenario_to_toml`]); unknown keys are rejected.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// The plant.
     pub plant: PlantKind,

@@ -12,7 +12,8 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 ///
 /// Serialised as one string: a file's path as given, or an in-memory network's name (e.g.
 /// `inverse-rnn (shipped)`), so that the scenario JSON never shows where a program was built.
-/// Deserialised, a string is always a file's path.
+/// Deserialised, `NAME (shipped)` is that shipped network ([`crate::ShippedNetwork`]) and any
+/// other string a file's path, so that a scenario written out reads back as the same run.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum NetworkSource {
     /// A network file (JSON), read when the scenario runs.
@@ -87,6 +88,17 @@ impl Serialize for NetworkSource {
 
 impl<'de> Deserialize<'de> for NetworkSource {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        PathBuf::deserialize(d).map(Self::File)
+        let text = String::deserialize(d)?;
+        if let Some(shipped) = crate::ShippedNetwork::labelled(&text) {
+            return Ok(shipped.source());
+        }
+        if let Some(name) = text.strip_suffix(" (shipped)") {
+            let names: Vec<&str> = crate::shipped::NETWORKS.iter().map(|n| n.name).collect();
+            return Err(serde::de::Error::custom(format!(
+                "no shipped network `{name}` (one of {})",
+                names.join(", ")
+            )));
+        }
+        Ok(Self::File(PathBuf::from(text)))
     }
 }

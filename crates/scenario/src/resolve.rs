@@ -1,212 +1,369 @@
 //! The settings of `mrdamp simulate` by flag name, and their resolution into a [`Scenario`]:
 //! written once here for the CLI and the Python package, so that both accept the same names,
-//! apply the same defaults and reject bad input with the same message.
+//! apply the same defaults and reject bad input with the same message (the field of every
+//! [`Error::InvalidParameter`] is the flag, `--road`, `--duration`, …).
+//!
+//! A run is resolved from the settings alone ([`resolve`]) or onto a base scenario
+//! ([`resolve_onto`], `mrdamp simulate --scenario FILE.toml`): every setting left out keeps
+//! the base's value, every one given overrides it. The resolution is a sequence of small
+//! steps in the CLI's order of checks (plant and suspensions, road and duration, engine,
+//! network, sliding mode, vehicle, damper parameters); a new setting is one more field of
+//! [`SimulateArgs`] and one more step.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use mrdamp_core::Error;
-use mrdamp_road::{BumpParams, RoadSpec, SampledProfile};
+use mrdamp_plants::VehicleParams;
 use mrdamp_sim::SimConfig;
 
-use crate::{MrDamper, PlantKind, Scenario, Suspension};
+use crate::{
+    MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, road_speed, shipped,
+};
 
-/// The settings of one run by the names of `mrdamp simulate`'s flags, before resolution.
-/// [`SimulateArgs::new`] gives the flags' defaults.
-#[derive(Clone, Debug, PartialEq)]
+mod road;
+
+pub use road::{check_iso8608_drive, resolve_road};
+
+/// The default `--seed` of the random, band-limited and ISO 8608 roads.
+pub const DEFAULT_SEED: u64 = 1;
+/// The default `--dt`, the controller sample interval (s).
+pub const DEFAULT_DT: f64 = 1e-3;
+/// The default `--substeps`, RK4 sub-steps per sample.
+pub const DEFAULT_SUBSTEPS: usize = 10;
+
+/// The settings of one run by the names of `mrdamp simulate`'s flags, before resolution;
+/// `None` is a flag left out (its default, or the base scenario's value). `Default` leaves
+/// every flag out.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct SimulateArgs {
-    /// `quarter-car` or `seat`.
-    pub plant: String,
-    /// `bump`, `random`, `band-limited` or `csv:PATH` (a `t,x` profile in s and m).
-    pub road: String,
-    /// Vehicle speed (m/s) for bump (default 0.856) and random (default 20).
+    /// `quarter-car`, `seat`, `half-car` or `full-car` (required without a base).
+    pub plant: Option<String>,
+    /// `bump`, `random`, `band-limited`, `csv:PATH` (a `t,x` profile in s and m),
+    /// `iso8608:CLASS` or `iso8608:gd=G,w=W[,…]` (required without a base). Given with a
+    /// base, it replaces the base's road, with `speed`, `seed` and `duration` from these
+    /// settings or the road's defaults.
+    pub road: Option<String>,
+    /// Vehicle speed (m/s) for bump (default 0.856), random and iso8608 (default 20); for the
+    /// half and full car on other roads, the forward speed that delays the rear wheels.
     pub speed: Option<f64>,
-    /// Seed of the random and band-limited roads (default 1).
-    pub seed: u64,
-    /// `passive`, `mr-passive` or `SYSTEM+DAMPER` (see [`Suspension`]).
-    pub suspension: String,
+    /// Seed of the random, band-limited and iso8608 roads (default [`DEFAULT_SEED`]).
+    pub seed: Option<u64>,
+    /// `passive`, `mr-passive` or `SYSTEM+DAMPER` (see [`Suspension`]; required without a base).
+    pub suspension: Option<String>,
     /// For the seat: the suspension of the quarter car beneath it (default passive).
     pub base: Option<String>,
-    /// The inverse network for `…+inverse-rnn` (default: the one passed to [`resolve`]).
+    /// The inverse network file for `…+inverse-rnn` (default: the shipped `inverse-rnn`).
     pub network: Option<PathBuf>,
-    /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
+    /// Simulated time (s); default 5 (bump), 10 (random, band-limited, iso8608), the
+    /// profile's length (csv).
     pub duration: Option<f64>,
-    /// Controller sample interval (s), default 1 ms.
-    pub dt: f64,
-    /// RK4 sub-steps per sample (default 10).
-    pub substeps: usize,
+    /// Controller sample interval (s), default [`DEFAULT_DT`].
+    pub dt: Option<f64>,
+    /// RK4 sub-steps per sample, default [`DEFAULT_SUBSTEPS`].
+    pub substeps: Option<usize>,
     /// A parameter file (`{"model", "parameters"}`) for the MR damper instead of Table 4.1.
     pub damper_params: Option<PathBuf>,
+    /// The sliding mode's settings (`--smc-*`), each left out keeping Table 6.2's (or the
+    /// base's) value.
+    pub smc: SmcArgs,
+    /// For the half and full car: a vehicle parameter file instead of the shipped sedan.
+    pub vehicle_params: Option<PathBuf>,
 }
 
 impl SimulateArgs {
-    /// The settings with every optional flag at its default.
+    /// The settings of a run of `plant` on `road` with `suspension`, every other flag left out.
     pub fn new(plant: impl Into<String>, road: impl Into<String>, suspension: impl Into<String>) -> Self {
         Self {
-            plant: plant.into(),
-            road: road.into(),
-            speed: None,
-            seed: 1,
-            suspension: suspension.into(),
-            base: None,
-            network: None,
-            duration: None,
-            dt: 1e-3,
-            substeps: 10,
-            damper_params: None,
+            plant: Some(plant.into()),
+            road: Some(road.into()),
+            suspension: Some(suspension.into()),
+            ..Self::default()
         }
     }
 }
 
+/// The `--smc-*` settings of the sliding mode ([`SlidingModeSettings`]); `None` keeps the
+/// value of Table 6.2 (or of the base scenario).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SmcArgs {
+    /// `--smc-lambda`: sliding-surface slope λ (1/s), ≥ 0.
+    pub lambda: Option<f64>,
+    /// `--smc-mu`: mass-uncertainty bound μ, ≥ 1.
+    pub mu: Option<f64>,
+    /// `--smc-phi`: reaching-condition constant φ (m/s²), ≥ 0.
+    pub phi: Option<f64>,
+    /// `--smc-boundary`: boundary-layer width Φ (m/s), > 0.
+    pub boundary: Option<f64>,
+    /// `--smc-c-ref`: reference skyhook damping c_s,ref (N·s/m), > 0.
+    pub c_ref: Option<f64>,
+    /// `--smc-k-ref`: reference stiffness k_s,ref (N/m), > 0.
+    pub k_ref: Option<f64>,
+    /// `--smc-m0`: nominal body mass m_b0 (kg), > 0.
+    pub m_0: Option<f64>,
+    /// `--smc-m-ref`: reference-model mass m_b,ref (kg), > 0.
+    pub m_ref: Option<f64>,
+}
+
+impl SmcArgs {
+    /// Whether any setting is given.
+    pub fn any(&self) -> bool {
+        self.fields().iter().any(|(_, v)| v.is_some())
+    }
+
+    /// The flag and value of each setting, in the order of [`SlidingModeSettings`].
+    fn fields(&self) -> [(&'static str, Option<f64>); 8] {
+        [
+            ("--smc-lambda", self.lambda),
+            ("--smc-mu", self.mu),
+            ("--smc-phi", self.phi),
+            ("--smc-boundary", self.boundary),
+            ("--smc-c-ref", self.c_ref),
+            ("--smc-k-ref", self.k_ref),
+            ("--smc-m0", self.m_0),
+            ("--smc-m-ref", self.m_ref),
+        ]
+    }
+
+    /// `start` with the given settings replaced, validated.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the `--smc-*` flag and its range.
+    pub fn apply(&self, start: SlidingModeSettings) -> Result<SlidingModeSettings, Error> {
+        let mut s = start;
+        let slots = [
+            &mut s.lambda,
+            &mut s.mu,
+            &mut s.phi,
+            &mut s.boundary,
+            &mut s.c_ref,
+            &mut s.k_ref,
+            &mut s.m_0,
+            &mut s.m_ref,
+        ];
+        for ((_, value), slot) in self.fields().into_iter().zip(slots) {
+            if let Some(v) = value {
+                *slot = v;
+            }
+        }
+        s.validate().map_err(|e| match e {
+            Error::InvalidParameter { field, value, expected } => {
+                let flag = match field.as_str() {
+                    "m_0" => "--smc-m0".to_string(),
+                    other => format!("--smc-{}", other.replace('_', "-")),
+                };
+                Error::InvalidParameter { field: flag, value, expected }
+            }
+            other => other,
+        })?;
+        Ok(s)
+    }
+}
+
 /// The settings whose library errors name a flag of the same name (`dt` → `--dt`).
-const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
+pub const SIMULATE_FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
 
 /// An error of the library with its field renamed to the flag (`dt` → `--dt`).
-fn flagged(e: Error) -> Error {
+pub(crate) fn flagged(e: Error) -> Error {
     match e {
-        Error::InvalidParameter { field, value, expected } if FLAGS.contains(&field.as_str()) => {
+        Error::InvalidParameter { field, value, expected } if SIMULATE_FLAGS.contains(&field.as_str()) => {
             Error::InvalidParameter { field: format!("--{field}"), value, expected }
         }
         other => other,
     }
 }
 
-fn parse<T: std::str::FromStr<Err = Error>>(flag: &str, s: &str) -> Result<T, Error> {
+/// `s` parsed, a bad value reported under `flag`.
+pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(flag: &str, s: &str) -> Result<T, Error> {
     s.parse().map_err(|e: Error| match e {
         Error::InvalidParameter { value, expected, .. } => Error::invalid(flag, value, expected),
         other => flagged(other),
     })
 }
 
-/// The road and the duration (s) of the settings `road`, `speed`, `seed` and `duration`, with
-/// their defaults; as [`resolve`] does.
-///
-/// # Errors
-/// As [`resolve`], for those settings.
-pub fn resolve_road(a: &SimulateArgs) -> Result<(RoadSpec, f64), Error> {
-    let speed_only_for = |kind: &str| -> Result<(), Error> {
-        match a.speed {
-            Some(s) => {
-                Err(Error::invalid("--speed", s, format!("applies only to --road bump|random, not {kind}")))
-            }
-            None => Ok(()),
-        }
-    };
-    let check_duration = |d: f64| -> Result<f64, Error> {
-        if d.is_finite() && d > 0.0 {
-            Ok(d)
-        } else {
-            Err(Error::invalid("--duration", d, "must be finite and > 0 (s)"))
-        }
-    };
-    if let Some(path) = a.road.strip_prefix("csv:") {
-        speed_only_for("csv")?;
-        let profile = SampledProfile::from_csv(path).map_err(flagged)?;
-        let length = profile.times().last().copied().unwrap_or(0.0);
-        let d = match a.duration {
-            Some(d) => check_duration(d)?,
-            None => length,
-        };
-        if d > length + 1e-12 {
-            return Err(Error::invalid(
-                "--duration",
-                d,
-                format!("must be within (0, {length}] s, the profile's length"),
-            ));
-        }
-        return Ok((RoadSpec::Csv { path: path.into() }, d));
-    }
-    match a.road.as_str() {
-        "bump" => Ok((
-            RoadSpec::Bump { speed: a.speed.unwrap_or(BumpParams::THESIS_SPEED) },
-            check_duration(a.duration.unwrap_or(5.0))?,
-        )),
-        "random" => {
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::Random { seed: a.seed, speed: a.speed.unwrap_or(20.0), duration: d }, d))
-        }
-        "band-limited" => {
-            speed_only_for("band-limited")?;
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::BandLimited { seed: a.seed, f_max: 3.0, peak: 0.02, duration: d }, d))
-        }
-        other => Err(Error::invalid("--road", other, "must be one of bump, random, band-limited, csv:PATH")),
-    }
+/// True for the plants with corners (half and full car).
+pub fn is_car(plant: PlantKind) -> bool {
+    matches!(plant, PlantKind::HalfCar | PlantKind::FullCar)
 }
 
-/// The scenario of `mrdamp simulate`'s settings; `default_network` is the inverse network
-/// used when `a.network` is `None` (the caller knows where the shipped one lives).
+/// The scenario of `mrdamp simulate`'s settings `a`, with the flags' defaults.
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] whose field is the flag (`--road`, `--duration`, …) for a bad
-/// value; [`Error::Data`] for an unreadable or malformed file (`csv:PATH`, `--damper-params`,
-/// the message starting with the flag).
-pub fn resolve(a: &SimulateArgs, default_network: &Path) -> Result<Scenario, Error> {
-    let plant: PlantKind = parse("--plant", &a.plant)?;
-    let suspension: Suspension = parse("--suspension", &a.suspension)?;
-    let base: Option<Suspension> = a.base.as_deref().map(|b| parse("--base", b)).transpose()?;
-    if plant == PlantKind::QuarterCar
+/// or missing value; [`Error::Data`] for an unreadable or malformed file (`csv:PATH`,
+/// `--damper-params`, `--vehicle-params`, the message starting with the flag).
+pub fn resolve(a: &SimulateArgs) -> Result<Scenario, Error> {
+    resolve_with(a, None)
+}
+
+/// The scenario `base` with the settings given in `a` overriding it (`mrdamp simulate
+/// --scenario FILE.toml`); with every setting left out, `base` itself. `base` is taken as
+/// valid (`crate::read_scenario` checks a file's).
+///
+/// # Errors
+/// As [`resolve`], for the settings given.
+pub fn resolve_onto(base: &Scenario, a: &SimulateArgs) -> Result<Scenario, Error> {
+    resolve_with(a, Some(base))
+}
+
+/// A required setting: given, else the base's, else an error naming the flag.
+fn required<T>(flag: &str, given: Option<Result<T, Error>>, base: Option<T>) -> Result<T, Error> {
+    match (given, base) {
+        (Some(v), _) => v,
+        (None, Some(b)) => Ok(b),
+        (None, None) => {
+            Err(Error::invalid(flag, "(none)", "is required (or a base scenario, --scenario FILE)"))
+        }
+    }
+}
+
+fn resolve_with(a: &SimulateArgs, base: Option<&Scenario>) -> Result<Scenario, Error> {
+    let plant: PlantKind =
+        required("--plant", a.plant.as_deref().map(|p| parse("--plant", p)), base.map(|b| b.plant))?;
+    let suspension: Suspension = required(
+        "--suspension",
+        a.suspension.as_deref().map(|s| parse("--suspension", s)),
+        base.map(|b| b.suspension),
+    )?;
+    let seat_base: Option<Suspension> = match &a.base {
+        Some(b) => Some(parse("--base", b)?),
+        None => base.and_then(|b| b.base),
+    };
+    if plant != PlantKind::Seat
         && let Some(b) = &a.base
     {
         return Err(Error::invalid("--base", b, "applies only to --plant seat"));
     }
-    let (road, duration) = resolve_road(a)?;
-    let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
+    let (road, duration) = road::road_and_duration(a, plant, base)?;
+    let start = base.map_or_else(SimConfig::default, |b| b.sim);
+    let sim = SimConfig {
+        dt: a.dt.unwrap_or(base.map_or(DEFAULT_DT, |b| b.sim.dt)),
+        substeps: a.substeps.unwrap_or(base.map_or(DEFAULT_SUBSTEPS, |b| b.sim.substeps)),
+        duration,
+        ..start
+    };
     sim.validate().map_err(flagged)?;
-    let network = a.network.clone().unwrap_or_else(|| default_network.to_path_buf());
-    let mut scenario = Scenario::new(plant, road, suspension, base, sim).with_network(network);
-    if let Some(p) = &a.damper_params {
-        let model = mrdamp_bouc_wen::ParametricModel::load(p)
-            .map_err(|e| Error::data(format!("--damper-params {}", p.display()), e.to_string()))?;
-        if scenario.mr_damper.is_none() {
+    let mut scenario = Scenario::new(plant, road, suspension, seat_base, sim);
+    if let Some(b) = base {
+        inherit(&mut scenario, b);
+    }
+    network(&mut scenario, a, base)?;
+    sliding_mode(&mut scenario, a)?;
+    vehicle(&mut scenario, a, base)?;
+    damper_params(&mut scenario, a)?;
+    Ok(scenario)
+}
+
+/// Keeps what the base says beyond the flags (plant parameters, the damper, the sliding
+/// mode, the vehicle) wherever it still applies to the resolved plant and suspensions.
+fn inherit(s: &mut Scenario, base: &Scenario) {
+    s.quarter_car = base.quarter_car;
+    if s.seat.is_some() && base.seat.is_some() {
+        s.seat = base.seat;
+    }
+    if s.mr_damper.is_some() && base.mr_damper.is_some() {
+        s.mr_damper = base.mr_damper;
+    }
+    s.sliding_mode = base.sliding_mode;
+    if let (Some(v), Some(b)) = (s.vehicle.as_mut(), base.vehicle.as_ref()) {
+        v.params = b.params.clone();
+    }
+}
+
+/// The inverse network: `--network`, else the base's, else the shipped one; read and checked
+/// before any work. An error when one is given but no suspension uses it.
+fn network(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Result<(), Error> {
+    if s.uses_network() {
+        let (source, _) = match (&a.network, base.and_then(|b| b.network.clone())) {
+            (None, Some(from_base)) => shipped::checked_inverse("network", from_base, s.sim.dt)?,
+            (path, _) => shipped::inverse_network("--network", path.as_deref(), s.sim.dt)?,
+        };
+        s.network = Some(source);
+    } else if let Some(p) = &a.network {
+        return Err(Error::invalid("--network", p.display(), "applies only to a …+inverse-rnn suspension"));
+    }
+    Ok(())
+}
+
+/// The sliding mode's settings: the `--smc-*` flags over Table 6.2 (or the base's), an
+/// error when one is given but no suspension uses the sliding mode.
+fn sliding_mode(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
+    let smc = |x: Suspension| matches!(x, Suspension::Controlled(SystemKind::Smc, _));
+    if a.smc.any() && !(smc(s.suspension) || s.base.is_some_and(smc)) {
+        return Err(Error::invalid(
+            "--smc-*",
+            s.suspension,
+            "applies only when --suspension or --base is smc+DAMPER",
+        ));
+    }
+    s.sliding_mode = a.smc.apply(s.sliding_mode)?;
+    Ok(())
+}
+
+/// The flags that apply only to some plants, and the vehicle of a car: its parameters from
+/// `--vehicle-params` (or the base's) and, on a road without a speed of its own, the forward
+/// speed from `--speed` (or the base's, default [`crate::DEFAULT_SPEED`]).
+fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Result<(), Error> {
+    if !is_car(s.plant) {
+        if let Some(p) = &a.vehicle_params {
             return Err(Error::invalid(
-                "--damper-params",
+                "--vehicle-params",
                 p.display(),
-                "applies only to a suspension with an MR damper (not passive)",
+                "applies only to --plant half-car|full-car",
             ));
         }
-        scenario.mr_damper = Some(MrDamper::from_model(model));
+        if let Suspension::ModalSkyhook(_) = s.suspension {
+            return Err(Error::invalid(
+                "--suspension",
+                s.suspension,
+                "modal-skyhook applies only to --plant half-car|full-car",
+            ));
+        }
+        return Ok(());
     }
-    Ok(scenario)
+    if s.sliding_mode != SlidingModeSettings::table_6_2() {
+        // The cars' corners take the quarter-car presets scaled to each corner
+        // (`SlidingModeParams::corner`), not these settings: refuse rather than ignore them.
+        return Err(Error::invalid(
+            "--smc-*",
+            s.plant.name(),
+            "applies only to --plant quarter-car|seat; a car's sliding mode uses each corner's scaled preset",
+        ));
+    }
+    let own_speed = road_speed(&s.road).is_some();
+    let Some(vehicle) = s.vehicle.as_mut() else { return Ok(()) };
+    if let Some(p) = &a.vehicle_params {
+        vehicle.params = VehicleParams::load(p)
+            .map_err(|e| Error::data(format!("--vehicle-params {}", p.display()), e.to_string()))?;
+    }
+    if !own_speed {
+        if let Some(speed) = a.speed {
+            if !(speed.is_finite() && speed > 0.0) {
+                return Err(Error::invalid("--speed", speed, "must be finite and > 0 (m/s)"));
+            }
+            vehicle.speed = Some(speed);
+        } else if let Some(from_base) = base.and_then(|b| b.vehicle.as_ref()).and_then(|v| v.speed) {
+            vehicle.speed = Some(from_base);
+        }
+    }
+    Ok(())
+}
+
+/// `--damper-params`: the MR damper's model and parameters from a file.
+fn damper_params(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
+    let Some(p) = &a.damper_params else { return Ok(()) };
+    let model = mrdamp_bouc_wen::ParametricModel::load(p)
+        .map_err(|e| Error::data(format!("--damper-params {}", p.display()), e.to_string()))?;
+    if s.mr_damper.is_none() {
+        return Err(Error::invalid(
+            "--damper-params",
+            p.display(),
+            "applies only to a suspension with an MR damper (not passive)",
+        ));
+    }
+    s.mr_damper = Some(MrDamper::from_model(model));
+    Ok(())
 }
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
-mod tests {
-    use super::*;
-
-    fn message(a: &SimulateArgs) -> String {
-        resolve(a, Path::new("net.json")).unwrap_err().to_string()
-    }
-
-    #[test]
-    fn defaults_are_the_flags_defaults() {
-        let s =
-            resolve(&SimulateArgs::new("quarter-car", "random", "skyhook+cs"), Path::new("n.json")).unwrap();
-        assert_eq!(s.road, RoadSpec::Random { seed: 1, speed: 20.0, duration: 10.0 });
-        assert_eq!((s.sim.dt, s.sim.substeps, s.sim.duration), (1e-3, 10, 10.0));
-        assert_eq!(s.network, None, "no network for a suspension that does not use it");
-        let s = resolve(&SimulateArgs::new("seat", "bump", "smc+inverse-rnn"), Path::new("n.json")).unwrap();
-        assert_eq!(s.network.as_deref(), Some(Path::new("n.json")));
-        assert_eq!(s.base, Some(Suspension::Passive));
-        assert_eq!(s.sim.duration, 5.0);
-    }
-
-    #[test]
-    fn bad_input_names_the_flag() {
-        let a = SimulateArgs::new("quarter-car", "bump", "passive");
-        assert!(
-            message(&SimulateArgs { suspension: "sky".into(), ..a.clone() })
-                .starts_with("--suspension = sky:")
-        );
-        assert!(message(&SimulateArgs { plant: "bus".into(), ..a.clone() }).starts_with("--plant = bus:"));
-        assert_eq!(
-            message(&SimulateArgs { duration: Some(-1.0), ..a.clone() }),
-            "--duration = -1: must be finite and > 0 (s)"
-        );
-        assert!(message(&SimulateArgs { dt: 0.0, ..a.clone() }).starts_with("--dt = 0:"));
-        assert!(message(&SimulateArgs { base: Some("passive".into()), ..a.clone() }).starts_with("--base"));
-        let missing = PathBuf::from("/nonexistent/params.json");
-        let m = message(&SimulateArgs { damper_params: Some(missing), suspension: "mr-passive".into(), ..a });
-        assert!(m.starts_with("--damper-params /nonexistent/params.json: "), "{m}");
-    }
-}
+mod tests;

@@ -1,11 +1,10 @@
-//! `mrdamp comfort`: ISO 2631-1 evaluation values of an acceleration column of a CSV file,
-//! and the `comfort` object of `mrdamp simulate --format json`.
+//! `mrdamp comfort`: ISO 2631-1 evaluation values of an acceleration column of a CSV file
+//! (the `comfort` object of `mrdamp simulate --format json` is `ScenarioResult::comfort`).
 
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_comfort::{ComfortMetrics, WeightedSummary, Weighting};
-use mrdamp_sim::Record;
+use mrdamp_comfort::{ComfortMetrics, Weighting};
 
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json};
@@ -67,29 +66,5 @@ pub fn run(a: Args) -> Result<(), CliError> {
             outln!("{t}");
             Ok(())
         }
-    }
-}
-
-/// Wk `a_w` and VDV of `column` of `record`, or `None` when it has no such column.
-fn summary(record: &Record, column: &str) -> Result<Option<WeightedSummary>, mrdamp_core::Error> {
-    record.column(column).map(|c| WeightedSummary::of(c, record.dt, Weighting::Wk)).transpose()
-}
-
-/// The `comfort` object of `simulate --format json`: Wk-weighted `a_w` (m/s²) and VDV
-/// (m/s^1.75) of the body acceleration (from `vehicle`, the quarter car beneath a seat, when
-/// given) and of the seat acceleration where there is a seat; `null` when the sample
-/// interval is too coarse for the weighting (`dt` > 2.5 ms).
-pub fn simulate_comfort(record: &Record, vehicle: Option<&Record>) -> serde_json::Value {
-    let body = summary(vehicle.unwrap_or(record), "body_acceleration");
-    let seat = summary(record, "seat_acceleration");
-    match (body, seat) {
-        (Ok(body), Ok(seat)) => {
-            let mut v = serde_json::json!({ "weighting": "wk", "body": body });
-            if let Some(s) = seat {
-                v["seat"] = serde_json::json!(s);
-            }
-            v
-        }
-        _ => serde_json::Value::Null,
     }
 }

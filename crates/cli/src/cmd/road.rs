@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use mrdamp_core::Road;
-use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, RoadSpec, Side};
+use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, Side};
 
 use crate::error::CliError;
 use crate::output::{OutFile, print_json};
@@ -44,33 +44,6 @@ fn profile(flag: &str, text: &str) -> Result<Iso8608Profile, CliError> {
     text.parse().map_err(|e| CliError::usage(flag, format!("iso8608:{text}"), e))
 }
 
-/// Checks that `speed` (m/s) and `duration` (s) are positive and stay within one period of
-/// the road.
-fn check_drive(p: &Iso8608Profile, speed: f64, duration: f64) -> Result<(), CliError> {
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(CliError::usage("--speed", speed, "must be finite and > 0 (m/s)"));
-    }
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(CliError::usage("--duration", duration, "must be finite and > 0 (s)"));
-    }
-    p.check_distance(speed * duration)
-        .map_err(|e| CliError::usage("--duration", duration, format!("with --speed {speed} m/s: {e}")))
-}
-
-/// The `simulate --road iso8608:TEXT` road and duration (default 10 s) at `speed` (default
-/// 20 m/s).
-pub fn iso8608_spec(
-    text: &str,
-    seed: u64,
-    speed: Option<f64>,
-    duration: Option<f64>,
-) -> Result<(RoadSpec, f64), CliError> {
-    let p = profile("--road", text)?;
-    let (speed, duration) = (speed.unwrap_or(20.0), duration.unwrap_or(10.0));
-    check_drive(&p, speed, duration)?;
-    Ok((RoadSpec::Iso8608 { profile: p, seed, speed }, duration))
-}
-
 /// Runs `mrdamp road`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
@@ -82,7 +55,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ));
     };
     let p = profile("--profile", text)?;
-    check_drive(&p, a.speed, a.duration)?;
+    mrdamp_scenario::check_iso8608_drive(&p, a.speed, a.duration).map_err(|e| CliError::from_core(e, &[]))?;
     if !(a.dt.is_finite() && a.dt > 0.0) {
         return Err(CliError::usage("--dt", a.dt, "must be finite and > 0 (s)"));
     }

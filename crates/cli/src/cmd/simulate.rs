@@ -1,40 +1,39 @@
-//! `mrdamp simulate`: one closed-loop run, its metrics, and optionally its time series.
+//! `mrdamp simulate`: one closed-loop run, its metrics, and optionally its time series. The
+//! flags become `mrdamp_scenario::SimulateArgs`, resolved by `mrdamp_scenario::resolve` (onto
+//! a `--scenario` file when given): the resolution the Python package shares.
 
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_road::{BumpParams, RoadSpec, SampledProfile};
-use mrdamp_scenario::{self as scenario, MrDamper, PlantKind, Scenario, Suspension};
-use mrdamp_sim::SimConfig;
+use mrdamp_scenario::{self as scenario, PlantKind, SimulateArgs};
 
 use crate::error::CliError;
-use crate::output::{OutFile, OutputFormat, print_json};
+use crate::output::{OutFile, OutputFormat, Staging, print_json};
 
-mod car;
 mod smc_flags;
 
 /// Arguments of `mrdamp simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The plant: quarter-car, seat, half-car or full-car.
-    #[arg(long, value_parser = PlantKind::NAMES.to_vec())]
-    pub plant: String,
+    #[arg(long, value_parser = PlantKind::NAMES.to_vec(), required_unless_present = "scenario")]
+    pub plant: Option<String>,
     /// The road: bump, random, band-limited, csv:PATH (a t,x profile in s and m), or
     /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`).
-    #[arg(long)]
-    pub road: String,
+    #[arg(long, required_unless_present = "scenario")]
+    pub road: Option<String>,
     /// Vehicle speed (m/s) for bump (default 0.856), random and iso8608 (default 20); for the
     /// half and full car on other roads, the forward speed that delays the rear wheels (default 20).
     #[arg(long)]
     pub speed: Option<f64>,
-    /// Seed of the random, band-limited and iso8608 roads.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// Seed of the random, band-limited and iso8608 roads [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// The plant's own suspension: passive, mr-passive, or SYSTEM+DAMPER with SYSTEM one of
     /// smc, skyhook, groundhook, hybrid (per corner on a car) or modal-skyhook (cars only) and
     /// DAMPER one of cs, hsf, sfm, inverse-rnn.
-    #[arg(long)]
-    pub suspension: String,
+    #[arg(long, required_unless_present = "scenario")]
+    pub suspension: Option<String>,
     /// For the seat: the suspension of the quarter car beneath it (default passive).
     #[arg(long)]
     pub base: Option<String>,
@@ -45,12 +44,12 @@ pub struct Args {
     /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
     #[arg(long)]
     pub duration: Option<f64>,
-    /// Controller sample interval (s).
-    #[arg(long, default_value_t = 1e-3)]
-    pub dt: f64,
-    /// RK4 sub-steps per sample.
-    #[arg(long, default_value_t = 10)]
-    pub substeps: usize,
+    /// Controller sample interval (s) [default: 0.001].
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// RK4 sub-steps per sample [default: 10].
+    #[arg(long)]
+    pub substeps: Option<usize>,
     /// Output format.
     #[arg(
         long,
@@ -76,124 +75,67 @@ pub struct Args {
     /// fixtures/vehicles/sedan.json) instead of the shipped sedan.
     #[arg(long)]
     pub vehicle_params: Option<PathBuf>,
+    /// Take every setting from a scenario file (TOML in the form of the JSON's `scenario`
+    /// object, as written by --save-scenario; or that JSON); the flags given override it.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Also write the run's scenario as TOML (rerun with --scenario FILE to the same bytes).
+    #[arg(long)]
+    pub save_scenario: Option<PathBuf>,
 }
 
-const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
-
-fn parse<T: std::str::FromStr<Err = mrdamp_core::Error>>(flag: &str, s: &str) -> Result<T, CliError> {
-    s.parse().map_err(|e: mrdamp_core::Error| match e {
-        mrdamp_core::Error::InvalidParameter { value, expected, .. } => {
-            CliError::usage(flag, value, expected)
+impl Args {
+    /// The settings of the run (everything but the outputs and the base scenario).
+    fn settings(&self) -> SimulateArgs {
+        SimulateArgs {
+            plant: self.plant.clone(),
+            road: self.road.clone(),
+            speed: self.speed,
+            seed: self.seed,
+            suspension: self.suspension.clone(),
+            base: self.base.clone(),
+            network: self.network.clone(),
+            duration: self.duration,
+            dt: self.dt,
+            substeps: self.substeps,
+            damper_params: self.damper_params.clone(),
+            smc: self.smc.settings(),
+            vehicle_params: self.vehicle_params.clone(),
         }
-        other => CliError::from_core(other, FLAGS),
-    })
-}
-
-/// Resolves the road and the duration from the flags.
-fn road_and_duration(a: &Args) -> Result<(RoadSpec, f64), CliError> {
-    let speed_only_for = |kind: &str| -> Result<(), CliError> {
-        match a.speed {
-            Some(s) if !a.plant.parse().is_ok_and(car::is_car) => Err(CliError::usage(
-                "--speed",
-                s,
-                format!("applies only to --road bump|random|iso8608:…, not {kind}"),
-            )),
-            _ => Ok(()),
-        }
-    };
-    let check_duration = |d: f64| -> Result<f64, CliError> {
-        if d.is_finite() && d > 0.0 {
-            Ok(d)
-        } else {
-            Err(CliError::usage("--duration", d, "must be finite and > 0 (s)"))
-        }
-    };
-    if let Some(path) = a.road.strip_prefix("csv:") {
-        speed_only_for("csv")?;
-        let profile = SampledProfile::from_csv(path).map_err(|e| CliError::from_core(e, FLAGS))?;
-        let length = profile.times().last().copied().unwrap_or(0.0);
-        let d = match a.duration {
-            Some(d) => check_duration(d)?,
-            None => length,
-        };
-        if d > length + 1e-12 {
-            return Err(CliError::usage(
-                "--duration",
-                d,
-                format!("must be within (0, {length}] s, the profile's length"),
-            ));
-        }
-        return Ok((RoadSpec::Csv { path: path.into() }, d));
-    }
-    if let Some(text) = a.road.strip_prefix("iso8608:") {
-        return super::road::iso8608_spec(text, a.seed, a.speed, a.duration);
-    }
-    match a.road.as_str() {
-        "bump" => Ok((
-            RoadSpec::Bump { speed: a.speed.unwrap_or(BumpParams::THESIS_SPEED) },
-            check_duration(a.duration.unwrap_or(5.0))?,
-        )),
-        "random" => {
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::Random { seed: a.seed, speed: a.speed.unwrap_or(20.0), duration: d }, d))
-        }
-        "band-limited" => {
-            speed_only_for("band-limited")?;
-            let d = check_duration(a.duration.unwrap_or(10.0))?;
-            Ok((RoadSpec::BandLimited { seed: a.seed, f_max: 3.0, peak: 0.02, duration: d }, d))
-        }
-        other => Err(CliError::usage(
-            "--road",
-            other,
-            "must be one of bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…",
-        )),
     }
 }
 
 /// Runs `mrdamp simulate`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
-    let plant: PlantKind = parse("--plant", &a.plant)?;
-    let suspension: Suspension = parse("--suspension", &a.suspension)?;
-    let base: Option<Suspension> = a.base.as_deref().map(|b| parse("--base", b)).transpose()?;
-    if plant != PlantKind::Seat
-        && let Some(b) = &a.base
-    {
-        return Err(CliError::usage("--base", b, "applies only to --plant seat"));
-    }
-    let (road, duration) = road_and_duration(&a)?;
-    let sim = SimConfig { dt: a.dt, substeps: a.substeps, duration, ..SimConfig::default() };
-    sim.validate().map_err(|e| CliError::from_core(e, FLAGS))?;
-    let mut scenario = Scenario::new(plant, road, suspension, base, sim);
-    if scenario.uses_network() {
-        let (network, _) = crate::shipped::inverse_network("--network", a.network.as_deref(), a.dt)?;
-        scenario = scenario.with_network(network);
-    } else if let Some(p) = &a.network {
-        return Err(CliError::usage("--network", p.display(), "applies only to a …+inverse-rnn suspension"));
-    }
-    scenario.sliding_mode = a.smc.for_run(suspension, base)?;
-    car::configure(&a, plant, suspension, &mut scenario)?;
-    if let Some(p) = &a.damper_params {
-        let model = mrdamp_bouc_wen::ParametricModel::load(p)
-            .map_err(|e| CliError::Usage(format!("--damper-params {}: {e}", p.display())))?;
-        if scenario.mr_damper.is_none() {
-            return Err(CliError::usage(
-                "--damper-params",
-                p.display(),
-                "applies only to a suspension with an MR damper (not passive)",
-            ));
+    let save = a.save_scenario.as_deref().map(|p| OutFile::check("--save-scenario", p)).transpose()?;
+    let settings = a.settings();
+    let scenario = match &a.scenario {
+        Some(path) => {
+            let base =
+                scenario::read_scenario(path).map_err(|e| CliError::Usage(format!("--scenario {e}")))?;
+            scenario::resolve_onto(&base, &settings)
         }
-        scenario.mr_damper = Some(MrDamper::from_model(model));
+        None => scenario::resolve(&settings),
     }
-    let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, FLAGS))?;
+    .map_err(|e| CliError::from_core(e, scenario::SIMULATE_FLAGS))?;
+    let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
+    let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, scenario::SIMULATE_FLAGS))?;
 
+    let mut staged = Staging::default();
     if let Some(out) = &out {
         let cols: Vec<&str> = result.signals.iter().map(String::as_str).collect();
-        out.write(|w| result.record.write_csv(w, &cols))?;
+        staged.file(out, |w| result.record.write_csv(w, &cols))?;
     }
+    if let Some(save) = &save {
+        let text =
+            scenario::scenario_to_toml(&result.scenario).map_err(|e| CliError::Usage(e.to_string()))?;
+        staged.file(save, |w| w.write_all(text.as_bytes()))?;
+    }
+    staged.commit()?;
     match a.format {
         OutputFormat::Json => {
-            let comfort = super::comfort::simulate_comfort(&result.record, result.vehicle_record.as_ref());
+            let comfort = result.comfort();
             print_json(
                 &serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort }),
             )
@@ -212,11 +154,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 }
             }
             let base = result.scenario.base.map(|b| format!(" on a {b} quarter car")).unwrap_or_default();
+            let road = match (&a.road, &a.scenario) {
+                (Some(road), _) => road.clone(),
+                (None, Some(file)) => format!("of {}", file.display()),
+                (None, None) => String::new(),
+            };
             outln!(
-                "{} with {} suspension{base}, road {}, {} s (SI units)",
-                a.plant,
+                "{} with {} suspension{base}, road {road}, {} s (SI units)",
+                result.scenario.plant.name(),
                 suspension,
-                a.road,
                 duration
             );
             outln!("{t}");

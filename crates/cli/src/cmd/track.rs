@@ -80,7 +80,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
 
     let plot = a.plot.as_deref().map(|p| OutFile::check("--plot", p)).transpose()?;
     let network = if wanted.contains(&TrackController::InverseRnn) {
-        Some(crate::shipped::inverse_network("--network", a.network.as_deref(), cfg.rig.dt)?.1)
+        let (_, net) =
+            mrdamp_scenario::shipped::inverse_network("--network", a.network.as_deref(), cfg.rig.dt)
+                .map_err(|e| CliError::from_core(e, &[]))?;
+        Some(net)
     } else if let Some(p) = &a.network {
         return Err(CliError::usage(
             "--network",

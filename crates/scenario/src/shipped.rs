@@ -1,20 +1,21 @@
-//! What the binary ships inside itself, so that an installed `mrdamp` (`cargo install --path
-//! crates/cli`) works from any directory with the source tree gone: the trained networks of
-//! `fixtures/networks/` (written by `cargo xtask train-networks`), compiled in with
-//! `include_str!`. This is the one place that knows where they come from.
+//! The networks shipped inside every program built from this workspace (the `mrdamp`
+//! binary, the Python package), so that an installed copy works from any directory with the
+//! source tree gone: the trained networks of `fixtures/networks/` (written by `cargo xtask
+//! train-networks`), compiled in with `include_str!`. This is the one place that knows where
+//! they come from; nothing reads the repository at run time.
 //!
-//! A shipped network is named `NAME (shipped)` in the scenario JSON; a user's network
-//! (`--network FILE`) by the path given.
+//! A shipped network is named `NAME (shipped)` in the scenario JSON and TOML (and read back
+//! by that name, [`NetworkSource`]'s `Deserialize`); a user's network by the path given.
 
 use std::path::Path;
 use std::sync::Arc;
 
+use mrdamp_core::Error;
 use mrdamp_nn::{Direction, Narx};
-use mrdamp_scenario::NetworkSource;
 
-use crate::error::CliError;
+use crate::NetworkSource;
 
-/// A network compiled into the binary.
+/// A network compiled into the program.
 #[derive(Clone, Copy, Debug)]
 pub struct ShippedNetwork {
     /// Its name, the file stem in `fixtures/networks/` (`inverse-rnn`).
@@ -51,15 +52,23 @@ pub const NETWORKS: [ShippedNetwork; 7] = [
 /// The default inverse network of `simulate` and `track` (room temperature, §5.5).
 pub const DEFAULT_INVERSE: &str = "inverse-rnn";
 
+/// The suffix of a shipped network's label.
+const SUFFIX: &str = " (shipped)";
+
 impl ShippedNetwork {
     /// The shipped network `name`, if there is one.
     pub fn named(name: &str) -> Option<Self> {
         NETWORKS.iter().copied().find(|n| n.name == name)
     }
 
+    /// The shipped network shown as `label` (`NAME (shipped)`), if there is one.
+    pub fn labelled(label: &str) -> Option<Self> {
+        label.strip_suffix(SUFFIX).and_then(Self::named)
+    }
+
     /// How it is shown: `NAME (shipped)`.
     pub fn label(&self) -> String {
-        format!("{} (shipped)", self.name)
+        format!("{}{SUFFIX}", self.name)
     }
 
     /// It as a scenario's network source.
@@ -70,18 +79,28 @@ impl ShippedNetwork {
 
 /// The inverse network of `flag`: the user's file when given, else the shipped default;
 /// read and checked before any work (valid JSON, layer sizes, finite weights, an inverse
-/// model, trained at the controller interval `dt` s). Errors exit 2 naming `flag` and the file.
-pub fn inverse_network(flag: &str, path: Option<&Path>, dt: f64) -> Result<(NetworkSource, Narx), CliError> {
-    let (source, label) = match path {
-        Some(p) => (NetworkSource::File(p.to_path_buf()), p.display().to_string()),
-        None => {
-            let net = ShippedNetwork::named(DEFAULT_INVERSE).ok_or_else(|| {
-                CliError::usage(flag, "(none)", format!("no shipped network {DEFAULT_INVERSE}"))
-            })?;
-            (net.source(), net.label())
-        }
+/// model, trained at the controller interval `dt` s).
+///
+/// # Errors
+/// [`Error::InvalidParameter`] whose field is `flag` and whose value is the file (or the
+/// shipped network's label), saying what is wrong.
+pub fn inverse_network(flag: &str, path: Option<&Path>, dt: f64) -> Result<(NetworkSource, Narx), Error> {
+    let source = match path {
+        Some(p) => NetworkSource::File(p.to_path_buf()),
+        None => ShippedNetwork::named(DEFAULT_INVERSE)
+            .ok_or_else(|| Error::invalid(flag, "(none)", format!("no shipped network {DEFAULT_INVERSE}")))?
+            .source(),
     };
-    let bad = |why: String| CliError::usage(flag, &label, why);
+    checked_inverse(flag, source, dt)
+}
+
+/// [`inverse_network`] for any source (a scenario file's `network`).
+///
+/// # Errors
+/// As [`inverse_network`].
+pub fn checked_inverse(flag: &str, source: NetworkSource, dt: f64) -> Result<(NetworkSource, Narx), Error> {
+    let label = source.name();
+    let bad = |why: String| Error::invalid(flag, &label, why);
     let text = match &source {
         NetworkSource::File(p) => {
             std::fs::read_to_string(p).map_err(|e| bad(format!("cannot be read: {e}")))?
@@ -113,13 +132,13 @@ mod tests {
     fn every_shipped_network_loads_and_the_default_is_inverse() {
         for n in NETWORKS {
             Narx::from_json(n.name, n.json).unwrap();
+            assert_eq!(ShippedNetwork::labelled(&n.label()).map(|s| s.name), Some(n.name));
         }
         let (source, net) = inverse_network("--network", None, 1e-3).unwrap();
         assert_eq!(source.name(), "inverse-rnn (shipped)");
         assert_eq!(net.spec.direction, Direction::Inverse);
-        let e = inverse_network("--network", None, 2e-3).unwrap_err();
-        assert!(
-            matches!(e, CliError::Usage(m) if m.starts_with("--network = inverse-rnn (shipped): was trained at dt = 0.001 s"))
-        );
+        let e = inverse_network("--network", None, 2e-3).unwrap_err().to_string();
+        assert!(e.starts_with("--network = inverse-rnn (shipped): was trained at dt = 0.001 s"), "{e}");
+        assert!(ShippedNetwork::labelled("inverse-rnn").is_none());
     }
 }

@@ -1,0 +1,176 @@
+//! Scenario files: a [`Scenario`] written as TOML (the form of the `scenario` object of
+//! `mrdamp simulate --format json`) and read back, checked, as the base of a run
+//! (`mrdamp simulate --scenario FILE`). A file whose text starts with `{` is read as JSON:
+//! the scenario object itself or a whole `simulate --format json` output.
+
+use std::path::Path;
+
+use mrdamp_core::Error;
+use mrdamp_plants::{QuarterCar, Seat};
+use mrdamp_road::RoadSpec;
+
+use crate::{Scenario, shipped};
+
+/// The scenario as TOML text (rerun by [`scenario_from_toml`] to the same scenario).
+///
+/// # Errors
+/// [`Error::Data`] when a value has no TOML form (a seed above `i64::MAX`).
+pub fn scenario_to_toml(scenario: &Scenario) -> Result<String, Error> {
+    toml::to_string(scenario).map_err(|e| Error::data("scenario", format!("cannot be written as TOML: {e}")))
+}
+
+/// The scenario of TOML (or JSON) `text`, checked; `name` (the file) names it in errors.
+///
+/// # Errors
+/// [`Error::Data`] from `name` with the line and the field (`sim.dt`, `road.seed`) of a
+/// malformed or out-of-range value.
+pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
+    let scenario = if text.trim_start().starts_with('{') {
+        from_json(name, text)?
+    } else {
+        toml::from_str::<Scenario>(text).map_err(|e| {
+            let (line, field) = e.span().map_or((0, String::new()), |s| locate(text, s.start));
+            let at = if field.is_empty() {
+                format!("line {line}")
+            } else {
+                format!("line {line}, field `{field}`")
+            };
+            Error::data(name, format!("{at}: {}", e.message().trim()))
+        })?
+    };
+    check(&scenario).map_err(|e| match e {
+        Error::InvalidParameter { field, value, expected } => {
+            Error::data(name, format!("{field} = {value}: {expected}"))
+        }
+        Error::Data { source_name, message } => Error::data(name, format!("{source_name}: {message}")),
+        other => other,
+    })?;
+    Ok(scenario)
+}
+
+/// The scenario file at `path` (TOML, or JSON), checked.
+///
+/// # Errors
+/// [`Error::Data`] from the path when it cannot be read, and as [`scenario_from_toml`].
+pub fn read_scenario(path: &Path) -> Result<Scenario, Error> {
+    let name = path.display().to_string();
+    let text =
+        std::fs::read_to_string(path).map_err(|e| Error::data(&name, format!("cannot be read: {e}")))?;
+    scenario_from_toml(&name, &text)
+}
+
+fn from_json(name: &str, text: &str) -> Result<Scenario, Error> {
+    let value: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| Error::data(name, format!("not valid JSON: {e}")))?;
+    let object = value.get("scenario").cloned().unwrap_or(value);
+    serde_json::from_value(object).map_err(|e| Error::data(name, format!("scenario: {e}")))
+}
+
+/// The line (from 1) of byte `offset` of `text` and the dotted field it is in: the key on
+/// that line under the last `[table]` header above it.
+fn locate(text: &str, offset: usize) -> (usize, String) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let above: Vec<&str> = text.lines().take(line).collect();
+    let current = above.last().copied().unwrap_or_default();
+    let table = above
+        .iter()
+        .rev()
+        .map(|l| l.trim())
+        .find(|l| l.starts_with('['))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    let key = current.split_once('=').map(|(k, _)| k.trim().trim_matches('"').to_string());
+    let field = match (table, key) {
+        (Some(t), Some(k)) => format!("{t}.{k}"),
+        (None, Some(k)) => k,
+        (Some(t), None) => t,
+        (None, None) => String::new(),
+    };
+    (line, field)
+}
+
+/// A library error with its field prefixed by `part` (`dt` → `sim.dt`).
+fn within(part: &str) -> impl Fn(Error) -> Error + '_ {
+    move |e| match e {
+        Error::InvalidParameter { field, value, expected } => {
+            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
+        }
+        other => other,
+    }
+}
+
+/// Checks every part of a scenario read from a file, each error naming its field.
+fn check(s: &Scenario) -> Result<(), Error> {
+    s.sim.validate().map_err(within("sim"))?;
+    QuarterCar::new(s.quarter_car).map_err(within("quarter_car"))?;
+    if let Some(seat) = s.seat {
+        Seat::new(seat).map_err(within("seat"))?;
+    }
+    if let Some(d) = s.mr_damper {
+        d.model().damper().map_err(within("mr_damper"))?;
+    }
+    s.sliding_mode.validate().map_err(within("sliding_mode"))?;
+    if let Some(v) = &s.vehicle {
+        v.params.validate().map_err(within("vehicle.params"))?;
+        v.forward_speed(&s.road)?;
+    }
+    match &s.road {
+        RoadSpec::Iso8608 { profile, speed, .. } => {
+            profile.check_distance(speed * s.sim.duration).map_err(|e| {
+                Error::invalid("road.speed", speed, format!("with sim.duration = {} s: {e}", s.sim.duration))
+            })?
+        }
+        road => {
+            road.build(s.sim.dt).map_err(within("road"))?;
+        }
+    }
+    if s.uses_network() {
+        let source = s.network.clone().ok_or_else(|| {
+            Error::invalid(
+                "network",
+                "(none)",
+                "an inverse network file (or `inverse-rnn (shipped)`) for …+inverse-rnn",
+            )
+        })?;
+        shipped::checked_inverse("network", source, s.sim.dt)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::{SimulateArgs, resolve};
+
+    #[test]
+    fn a_scenario_goes_through_toml_unchanged() {
+        for (plant, road, suspension) in [
+            ("quarter-car", "random", "skyhook+cs"),
+            ("seat", "bump", "smc+inverse-rnn"),
+            ("full-car", "iso8608:C", "groundhook+hsf"),
+            ("half-car", "band-limited", "passive"),
+        ] {
+            let s = resolve(&SimulateArgs::new(plant, road, suspension)).unwrap();
+            let text = scenario_to_toml(&s).unwrap();
+            assert_eq!(scenario_from_toml("s.toml", &text).unwrap(), s, "{text}");
+            let json = serde_json::json!({ "scenario": s, "metrics": {} }).to_string();
+            assert_eq!(scenario_from_toml("s.json", &json).unwrap(), s);
+        }
+    }
+
+    #[test]
+    fn a_bad_field_is_named_with_its_file_and_line() {
+        let s = resolve(&SimulateArgs::new("quarter-car", "random", "passive")).unwrap();
+        let text = scenario_to_toml(&s).unwrap();
+        let bad = text.replace("substeps = 10", "substeps = \"ten\"");
+        let e = scenario_from_toml("s.toml", &bad).unwrap_err().to_string();
+        assert!(e.starts_with("s.toml: line ") && e.contains("field `sim.substeps`"), "{e}");
+        let bad = text.replace("dt = 0.001", "dt = -1.0");
+        let e = scenario_from_toml("s.toml", &bad).unwrap_err().to_string();
+        assert!(e.starts_with("s.toml: sim.dt = -1:"), "{e}");
+        let bad = format!("sedd = 3\n{text}");
+        let e = scenario_from_toml("s.toml", &bad).unwrap_err().to_string();
+        assert!(e.contains("sedd"), "{e}");
+    }
+}

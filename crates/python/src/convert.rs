@@ -48,12 +48,12 @@ pub fn py_to_json_text(obj: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The Python exception of a library error, with its message: `OSError` (errno and file
-/// name set, so `FileNotFoundError` for a missing file) when a file of `files` cannot be
-/// opened and the error is about data, `ValueError` for bad input, `RuntimeError` for a
-/// diverged simulation.
+/// name set, so `FileNotFoundError` for a missing file) when a file of `files` (the files the
+/// call was given) cannot be opened, else `ValueError` for bad input or data, `RuntimeError`
+/// for a diverged simulation.
 pub fn error(e: Error, files: &[&Path]) -> PyErr {
     match &e {
-        Error::Data { .. } => {
+        Error::Data { .. } | Error::InvalidParameter { .. } => {
             for f in files {
                 if let Err(io) = std::fs::File::open(f) {
                     let errno = io.raw_os_error().unwrap_or(0);
@@ -62,7 +62,6 @@ pub fn error(e: Error, files: &[&Path]) -> PyErr {
             }
             PyValueError::new_err(e.to_string())
         }
-        Error::InvalidParameter { .. } => PyValueError::new_err(e.to_string()),
         _ => PyRuntimeError::new_err(e.to_string()),
     }
 }

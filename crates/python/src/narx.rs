@@ -39,6 +39,18 @@ impl NarxNetwork {
         Ok(Self { narx })
     }
 
+    /// The network `name` shipped inside the package (one of `SHIPPED_NETWORKS`, e.g.
+    /// `inverse-rnn`, the default network of `simulate`).
+    #[staticmethod]
+    fn shipped(name: &str) -> PyResult<Self> {
+        let net = mrdamp_scenario::ShippedNetwork::named(name).ok_or_else(|| {
+            let names: Vec<&str> = mrdamp_scenario::shipped::NETWORKS.iter().map(|n| n.name).collect();
+            PyValueError::new_err(format!("name = {name}: must be one of {}", names.join(", ")))
+        })?;
+        let narx = Narx::from_json(&net.label(), net.json).map_err(|e| error(e, &[]))?;
+        Ok(Self { narx })
+    }
+
     /// The structure: direction, feedback, taps, hidden layers, sample interval.
     #[getter]
     fn spec<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
@@ -122,4 +134,10 @@ impl NarxNetwork {
 #[pyfunction]
 pub fn load_network(path: PathBuf) -> PyResult<NarxNetwork> {
     NarxNetwork::load(path)
+}
+
+/// The network `name` shipped inside the package (see `NarxNetwork.shipped`).
+#[pyfunction]
+pub fn shipped_network(name: &str) -> PyResult<NarxNetwork> {
+    NarxNetwork::shipped(name)
 }

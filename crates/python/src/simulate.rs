@@ -1,63 +1,92 @@
 //! `mrdamp.simulate` and `mrdamp.road`: `mrdamp simulate`'s settings, resolved by the same
-//! function as the CLI's flags (`mrdamp_scenario::resolve`).
+//! function as the CLI's flags (`mrdamp_scenario::resolve`, onto a base scenario with
+//! `resolve_onto`), so that both take the same names and defaults and fail with the same
+//! messages.
 
 use std::path::{Path, PathBuf};
 
-use mrdamp_core::Road;
-use mrdamp_scenario::{SimulateArgs, resolve, resolve_road};
+use mrdamp_core::{Error, Road};
+use mrdamp_scenario::{
+    Scenario, SimulateArgs, SmcArgs, read_scenario, resolve, resolve_onto, resolve_road, scenario_from_toml,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{array, error, to_py};
-
-/// The shipped inverse network of the repository this module was built from: the default of
-/// `network`, as of `mrdamp simulate --network`.
-pub fn shipped_network() -> PathBuf {
-    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let root = crate_dir.parent().and_then(Path::parent).unwrap_or(crate_dir);
-    root.join("fixtures/networks/inverse-rnn.json")
-}
+use crate::convert::{array, error, py_to_json_text, to_py};
 
 /// The files a run reads, for telling a missing file (`OSError`) from bad content.
-fn files_of(a: &SimulateArgs) -> Vec<PathBuf> {
-    let mut files = Vec::new();
-    if let Some(path) = a.road.strip_prefix("csv:") {
+fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = scenario.map(Path::to_path_buf).into_iter().collect();
+    if let Some(path) = a.road.as_deref().and_then(|r| r.strip_prefix("csv:")) {
         files.push(PathBuf::from(path));
     }
-    if let Some(p) = &a.damper_params {
-        files.push(p.clone());
-    }
-    let uses_network = |s: &str| s.ends_with("+inverse-rnn");
-    if uses_network(&a.suspension) || a.base.as_deref().is_some_and(uses_network) {
-        files.push(a.network.clone().unwrap_or_else(shipped_network));
-    }
+    files.extend(a.damper_params.iter().chain(&a.vehicle_params).chain(&a.network).cloned());
     files
 }
 
+/// The base scenario of `scenario=`: a scenario file's path (TOML or JSON), or a dict (the
+/// `scenario` of an earlier result).
+fn base_of(scenario: Option<&Bound<'_, PyAny>>) -> PyResult<(Option<Scenario>, Option<PathBuf>)> {
+    let Some(obj) = scenario.filter(|s| !s.is_none()) else { return Ok((None, None)) };
+    if obj.cast::<PyDict>().is_ok() {
+        let text = py_to_json_text(obj)?;
+        let base = scenario_from_toml("scenario", &text).map_err(|e| error(e, &[]))?;
+        return Ok((Some(base), None));
+    }
+    let path: PathBuf = obj.extract().map_err(|_| {
+        pyo3::exceptions::PyValueError::new_err("scenario: must be None, a scenario file's path, or a dict")
+    })?;
+    let base = read_scenario(&path).map_err(|e| error(e, &[&path]))?;
+    Ok((Some(base), Some(path)))
+}
+
 /// Runs one closed loop with `mrdamp simulate`'s settings (same names, same defaults) and
-/// returns `{"scenario": …, "metrics": …, "signals": {"t": ndarray, …}}`; `scenario` and
-/// `metrics` equal `mrdamp simulate --format json`'s. The GIL is released while it runs.
+/// returns `{"scenario", "metrics", "comfort", "signals": {"t": ndarray, …}}`; `scenario`,
+/// `metrics` and `comfort` equal `mrdamp simulate --format json`'s. The GIL is released
+/// while it runs.
 #[pyfunction]
 #[pyo3(signature = (
-    *, plant, road, suspension, speed=None, seed=1, duration=None, dt=1e-3, substeps=10,
-    base=None, damper_params=None, network=None, signals=true
+    *, plant=None, road=None, suspension=None, speed=None, seed=None, duration=None, dt=None,
+    substeps=None, base=None, damper_params=None, network=None, vehicle_params=None,
+    smc_lambda=None, smc_mu=None, smc_phi=None, smc_boundary=None, smc_c_ref=None,
+    smc_k_ref=None, smc_m0=None, smc_m_ref=None, scenario=None, signals=true
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
-    plant: String,
-    road: String,
-    suspension: String,
+    plant: Option<String>,
+    road: Option<String>,
+    suspension: Option<String>,
     speed: Option<f64>,
-    seed: u64,
+    seed: Option<u64>,
     duration: Option<f64>,
-    dt: f64,
-    substeps: usize,
+    dt: Option<f64>,
+    substeps: Option<usize>,
     base: Option<String>,
     damper_params: Option<PathBuf>,
     network: Option<PathBuf>,
+    vehicle_params: Option<PathBuf>,
+    smc_lambda: Option<f64>,
+    smc_mu: Option<f64>,
+    smc_phi: Option<f64>,
+    smc_boundary: Option<f64>,
+    smc_c_ref: Option<f64>,
+    smc_k_ref: Option<f64>,
+    smc_m0: Option<f64>,
+    smc_m_ref: Option<f64>,
+    scenario: Option<&Bound<'py, PyAny>>,
     signals: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let smc = SmcArgs {
+        lambda: smc_lambda,
+        mu: smc_mu,
+        phi: smc_phi,
+        boundary: smc_boundary,
+        c_ref: smc_c_ref,
+        k_ref: smc_k_ref,
+        m_0: smc_m0,
+        m_ref: smc_m_ref,
+    };
     let args = SimulateArgs {
         plant,
         road,
@@ -70,16 +99,26 @@ pub fn simulate<'py>(
         dt,
         substeps,
         damper_params,
+        smc,
+        vehicle_params,
     };
+    let (base_scenario, base_file) = base_of(scenario)?;
     let outcome = py.detach(|| {
-        let scenario = resolve(&args, &shipped_network())?;
-        mrdamp_scenario::run(&scenario)
+        let resolved = match &base_scenario {
+            Some(b) => resolve_onto(b, &args)?,
+            None => resolve(&args)?,
+        };
+        let result = mrdamp_scenario::run(&resolved)?;
+        let comfort = result.comfort();
+        Ok::<_, Error>((result, comfort))
     });
-    let files = files_of(&args);
-    let result = outcome.map_err(|e| error(e, &files.iter().map(PathBuf::as_path).collect::<Vec<_>>()))?;
+    let files = files_of(&args, base_file.as_deref());
+    let (result, comfort) =
+        outcome.map_err(|e| error(e, &files.iter().map(PathBuf::as_path).collect::<Vec<_>>()))?;
     let out = PyDict::new(py);
     out.set_item("scenario", to_py(py, &result.scenario)?)?;
     out.set_item("metrics", to_py(py, &result.metrics)?)?;
+    out.set_item("comfort", to_py(py, &comfort)?)?;
     if signals {
         let wanted = |name: &str| name == "t" || result.signals.iter().any(|s| s == name);
         let columns = PyDict::new(py);
@@ -95,24 +134,40 @@ pub fn simulate<'py>(
     Ok(out)
 }
 
-/// A road of `mrdamp simulate --road` (with `speed`, `seed`, `duration` as there) sampled
-/// every `dt` s: `{"spec": …, "t", "displacement", "velocity", "acceleration": ndarray}` in
-/// s, m, m/s, m/s².
+/// The TOML text of a scenario (the `scenario` dict of a result), as `mrdamp simulate
+/// --save-scenario` writes it; `simulate(scenario=PATH)` and `mrdamp simulate --scenario`
+/// rerun it.
 #[pyfunction]
-#[pyo3(signature = (road, *, speed=None, seed=1, duration=None, dt=1e-3))]
+pub fn scenario_toml(scenario: &Bound<'_, PyAny>) -> PyResult<String> {
+    let text = py_to_json_text(scenario)?;
+    let s = scenario_from_toml("scenario", &text).map_err(|e| error(e, &[]))?;
+    mrdamp_scenario::scenario_to_toml(&s).map_err(|e| error(e, &[]))
+}
+
+/// A road of `mrdamp simulate --road` (with `speed`, `seed`, `duration` as there; ISO 8608
+/// roads as `iso8608:CLASS` or `iso8608:gd=G,w=W[,…]`) sampled every `dt` s: `{"spec": …,
+/// "t", "displacement", "velocity", "acceleration": ndarray}` in s, m, m/s, m/s².
+#[pyfunction]
+#[pyo3(signature = (road, *, speed=None, seed=None, duration=None, dt=1e-3))]
 pub fn road<'py>(
     py: Python<'py>,
     road: String,
     speed: Option<f64>,
-    seed: u64,
+    seed: Option<u64>,
     duration: Option<f64>,
     dt: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let args =
-        SimulateArgs { road, speed, seed, duration, dt, ..SimulateArgs::new("quarter-car", "", "passive") };
-    let files = files_of(&args);
+    let args = SimulateArgs {
+        road: Some(road),
+        speed,
+        seed,
+        duration,
+        dt: Some(dt),
+        ..SimulateArgs::new("quarter-car", "", "passive")
+    };
+    let files = files_of(&args, None);
     let files: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-    let sampled = py.detach(|| -> Result<_, mrdamp_core::Error> {
+    let sampled = py.detach(|| -> Result<_, Error> {
         mrdamp_core::ensure_positive("--dt", dt, "s")?;
         let (spec, duration) = resolve_road(&args)?;
         let built = spec.build(dt)?;

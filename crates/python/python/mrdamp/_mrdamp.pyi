@@ -14,9 +14,10 @@ _Path = Union[str, "os.PathLike[str]"]
 #: what :func:`identify` returns).
 _Params = Union[None, _Path, Mapping[str, Any]]
 
-SHIPPED_NETWORK: str
-"""The shipped inverse network of the repository the module was built from (the default
-of ``network``, as of ``mrdamp simulate``)."""
+SHIPPED_NETWORKS: list[str]
+"""The networks built into the package (``inverse-rnn`` is the default ``network`` of
+:func:`simulate`, shown as ``inverse-rnn (shipped)`` in a scenario); see
+:func:`shipped_network`."""
 
 __version__: str
 
@@ -27,46 +28,98 @@ class Metrics(TypedDict):
     rms: float
     max_abs: float
 
+class WeightedSummary(TypedDict):
+    """ISO 2631-1 weighted RMS ``a_w`` (m/s^2) and VDV (m/s^1.75)."""
+
+    a_w: float
+    vdv: float
+
+class RunComfort(TypedDict, total=False):
+    """The ``comfort`` object of ``mrdamp simulate --format json`` (Wk weighting)."""
+
+    body: WeightedSummary | None
+    seat: WeightedSummary
+    weighting: str
+
 class SimulateResult(TypedDict, total=False):
-    """``scenario`` and ``metrics`` as ``mrdamp simulate --format json``; ``signals`` the
-    time series (``t`` in s first, then each reported signal in SI units)."""
+    """``scenario``, ``metrics`` and ``comfort`` as ``mrdamp simulate --format json``
+    (``comfort`` None when dt > 2.5 ms); ``signals`` the time series (``t`` in s first, then
+    each reported signal in SI units)."""
 
     scenario: dict[str, Any]
     metrics: dict[str, Metrics]
+    comfort: RunComfort | None
     signals: dict[str, _Array]
 
 def simulate(
     *,
-    plant: str,
-    road: str,
-    suspension: str,
+    plant: str | None = None,
+    road: str | None = None,
+    suspension: str | None = None,
     speed: float | None = None,
-    seed: int = 1,
+    seed: int | None = None,
     duration: float | None = None,
-    dt: float = 1e-3,
-    substeps: int = 10,
+    dt: float | None = None,
+    substeps: int | None = None,
     base: str | None = None,
     damper_params: _Path | None = None,
     network: _Path | None = None,
+    vehicle_params: _Path | None = None,
+    smc_lambda: float | None = None,
+    smc_mu: float | None = None,
+    smc_phi: float | None = None,
+    smc_boundary: float | None = None,
+    smc_c_ref: float | None = None,
+    smc_k_ref: float | None = None,
+    smc_m0: float | None = None,
+    smc_m_ref: float | None = None,
+    scenario: _Path | Mapping[str, Any] | None = None,
     signals: bool = True,
 ) -> SimulateResult:
-    """One closed-loop run with the settings of ``mrdamp simulate`` (same names, same
-    defaults).
+    """One closed-loop run with the settings of ``mrdamp simulate`` (same names as its
+    flags, same defaults, resolved by the same Rust function).
 
-    plant: ``quarter-car`` or ``seat``. road: ``bump``, ``random``, ``band-limited`` or
-    ``csv:PATH`` (a ``t,x`` profile in s and m). suspension: ``passive``, ``mr-passive`` or
-    ``SYSTEM+DAMPER`` (SYSTEM one of smc, skyhook, groundhook, hybrid; DAMPER one of cs,
-    hsf, sfm, inverse-rnn). speed: m/s, for bump (default 0.856) and random (default 20).
-    seed: of the random and band-limited roads. duration: s; default 5 (bump), 10 (random,
-    band-limited), the profile's length (csv). dt: controller sample interval (s).
-    substeps: RK4 sub-steps per sample. base: for the seat, the quarter car's suspension
+    plant: ``quarter-car``, ``seat``, ``half-car`` or ``full-car``. road: ``bump``,
+    ``random``, ``band-limited``, ``csv:PATH`` (a ``t,x`` profile in s and m),
+    ``iso8608:CLASS`` (A-H) or ``iso8608:gd=G,w=W[,n_min=,n_max=,length=,tracks=]``.
+    suspension: ``passive``, ``mr-passive`` or ``SYSTEM+DAMPER`` (SYSTEM one of smc,
+    skyhook, groundhook, hybrid, modal-skyhook (cars); DAMPER one of cs, hsf, sfm,
+    inverse-rnn). speed: m/s, for bump (default 0.856), random and iso8608 (default 20); on a
+    car also the forward speed on other roads. seed: of the random, band-limited and iso8608
+    roads (default 1). duration: s; default 5 (bump), 10 (random, band-limited, iso8608), the
+    profile's length (csv). dt: controller sample interval (s, default 1e-3). substeps: RK4
+    sub-steps per sample (default 10). base: for the seat, the quarter car's suspension
     beneath it (default passive). damper_params: the MR damper's parameter file instead of
-    Table 4.1. network: the inverse network of ``+inverse-rnn`` (default
-    :data:`SHIPPED_NETWORK`). signals: also return the time series.
+    Table 4.1. network: the inverse network file of ``+inverse-rnn`` (default the shipped
+    ``inverse-rnn``). vehicle_params: a car's parameter file instead of the shipped sedan.
+    smc_*: the sliding mode's settings (Table 6.2 by default). scenario: a base scenario (a
+    TOML/JSON file's path as ``mrdamp simulate --scenario``, or the ``scenario`` dict of a
+    result) that the other keywords given override. signals: also return the time series.
 
     Raises ValueError (bad input, with the CLI's message), OSError (a file that cannot be
     read), RuntimeError (the simulation diverged). Runs with the GIL released.
     """
+
+def scenario_toml(scenario: Mapping[str, Any]) -> str:
+    """The TOML text of a result's ``scenario`` (what ``mrdamp simulate --save-scenario``
+    writes); rerun it with ``simulate(scenario=PATH)`` or ``mrdamp simulate --scenario``."""
+
+class ComfortMetrics(TypedDict):
+    """ISO 2631-1 evaluation values: a_w, MTVV, RMS in m/s^2, VDV in m/s^1.75."""
+
+    a_w: float
+    vdv: float
+    mtvv: float
+    crest_factor: float
+    rms: float
+
+def comfort(acceleration: _ArrayLike, dt: float, weighting: str = "wk") -> ComfortMetrics:
+    """ISO 2631-1 a_w, VDV, MTVV (1 s), crest factor and unweighted RMS of ``acceleration``
+    (m/s^2, every ``dt`` s) under ``weighting`` (``wk`` vertical, ``wd`` horizontal, ``wf``
+    motion sickness), as ``mrdamp comfort --format json``."""
+
+def weighted(acceleration: _ArrayLike, dt: float, weighting: str = "wk") -> _Array:
+    """``acceleration`` through the ISO 2631-1 frequency weighting (filter from rest)."""
 
 class RoadSamples(TypedDict):
     """A road sampled every ``dt``: its spec as in a scenario, and the excitation."""
@@ -81,7 +134,7 @@ def road(
     road: str,
     *,
     speed: float | None = None,
-    seed: int = 1,
+    seed: int | None = None,
     duration: float | None = None,
     dt: float = 1e-3,
 ) -> RoadSamples:
@@ -161,6 +214,9 @@ class NarxNetwork:
     @staticmethod
     def load(path: _Path) -> NarxNetwork:
         """Reads and validates a network file (OSError when it cannot be read)."""
+    @staticmethod
+    def shipped(name: str) -> NarxNetwork:
+        """A network built into the package (one of :data:`SHIPPED_NETWORKS`)."""
     @property
     def spec(self) -> dict[str, Any]:
         """The structure: direction, feedback, taps, hidden layers, dt."""
@@ -182,3 +238,6 @@ class NarxNetwork:
 
 def load_network(path: _Path) -> NarxNetwork:
     """Reads the network file at ``path`` (see :class:`NarxNetwork`)."""
+
+def shipped_network(name: str) -> NarxNetwork:
+    """A network built into the package (one of :data:`SHIPPED_NETWORKS`)."""

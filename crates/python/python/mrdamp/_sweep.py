@@ -22,6 +22,16 @@ SIMULATE_SETTINGS = (
     "base",
     "damper_params",
     "network",
+    "vehicle_params",
+    "smc_lambda",
+    "smc_mu",
+    "smc_phi",
+    "smc_boundary",
+    "smc_c_ref",
+    "smc_k_ref",
+    "smc_m0",
+    "smc_m_ref",
+    "scenario",
 )
 
 
@@ -44,8 +54,8 @@ def expand_grid(grid: Mapping[str, Any]) -> list[dict[str, Any]]:
             f"grid keys {unknown}: must be keyword names of simulate ({', '.join(SIMULATE_SETTINGS)})"
         )
     for required in ("plant", "road", "suspension"):
-        if required not in grid:
-            raise ValueError(f"grid: has no {required!r} (simulate requires it)")
+        if required not in grid and "scenario" not in grid:
+            raise ValueError(f"grid: has no {required!r} (simulate requires it without a scenario)")
     names = list(grid)
     columns = [_values(n, grid[n]) for n in names]
     return [dict(zip(names, combo)) for combo in itertools.product(*columns)]

@@ -31,9 +31,9 @@ fn a_saved_scenario_reruns_to_the_same_bytes() {
         let again = ok(&run(&["simulate", "--scenario", saved, "--format", "json"]));
         assert_eq!(first, again, "{flags:?}");
         // A flag given overrides the file.
-        let other = ok(&run(&["simulate", "--scenario", saved, "--format", "json", "--duration", "0.25"]));
+        let other = ok(&run(&["simulate", "--scenario", saved, "--format", "json", "--duration", "0.4"]));
         let v: serde_json::Value = serde_json::from_str(&other).unwrap();
-        assert_eq!(v["scenario"]["sim"]["duration"], 0.25);
+        assert_eq!(v["scenario"]["sim"]["duration"], 0.4);
     }
 }
 

@@ -12,7 +12,17 @@ use mrdamp_report::chebyshev_plots as plots;
 
 use crate::error::CliError;
 use crate::output::{OutDir, OutFile, OutputFormat, Staging, print_json};
-use crate::shipped;
+
+/// How the Dyke 1996 record shipped inside the binary is named in fit files and messages.
+const DYKE_1996: &str = "dyke-1996 (shipped)";
+
+/// The Dyke 1996 record (`fixtures/data/dyke-1996/ranran_50_converted.csv`, a real MR
+/// damper's measured force; see that folder's README for its source and citation), the
+/// default data of `chebyshev fit --set dyke`.
+const DYKE_1996_CSV: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../fixtures/data/dyke-1996/ranran_50_converted.csv"
+));
 
 /// Arguments of `mrdamp chebyshev`.
 #[derive(Debug, clap::Args)]
@@ -129,7 +139,7 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
             terms: terms.unwrap_or_else(|| DykeChebyshevConfig::default().terms),
             ..DykeChebyshevConfig::default()
         };
-        let data = a.data.clone().unwrap_or_else(|| PathBuf::from(shipped::DYKE_1996));
+        let data = a.data.clone().unwrap_or_else(|| PathBuf::from(DYKE_1996));
         let rec = read_data(&data, None, config.decimate)?;
         let f = chebyshev::fit_dyke(&rec, &config).map_err(core(&[]))?;
         ChebyshevFitFile::Dyke { data, config, series: f.series }
@@ -167,8 +177,8 @@ fn read_data(
     fit_file: Option<&Path>,
     decimate: usize,
 ) -> Result<mrdamp_records::DamperRecord, CliError> {
-    if data == Path::new(shipped::DYKE_1996) {
-        return chebyshev::dyke::parse_dyke(shipped::DYKE_1996_CSV, shipped::DYKE_1996, decimate)
+    if data == Path::new(DYKE_1996) {
+        return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, decimate)
             .map_err(core(&[]));
     }
     let beside_fit = fit_file.and_then(Path::parent).map(|dir| dir.join(data));

@@ -3,6 +3,7 @@
 
 mod config;
 mod engine;
+pub mod fault;
 pub mod integrate;
 pub mod prescribed;
 mod record;

@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 mod dispatch;
+mod faulted;
 mod network;
 mod suspension;
 mod vehicle;
@@ -14,10 +15,12 @@ use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutp
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{BaseMotion, RoadSpec};
 use mrdamp_signal::Metrics;
+use mrdamp_sim::fault::{Fault, FaultReport};
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
 pub use suspension::{DamperKind, Suspension, SystemKind};
@@ -87,6 +90,10 @@ pub struct Scenario {
     /// For the half and full car: the vehicle's parameters and speed (absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<CarSetup>,
+    /// Faults injected into the plant's own sensor stage and coil supply (none by default;
+    /// absent from the JSON when empty). Grammar: [`mrdamp_sim::fault::Fault`].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub faults: Vec<Fault>,
 }
 
 impl Scenario {
@@ -116,6 +123,7 @@ impl Scenario {
             sliding_mode: SlidingModeSettings::table_6_2(),
             vehicle: is_car.then(|| CarSetup::new(&road)),
             road,
+            faults: Vec::new(),
         }
     }
 
@@ -181,6 +189,9 @@ pub struct ScenarioResult {
     /// For the seat: the record of the quarter car beneath it (not serialised).
     #[serde(skip)]
     pub vehicle_record: Option<Record>,
+    /// For a run with faults: each fault's detection and fallback times.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<FaultReport>,
 }
 
 /// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
@@ -258,6 +269,9 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 }
 
 fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+    if !scenario.faults.is_empty() {
+        return faulted::run_faulted(scenario, mr);
+    }
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
         return vehicle::run_car(scenario, mr);
     }
@@ -326,7 +340,14 @@ fn finish(scenario: &Scenario, record: Record, names: Vec<String>) -> ScenarioRe
             metrics.insert(name.clone(), Metrics::of(c));
         }
     }
-    ScenarioResult { scenario: scenario.clone(), metrics, signals: names, record, vehicle_record: None }
+    ScenarioResult {
+        scenario: scenario.clone(),
+        metrics,
+        signals: names,
+        record,
+        vehicle_record: None,
+        faults: None,
+    }
 }
 
 #[cfg(test)]

@@ -46,12 +46,10 @@ pub enum Check {
     NonFinite,
     /// The reading is beyond the sensor's full scale.
     OutOfRange,
-    /// The reading is bit-identical over [`MonitorSettings::frozen_samples`] samples while other
-    /// sensors change (a live analogue sensor never repeats its value exactly).
+    /// The reading is bit-identical over [`MonitorSettings::frozen_samples`] samples while a
+    /// velocity sensor reports motion faster than [`MonitorSettings::moving_speed`] (a live
+    /// analogue sensor on a moving suspension never repeats its value exactly).
     Frozen,
-    /// A displacement is bit-identical over [`MonitorSettings::frozen_samples`] samples while
-    /// its velocity sensor reports motion faster than [`MonitorSettings::moving_speed`].
-    Inconsistent,
     /// The coil's supply monitor reports no supply.
     PowerLoss,
 }
@@ -63,8 +61,8 @@ pub struct MonitorSettings {
     pub ranges: SensorRanges,
     /// Consecutive bit-identical samples that count as frozen (20: 20 ms at Δ = 1 ms).
     pub frozen_samples: u32,
-    /// A velocity (m/s) above which a displacement must change from one sample to the next
-    /// (1 mm/s: at Δ = 1 ms it moves 1 µm, some 10¹⁰ times its rounding).
+    /// A speed (m/s) above which the suspension counts as moving, so that no reading may
+    /// repeat (1 mm/s: at Δ = 1 ms a displacement moves 1 µm, some 10¹⁰ times its rounding).
     pub moving_speed: f64,
 }
 
@@ -74,20 +72,16 @@ impl Default for MonitorSettings {
     }
 }
 
-/// `(displacement, its velocity)` pairs for the consistency check.
-const PAIRS: [(Sensor, Sensor); 3] = [
-    (Sensor::UpperDisplacement, Sensor::UpperVelocity),
-    (Sensor::LowerDisplacement, Sensor::LowerVelocity),
-    (Sensor::Sws, Sensor::StrokeVelocity),
-];
+/// The velocity sensors that tell whether the suspension moves.
+const VELOCITIES: [Sensor; 3] = [Sensor::UpperVelocity, Sensor::LowerVelocity, Sensor::StrokeVelocity];
 
 /// Validates every sensed observation; allocation-free, state of fixed size.
 ///
 /// Checks, in order, per sensor: non-finite; beyond full scale; frozen (bit-identical for
-/// `frozen_samples` samples while some other sensor changed in that time: a car at rest in a
-/// simulation repeats every value, a real sensor's noise never does); a displacement frozen
-/// while its own velocity sensor reports motion. Bias, noise and delay within the full scale
-/// pass every check: they need a model-based observer, which this monitor does not have.
+/// `frozen_samples` samples while a velocity sensor reports motion: a car at rest in a
+/// simulation repeats its values, a moving one — or a real sensor's noise — never does). Bias,
+/// noise and delay within the full scale pass every check: they need a model-based observer,
+/// which this monitor does not have.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SensorMonitor {
     settings: MonitorSettings,
@@ -119,7 +113,7 @@ impl SensorMonitor {
             self.last[i] = bits;
         }
         self.started = true;
-        let all_frozen = self.repeats.iter().all(|&r| r >= n);
+        let moving = VELOCITIES.iter().any(|v| v.read(obs).abs() > self.settings.moving_speed);
         for s in Sensor::ALL {
             let value = s.read(obs);
             let i = s.index();
@@ -127,14 +121,8 @@ impl SensorMonitor {
                 found(s, Check::NonFinite);
             } else if value.abs() > self.settings.ranges.of(s) {
                 found(s, Check::OutOfRange);
-            } else if self.repeats[i] >= n && !all_frozen {
+            } else if self.repeats[i] >= n && moving {
                 found(s, Check::Frozen);
-            }
-        }
-        for (x, velocity) in PAIRS {
-            let v = velocity.read(obs);
-            if self.repeats[x.index()] >= n && v.is_finite() && v.abs() > self.settings.moving_speed {
-                found(x, Check::Inconsistent);
             }
         }
     }
@@ -203,7 +191,7 @@ mod tests {
             o
         };
         assert_eq!(run(&mut m, stuck, 121), vec![(120, Sensor::LowerVelocity, Check::Frozen)]);
-        // Every sensor frozen while the stroke velocity reads 0.05 m/s: the stroke is inconsistent.
+        // Every sensor frozen while the velocities read motion: all are found.
         let mut m = SensorMonitor::new(MonitorSettings::default());
         let frozen = |k: usize| {
             let mut o = moving(k.min(100) as f64 * 1e-3);
@@ -213,10 +201,6 @@ mod tests {
             o
         };
         let found = run(&mut m, frozen, 121);
-        let inconsistent = |s| (120, s, Check::Inconsistent);
-        assert_eq!(
-            found,
-            [Sensor::UpperDisplacement, Sensor::LowerDisplacement, Sensor::Sws].map(inconsistent).to_vec()
-        );
+        assert_eq!(found, Sensor::ALL.map(|s| (120, s, Check::Frozen)).to_vec());
     }
 }

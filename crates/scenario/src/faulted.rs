@@ -1,0 +1,210 @@
+//! A scenario with faults: the plant's own loop runs through the faulty sensor stage, its
+//! damper controller under the fail-safe supervisor, and the run reports each fault's
+//! detection and fallback times.
+
+use mrdamp_bouc_wen::LinearViscous;
+use mrdamp_core::{Damper, Error, IdealSensors, Plant, PlantOutputs, Road};
+use mrdamp_plants::{QuarterCar, Seat, SeatParams};
+use mrdamp_sim::fault::{
+    FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard,
+};
+use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
+
+use crate::{
+    NetworkSource, PlantKind, Scenario, ScenarioResult, SlidingModeSettings, Suspension, Target, body_motion,
+    controllers_with, finish, run_plant_with,
+};
+
+/// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
+pub const FAULT_SEED: u64 = 1;
+
+/// Runs a plant on a road with a controlled suspension whose sensors carry `faults`: the
+/// sensors are [`FaultySensors`], the system controller a [`SystemGuard`], the damper
+/// controller a [`FailSafe`] (monitor settings `monitor`) inside a [`PowerCut`]. Returns the
+/// record and each fault's detection and fallback times.
+///
+/// # Errors
+/// The passive suspension (it has no sensors), or as [`run_plant_with`].
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+    faults: &[Fault],
+    monitor: &MonitorSettings,
+) -> Result<(Record, FaultReport), Error> {
+    if suspension == Suspension::Passive {
+        return Err(Error::invalid(
+            "fault",
+            faults_text(faults),
+            "apply only to a suspension with an MR damper (not passive: it has no sensors)",
+        ));
+    }
+    let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let mut lp = ClosedLoop {
+        plant,
+        damper: mr,
+        road,
+        sensors: FaultySensors::new(IdealSensors, faults, &monitor.ranges, sim.dt, FAULT_SEED)?,
+        system: SystemGuard(system),
+        controller: PowerCut::new(FailSafe::new(controller, *monitor), faults),
+    };
+    let record = simulate(&mut lp, sim)?;
+    let report = FaultReport::new(faults, Some(lp.controller.inner().log()), lp.controller.losses());
+    Ok((record, report))
+}
+
+/// [`crate::run`] for a scenario with faults (quarter car, or the seat: the faults are in the
+/// seat's own loop, the quarter car beneath it runs fault-free).
+pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+    if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
+        return Err(Error::invalid(
+            "fault",
+            faults_text(&scenario.faults),
+            "apply to the quarter car and the seat only (not yet per corner of a car)",
+        ));
+    }
+    let sim = &scenario.sim;
+    let road = scenario.road.build(sim.dt)?;
+    let quarter = QuarterCar::new(scenario.quarter_car)?;
+    let net = scenario.network.as_ref();
+    if let Some(source) = net.filter(|_| scenario.uses_network()) {
+        source.load_at(sim.dt)?;
+    }
+    let smc = &scenario.sliding_mode;
+    let monitor = MonitorSettings::default();
+    let faults = &scenario.faults;
+    let (record, names, report, vehicle_record) = if scenario.plant == PlantKind::Seat {
+        let base = scenario.base.unwrap_or(Suspension::Passive);
+        let body = run_plant_with(
+            quarter,
+            road,
+            base,
+            LinearViscous::table_6_1(),
+            mr,
+            Target::Vehicle,
+            smc,
+            net,
+            sim,
+        )?;
+        let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
+        let (r, report) = run_plant_faulted(
+            seat,
+            body_motion(&body)?,
+            scenario.suspension,
+            mr,
+            Target::Seat,
+            smc,
+            net,
+            sim,
+            faults,
+            &monitor,
+        )?;
+        (r, seat.output_names(), report, Some(body))
+    } else {
+        let (r, report) = run_plant_faulted(
+            quarter,
+            road,
+            scenario.suspension,
+            mr,
+            Target::Vehicle,
+            smc,
+            net,
+            sim,
+            faults,
+            &monitor,
+        )?;
+        (r, quarter.output_names(), report, None)
+    };
+    let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
+    names.extend(["voltage", "desired_force", "fail_safe"].map(String::from));
+    let mut result = finish(scenario, record, names);
+    result.vehicle_record = vehicle_record;
+    result.faults = Some(report);
+    Ok(result)
+}
+
+/// The faults as `--fault` texts, space-separated.
+fn faults_text(faults: &[Fault]) -> String {
+    faults.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use mrdamp_road::RoadSpec;
+
+    use super::*;
+    use crate::run;
+
+    fn scenario(suspension: &str, road: RoadSpec, duration: f64) -> Scenario {
+        let sim = SimConfig { duration, ..SimConfig::default() };
+        Scenario::new(PlantKind::QuarterCar, road, suspension.parse().unwrap(), None, sim)
+    }
+
+    #[test]
+    fn a_fault_that_never_begins_changes_nothing_and_raises_no_alarm() {
+        for (suspension, road) in [
+            ("smc+cs", RoadSpec::Bump { speed: 0.856 }),
+            ("skyhook+hsf", RoadSpec::Random { seed: 1, speed: 20.0, duration: 3.0 }),
+            ("groundhook+sfm", RoadSpec::Bump { speed: 0.856 }),
+        ] {
+            let plain = scenario(suspension, road.clone(), 3.0);
+            let late = Scenario { faults: vec!["all:nan@100".parse().unwrap()], ..plain.clone() };
+            let (a, b) = (run(&plain).unwrap(), run(&late).unwrap());
+            for name in ["body_acceleration", "dynamic_tyre_load", "voltage", "sws"] {
+                let (x, y) = (a.record.column(name).unwrap(), b.record.column(name).unwrap());
+                assert!(x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits()), "{suspension}: {name}");
+            }
+            let report = b.faults.unwrap();
+            assert_eq!(report.fallback_at, None, "{suspension}: false alarm {report:?}");
+            assert!(report.unattributed.is_empty());
+        }
+    }
+
+    #[test]
+    fn a_nan_force_falls_back_to_passive_on_the_sample_it_begins() {
+        let s = Scenario {
+            faults: vec!["force:nan@1".parse().unwrap()],
+            ..scenario("smc+cs", RoadSpec::Bump { speed: 0.856 }, 2.0)
+        };
+        let r = run(&s).unwrap();
+        let outcome = &r.faults.as_ref().unwrap().faults[0];
+        assert_eq!(outcome.detected_at, Some(1.0));
+        assert_eq!(outcome.fallback_latency, Some(0.0));
+        let (volts, flags) = (r.record.column("voltage").unwrap(), r.record.column("fail_safe").unwrap());
+        let k = (1.0 / s.sim.dt).round() as usize;
+        assert!(volts[..k].iter().any(|v| *v > 0.0), "controlled before the fault");
+        assert!(volts[k..].iter().all(|v| *v == 0.0) && flags[k..].iter().all(|f| *f == 1.0));
+        assert!(flags[..k].iter().all(|f| *f == 0.0));
+    }
+
+    #[test]
+    fn faults_are_absent_from_the_json_when_empty_and_round_trip_otherwise() {
+        let plain = scenario("smc+cs", RoadSpec::Bump { speed: 0.856 }, 1.0);
+        let json = serde_json::to_value(&plain).unwrap();
+        assert!(json.get("faults").is_none());
+        let faulty = Scenario {
+            faults: vec!["sws:stuck@0.5".parse().unwrap(), "power:loss@0.2-0.3".parse().unwrap()],
+            ..plain
+        };
+        let json = serde_json::to_value(&faulty).unwrap();
+        assert_eq!(json["faults"], serde_json::json!(["sws:stuck@0.5", "power:loss@0.2-0.3"]));
+        let back: Scenario = serde_json::from_value(json).unwrap();
+        assert_eq!(back, faulty);
+    }
+
+    #[test]
+    fn passive_and_cars_are_refused_by_name() {
+        let passive = Scenario {
+            faults: vec!["sws:nan@0".parse().unwrap()],
+            ..scenario("passive", RoadSpec::Bump { speed: 0.856 }, 1.0)
+        };
+        let e = run(&passive).unwrap_err().to_string();
+        assert!(e.starts_with("fault = sws:nan@0") && e.contains("not passive"), "{e}");
+    }
+}

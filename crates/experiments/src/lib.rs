@@ -3,6 +3,7 @@
 
 pub mod chebyshev;
 pub mod damper_test;
+pub mod fault_study;
 pub mod identification;
 pub mod networks;
 pub mod passive;

@@ -4,6 +4,7 @@
 pub mod artifact;
 pub mod chebyshev;
 pub mod chebyshev_plots;
+pub mod fault_study;
 pub mod figures;
 pub mod identify_plot;
 pub mod network_artifacts;

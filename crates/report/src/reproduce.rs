@@ -35,6 +35,8 @@ pub fn all(sources: &Sources, progress: &mut dyn FnMut(&str)) -> Result<Vec<Arti
     out.push(crate::smc_sensitivity::sensitivity_and_ranking(sources, progress)?);
     progress("Random-road bound: Lyapunov ratios of the linear passive car");
     out.push(crate::road_bound::artifact()?);
+    progress("Fault injection: every controller under every sensor fault");
+    out.push(crate::fault_study::artifact(sources)?);
     for a in &mut out {
         portable_paths(&mut a.json, &sources.root);
     }

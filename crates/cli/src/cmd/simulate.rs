@@ -76,9 +76,13 @@ pub struct Args {
     /// fixtures/vehicles/sedan.json) instead of the shipped sedan.
     #[arg(long)]
     pub vehicle_params: Option<PathBuf>,
+    /// A fault in the sensor stage or the coil supply, TARGET:KIND[=VALUE]@START[-END], e.g.
+    /// sws:stuck@2.0, force:bias=5%@1-3, power:loss@2 (repeatable; see README "Fault injection").
+    #[arg(long = "fault", value_name = "FAULT")]
+    pub fault: Vec<String>,
 }
 
-const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
+const FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps", "fault"];
 
 fn parse<T: std::str::FromStr<Err = mrdamp_core::Error>>(flag: &str, s: &str) -> Result<T, CliError> {
     s.parse().map_err(|e: mrdamp_core::Error| match e {
@@ -185,6 +189,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         scenario.mr_damper = Some(MrDamper::from_model(model));
     }
+    scenario.faults = a.fault.iter().map(|f| parse("--fault", f)).collect::<Result<_, _>>()?;
     let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, FLAGS))?;
 
     if let Some(out) = &out {
@@ -194,9 +199,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     match a.format {
         OutputFormat::Json => {
             let comfort = super::comfort::simulate_comfort(&result.record, result.vehicle_record.as_ref());
-            print_json(
-                &serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort }),
-            )
+            let mut json =
+                serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort });
+            if let Some(faults) = &result.faults {
+                json["faults"] = serde_json::json!(faults);
+            }
+            print_json(&json)
         }
         OutputFormat::Table => {
             let mut t = Table::new();
@@ -220,6 +228,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 duration
             );
             outln!("{t}");
+            for f in result.faults.iter().flat_map(|r| &r.faults) {
+                let at = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t} s"));
+                outln!("fault {}: detected {}, passive from {}", f.fault, at(f.detected_at), at(f.fallback_at));
+            }
             Ok(())
         }
     }

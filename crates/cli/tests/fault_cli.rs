@@ -1,0 +1,81 @@
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
+//! `mrdamp simulate --fault`: faults reach the scenario and the run's JSON reports their
+//! detection and fallback; bad values exit 2 naming the flag, the text and the valid choices.
+
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
+
+fn simulate(extra: &[&str]) -> Output {
+    let mut args = vec!["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1.5"];
+    args.extend_from_slice(extra);
+    Command::new(BIN).args(args).output().unwrap()
+}
+
+#[test]
+fn faults_are_listed_and_their_detection_reported() {
+    let out = simulate(&[
+        "--suspension",
+        "smc+cs",
+        "--fault",
+        "force:nan@1.0",
+        "--fault",
+        "power:loss@0.6-0.7",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["scenario"]["faults"], serde_json::json!(["force:nan@1", "power:loss@0.6-0.7"]));
+    let faults = &v["faults"]["faults"];
+    assert_eq!(faults[0]["detected_at"], 1.0);
+    assert_eq!(faults[0]["check"], "non-finite");
+    assert_eq!(faults[0]["fallback_latency"], 0.0);
+    assert_eq!(faults[1]["detected_at"], 0.6);
+    assert_eq!(faults[1]["check"], "power-loss");
+    assert!(v["metrics"]["voltage"]["max_abs"].as_f64().unwrap() <= 2.0);
+    // Without --fault the JSON has neither key.
+    let plain = simulate(&["--suspension", "smc+cs", "--format", "json"]);
+    let p: serde_json::Value = serde_json::from_slice(&plain.stdout).unwrap();
+    assert!(p["scenario"].get("faults").is_none() && p.get("faults").is_none());
+}
+
+#[test]
+fn bad_faults_exit_2_naming_the_flag_the_text_and_the_choices() {
+    for (text, needle) in [
+        ("sws", "TARGET:KIND[=VALUE]@START[-END]"),
+        ("wheel:nan@1", "upper-displacement, upper-velocity"),
+        ("sws:melt@1", "nan, dropout[=hold|zero], stuck[=VALUE]"),
+        ("sws:bias@1", "bias=VALUE"),
+        ("sws:delay=5@1", "[0, 1] (s)"),
+        ("sws:nan@2-1", "greater than the start"),
+        ("sws:nan@-1", "≥ 0"),
+        ("power:stuck@1", "power:loss"),
+        ("sws:loss@1", "only to `power`"),
+        ("sws:noise=-1@1", "> 0"),
+    ] {
+        let out = simulate(&["--suspension", "smc+cs", "--fault", text]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {err}");
+        assert!(err.contains(&format!("--fault = {text}:")), "{text}: {err}");
+        assert!(err.contains(needle), "{text}: {err}");
+        assert_eq!(err.lines().count(), 1, "{text}: {err}");
+        assert!(out.stdout.is_empty());
+    }
+}
+
+#[test]
+fn faults_on_a_plant_or_suspension_without_sensors_exit_2() {
+    for (plant, suspension, needle) in
+        [("quarter-car", "passive", "not passive"), ("half-car", "skyhook+cs", "not yet per corner")]
+    {
+        let out = Command::new(BIN)
+            .args(["simulate", "--plant", plant, "--road", "bump", "--duration", "0.5"])
+            .args(["--suspension", suspension, "--fault", "sws:nan@0.1"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{plant}: {err}");
+        assert!(err.contains("--fault") && err.contains(needle), "{plant}: {err}");
+    }
+}

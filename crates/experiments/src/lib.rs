@@ -4,6 +4,7 @@
 pub mod chebyshev;
 pub mod comfort_study;
 pub mod damper_test;
+pub mod fault_study;
 pub mod identification;
 pub mod networks;
 pub mod passive;

@@ -36,6 +36,8 @@ pub fn all(sources: &Sources, progress: &mut dyn FnMut(&str)) -> Result<Vec<Arti
     progress("Random-road bound: Lyapunov ratios of the linear passive car");
     out.push(crate::road_bound::artifact()?);
     out.push(crate::comfort_study::artifact(sources, progress)?);
+    progress("Fault injection: every controller under every sensor fault");
+    out.push(crate::fault_study::artifact(sources)?);
     for a in &mut out {
         portable_paths(&mut a.json, &sources.root);
     }

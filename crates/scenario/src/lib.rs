@@ -5,6 +5,7 @@ mod comfort;
 mod dispatch;
 mod grid;
 mod in_order;
+mod faulted;
 mod network;
 mod resolve;
 mod scenario_file;
@@ -20,6 +21,7 @@ use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutp
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{BaseMotion, RoadSpec};
 use mrdamp_signal::Metrics;
+use mrdamp_sim::fault::{Fault, FaultReport};
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
@@ -27,6 +29,7 @@ pub use comfort::RunComfort;
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
+pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
 pub use resolve::{
@@ -114,6 +117,10 @@ pub struct Scenario {
     /// For the half and full car: the vehicle's parameters and speed (absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<CarSetup>,
+    /// Faults injected into the plant's own sensor stage and coil supply (none by default;
+    /// absent from the JSON when empty). Grammar: [`mrdamp_sim::fault::Fault`].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub faults: Vec<Fault>,
 }
 
 impl Scenario {
@@ -143,6 +150,7 @@ impl Scenario {
             sliding_mode: SlidingModeSettings::table_6_2(),
             vehicle: is_car.then(|| CarSetup::new(&road)),
             road,
+            faults: Vec::new(),
         }
     }
 
@@ -208,6 +216,9 @@ pub struct ScenarioResult {
     /// For the seat: the record of the quarter car beneath it (not serialised).
     #[serde(skip)]
     pub vehicle_record: Option<Record>,
+    /// For a run with faults: each fault's detection and fallback times.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faults: Option<FaultReport>,
 }
 
 /// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
@@ -285,6 +296,9 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 }
 
 fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+    if !scenario.faults.is_empty() {
+        return faulted::run_faulted(scenario, mr);
+    }
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
         return vehicle::run_car(scenario, mr);
     }
@@ -353,7 +367,14 @@ fn finish(scenario: &Scenario, record: Record, names: Vec<String>) -> ScenarioRe
             metrics.insert(name.clone(), Metrics::of(c));
         }
     }
-    ScenarioResult { scenario: scenario.clone(), metrics, signals: names, record, vehicle_record: None }
+    ScenarioResult {
+        scenario: scenario.clone(),
+        metrics,
+        signals: names,
+        record,
+        vehicle_record: None,
+        faults: None,
+    }
 }
 
 #[cfg(test)]

@@ -82,6 +82,11 @@ pub struct Args {
     /// Also write the run's scenario as TOML (rerun with --scenario FILE to the same bytes).
     #[arg(long)]
     pub save_scenario: Option<PathBuf>,
+    /// A fault in the sensor stage or the coil supply, TARGET:KIND[=VALUE]@START[-END], e.g.
+    /// sws:stuck@2.0, force:bias=5%@1-3, power:loss@2 (repeatable; see README "Fault injection");
+    /// given, they replace the faults of a --scenario file.
+    #[arg(long = "fault", value_name = "FAULT")]
+    pub fault: Vec<String>,
 }
 
 impl Args {
@@ -119,8 +124,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
         None => scenario::resolve(&settings),
     }
     .map_err(|e| CliError::from_core(e, scenario::SIMULATE_FLAGS))?;
+    let mut scenario = scenario;
+    if !a.fault.is_empty() {
+        scenario.faults = a.fault.iter().map(|f| parse_fault(f)).collect::<Result<_, _>>()?;
+    }
     let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
-    let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, scenario::SIMULATE_FLAGS))?;
+    let flags: Vec<&str> = scenario::SIMULATE_FLAGS.iter().copied().chain(["fault"]).collect();
+    let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, &flags))?;
 
     let mut staged = Staging::default();
     if let Some(out) = &out {
@@ -136,9 +146,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     match a.format {
         OutputFormat::Json => {
             let comfort = result.comfort();
-            print_json(
-                &serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort }),
-            )
+            let mut json =
+                serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort });
+            if let Some(faults) = &result.faults {
+                json["faults"] = serde_json::json!(faults);
+            }
+            print_json(&json)
         }
         OutputFormat::Table => {
             let mut t = Table::new();
@@ -166,7 +179,19 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 duration
             );
             outln!("{t}");
+            for f in result.faults.iter().flat_map(|r| &r.faults) {
+                let at = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t} s"));
+                outln!("fault {}: detected {}, passive from {}", f.fault, at(f.detected_at), at(f.fallback_at));
+            }
             Ok(())
         }
     }
+}
+
+/// One `--fault` value, parsed by the library's grammar (`mrdamp_sim::fault`).
+fn parse_fault<T: std::str::FromStr<Err = mrdamp_core::Error>>(text: &str) -> Result<T, CliError> {
+    text.parse().map_err(|e: mrdamp_core::Error| match e {
+        mrdamp_core::Error::InvalidParameter { value, expected, .. } => CliError::usage("--fault", value, expected),
+        other => CliError::Usage(format!("--fault {text}: {other}")),
+    })
 }

@@ -2,7 +2,7 @@
 
 use mrdamp_core::{
     Damper, DamperController, DamperKinematics, Error, Excitation, IdealSensors, Observation, Plant,
-    PlantDynamics, Road, Sensors, StateVector, SystemController,
+    PlantDynamics, Road, Sensors, StateVector, SystemController, VoltageCommand,
 };
 
 use crate::integrate::{self, Node};
@@ -89,6 +89,131 @@ impl<P: Plant, D: Damper, R: Road, S: SystemController, C: DamperController, N: 
     }
 }
 
+/// A closed loop between samples, run sample by sample ([`ClosedLoop::start`],
+/// [`ClosedLoop::sample`], [`ClosedLoop::advance`]): the full state (plant, damper, system
+/// controller) and the held voltage. [`simulate`] is this loop over a fixed duration; an
+/// importer stepping the loop itself (an FMU) uses the same three calls.
+#[derive(Clone, Debug)]
+pub struct RunningLoop<P: PlantDynamics, D: Damper, S: SystemController> {
+    y: Full<P, D, S>,
+    held_voltage: f64,
+    first_sensed: Option<Observation>,
+    plant_rate: f64,
+}
+
+impl<P: PlantDynamics, D: Damper, S: SystemController> RunningLoop<P, D, S> {
+    /// The plant's states.
+    pub fn plant_state(&self) -> &P::State {
+        &self.y.0
+    }
+    /// The damper's states.
+    pub fn damper_state(&self) -> &D::State {
+        &self.y.1.0
+    }
+    /// The voltage (V) held over the current interval (0 V before the first sample).
+    pub fn held_voltage(&self) -> f64 {
+        self.held_voltage
+    }
+}
+
+/// What the loop computes at one sample `t_k`: the true excitation, damper kinematics and
+/// force, what the controllers saw, the desired force (N) and the voltage command.
+#[derive(Clone, Copy, Debug)]
+pub struct LoopSample {
+    /// Time `t_k` (s).
+    pub time: f64,
+    /// The road (or base) excitation at `t_k`.
+    pub excitation: Excitation,
+    /// The damper's true kinematics at `t_k`.
+    pub kinematics: DamperKinematics,
+    /// The damper force (N) at `t_k` under the voltage held before it.
+    pub force: f64,
+    /// The sensed observation the controllers saw.
+    pub sensed: Observation,
+    /// The system controller's desired force (N).
+    pub desired_force: f64,
+    /// The damper controller's command (voltage in V, fail-safe flag).
+    pub command: VoltageCommand,
+}
+
+impl<P, D, R, S, C, N> ClosedLoop<P, D, R, S, C, N>
+where
+    P: Plant,
+    D: Damper,
+    R: Road,
+    S: SystemController,
+    C: DamperController,
+    N: Sensors,
+{
+    /// Checks `cfg` and the stability of its sub-step, and starts the loop at `t = 0` from
+    /// static equilibrium with the damper at rest and its coil unpowered.
+    ///
+    /// # Errors
+    /// An invalid or unstable `cfg`; no equilibrium; a non-finite initial state.
+    pub fn start(&mut self, cfg: &SimConfig) -> Result<RunningLoop<P, D, S>, Error> {
+        cfg.validate()?;
+        let plant_rate = self.plant.max_rate(0.0);
+        cfg.check_stability(plant_rate.max(self.damper.max_rate(cfg.stability_speed)))?;
+        // Static equilibrium with the damper at rest and its coil unpowered.
+        let e0 = self.road.excitation(0.0);
+        let damper = &self.damper;
+        let ps = self.plant.equilibrium(&e0, &|x| damper.static_force(x, 0.0))?;
+        let k0 = self.plant.damper_kinematics(&ps, &e0);
+        let ds = self.damper.rest_state(k0.x, 0.0);
+        let f0 = self.damper.force(&ds, k0, 0.0);
+        // The first sample's sensed observation: it gives the system controller's initial state
+        // and is what both controllers see at t = 0 (the sensors are sampled once per sample).
+        let first_sensed = self.sensors.sample(&self.plant.observe(&ps, &e0, f0, 0.0));
+        let cs = self.system.initial_state(&first_sensed);
+        let y: Full<P, D, S> = (ps, (ds, cs));
+        self.check(&y, 0.0, cfg.divergence_limit)?;
+        Ok(RunningLoop { y, held_voltage: 0.0, first_sensed: Some(first_sensed), plant_rate })
+    }
+
+    /// The sample at `t` (s): the excitation, the damper's force under the held voltage, the
+    /// sensed observation (the sensors advance by one sample, except at the first sample,
+    /// seen by [`ClosedLoop::start`]) and both controllers' outputs.
+    pub fn sample(&mut self, run: &mut RunningLoop<P, D, S>, t: f64) -> LoopSample {
+        let e = self.road.excitation(t);
+        let kin: DamperKinematics = self.plant.damper_kinematics(&run.y.0, &e);
+        let force = self.damper.force(&run.y.1.0, kin, run.held_voltage);
+        let sensed: Observation = match run.first_sensed.take() {
+            Some(first) => first,
+            None => self.sensors.sample(&self.plant.observe(&run.y.0, &e, force, t)),
+        };
+        let f_d = self.system.desired_force(&run.y.1.1, &sensed);
+        let command = self.controller.command(f_d, &sensed);
+        LoopSample { time: t, excitation: e, kinematics: kin, force, sensed, desired_force: f_d, command }
+    }
+
+    /// Holds the command of `sample` and integrates the loop from `sample.time` to
+    /// `sample.time + cfg.dt` by RK4 in at least `cfg.substeps` sub-steps.
+    ///
+    /// # Errors
+    /// [`Error::Diverged`] on a non-finite state or one beyond `cfg.divergence_limit`.
+    pub fn advance(
+        &mut self,
+        run: &mut RunningLoop<P, D, S>,
+        sample: &LoopSample,
+        cfg: &SimConfig,
+    ) -> Result<(), Error> {
+        let (t, dt, kin) = (sample.time, cfg.dt, sample.kinematics);
+        run.held_voltage = sample.command.voltage;
+        self.damper.on_sample(&mut run.y.1.0, kin, run.held_voltage);
+        // `substeps` is a floor: where the damper is locally stiffer than at the nominal
+        // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4
+        // stays stable. The choice depends only on the state, so runs stay deterministic.
+        let speed = 2.0 * kin.xdot.abs() + 0.1;
+        let rate = run.plant_rate.max(self.damper.max_rate(speed));
+        let m = integrate::stable_substeps(dt, rate, cfg.substeps, MAX_SUBSTEPS);
+        let hm = dt / m as f64;
+        for j in 0..m {
+            run.y = self.rk4(&run.y, t + j as f64 * hm, hm, run.held_voltage);
+        }
+        self.check(&run.y, t + dt, cfg.divergence_limit)
+    }
+}
+
 /// Runs the closed loop over `cfg.duration` and returns every signal at every sample:
 /// the plant's outputs, then `voltage` (V), `desired_force` (N) and `fail_safe` (0 or 1),
 /// then the plant's states by name. The controllers see the plant through `lp.sensors`, sampled
@@ -105,25 +230,9 @@ where
     C: DamperController,
     N: Sensors,
 {
-    cfg.validate()?;
-    let plant_rate = lp.plant.max_rate(0.0);
-    cfg.check_stability(plant_rate.max(lp.damper.max_rate(cfg.stability_speed)))?;
+    let mut run = lp.start(cfg)?;
     let n = cfg.samples();
     let dt = cfg.dt;
-
-    // Static equilibrium with the damper at rest and its coil unpowered.
-    let e0 = lp.road.excitation(0.0);
-    let damper = &lp.damper;
-    let ps = lp.plant.equilibrium(&e0, &|x| damper.static_force(x, 0.0))?;
-    let k0 = lp.plant.damper_kinematics(&ps, &e0);
-    let ds = lp.damper.rest_state(k0.x, 0.0);
-    let f0 = lp.damper.force(&ds, k0, 0.0);
-    // The first sample's sensed observation: it gives the system controller's initial state
-    // and is what both controllers see at t = 0 (the sensors are sampled once per sample).
-    let first_sensed = lp.sensors.sample(&lp.plant.observe(&ps, &e0, f0, 0.0));
-    let cs = lp.system.initial_state(&first_sensed);
-    let mut y: Full<P, D, S> = (ps, (ds, cs));
-    lp.check(&y, 0.0, cfg.divergence_limit)?;
 
     let plant_states = lp.plant.state_names();
     let names = lp
@@ -137,44 +246,23 @@ where
     let width = 1 + P::OUTPUTS + ENGINE_COLUMNS.len() + P::State::LEN;
     let mut row = vec![0.0; width];
 
-    let mut held_voltage = 0.0;
     for k in 0..=n {
         let t = k as f64 * dt;
-        let e = lp.road.excitation(t);
-        let kin: DamperKinematics = lp.plant.damper_kinematics(&y.0, &e);
-        let force = lp.damper.force(&y.1.0, kin, held_voltage);
-        let sensed: Observation =
-            if k == 0 { first_sensed } else { lp.sensors.sample(&lp.plant.observe(&y.0, &e, force, t)) };
-        let f_d = lp.system.desired_force(&y.1.1, &sensed);
-        let cmd = lp.controller.command(f_d, &sensed);
-
+        let s = lp.sample(&mut run, t);
         row[0] = t;
-        lp.plant.outputs(&y.0, &e, force, &mut row[1..=P::OUTPUTS]);
+        lp.plant.outputs(&run.y.0, &s.excitation, s.force, &mut row[1..=P::OUTPUTS]);
         let base = 1 + P::OUTPUTS;
-        row[base] = cmd.voltage;
-        row[base + 1] = f_d;
-        row[base + 2] = f64::from(u8::from(cmd.fail_safe));
+        row[base] = s.command.voltage;
+        row[base + 1] = s.desired_force;
+        row[base + 2] = f64::from(u8::from(s.command.fail_safe));
         for i in 0..P::State::LEN {
-            row[base + 3 + i] = y.0.get(i);
+            row[base + 3 + i] = run.y.0.get(i);
         }
         rec.push(&row);
         if k == n {
             break;
         }
-
-        held_voltage = cmd.voltage;
-        lp.damper.on_sample(&mut y.1.0, kin, held_voltage);
-        // `substeps` is a floor: where the damper is locally stiffer than at the nominal
-        // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4
-        // stays stable. The choice depends only on the state, so runs stay deterministic.
-        let speed = 2.0 * kin.xdot.abs() + 0.1;
-        let rate = plant_rate.max(lp.damper.max_rate(speed));
-        let m = integrate::stable_substeps(dt, rate, cfg.substeps, MAX_SUBSTEPS);
-        let hm = dt / m as f64;
-        for j in 0..m {
-            y = lp.rk4(&y, t + j as f64 * hm, hm, held_voltage);
-        }
-        lp.check(&y, t + dt, cfg.divergence_limit)?;
+        lp.advance(&mut run, &s, cfg)?;
     }
     Ok(rec)
 }

@@ -9,7 +9,7 @@ mod record;
 mod vehicle;
 
 pub use config::SimConfig;
-pub use engine::{ClosedLoop, simulate};
+pub use engine::{ClosedLoop, LoopSample, RunningLoop, simulate};
 pub use prescribed::Sine;
 pub use record::Record;
 pub use vehicle::{VehicleLoop, simulate_vehicle};

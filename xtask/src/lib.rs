@@ -1,6 +1,8 @@
 //! The tasks behind `cargo xtask`: regenerate (or check) the reproduced fixtures and report.
 #![warn(missing_docs)]
 
+pub mod fmu;
+
 use std::fs;
 use std::path::{Path, PathBuf};
 

@@ -1,4 +1,4 @@
-//! `cargo xtask reproduce-tables [--check]`.
+//! `cargo xtask reproduce-tables [--check]`, `train-networks`, `fmu`.
 
 use anyhow::{Result, bail};
 
@@ -23,7 +23,13 @@ fn main() -> Result<()> {
             Ok(())
         }
         Some("train-networks") => train_networks(&root, &args[1..]),
-        _ => bail!("usage: cargo xtask reproduce-tables [--check] | train-networks [--seed N]"),
+        Some("fmu") => {
+            for path in xtask::fmu::build(&root)? {
+                eprintln!("wrote {}", path.display());
+            }
+            Ok(())
+        }
+        _ => bail!("usage: cargo xtask reproduce-tables [--check] | train-networks [--seed N] | fmu"),
     }
 }
 

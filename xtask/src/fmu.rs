@@ -93,12 +93,12 @@ pub fn zip(entries: &[(String, &[u8])]) -> Result<Vec<u8>> {
         out.extend_from_slice(name.as_bytes());
         out.extend_from_slice(&packed);
         central.extend_from_slice(&0x0201_4b50u32.to_le_bytes());
-        central.extend_from_slice(&(3u16 << 8 | 20).to_le_bytes()); // made by: Unix, 2.0
+        central.extend_from_slice(&((3u16 << 8) | 20).to_le_bytes()); // made by: Unix, 2.0
         common(&mut central);
         central.extend_from_slice(&0u16.to_le_bytes()); // comment length
         central.extend_from_slice(&0u16.to_le_bytes()); // disk
         central.extend_from_slice(&0u16.to_le_bytes()); // internal attributes
-        central.extend_from_slice(&((0o100_644u32) << 16).to_le_bytes()); // external: -rw-r--r--
+        central.extend_from_slice(&(0o100_644u32 << 16).to_le_bytes()); // external: -rw-r--r--
         central.extend_from_slice(&offset.to_le_bytes());
         central.extend_from_slice(name.as_bytes());
     }

@@ -14,6 +14,8 @@
 //! Functions of capabilities the FMUs do not declare (model exchange, scheduled execution,
 //! FMU state, clocks, other types) are exported, as FMI 3.0 requires, and return `fmi3Error`.
 #![allow(unsafe_code)]
+// The argument lists are FMI 3.0's.
+#![allow(clippy::too_many_arguments)]
 
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};

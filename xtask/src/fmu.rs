@@ -28,8 +28,10 @@ pub fn build(root: &Path) -> Result<Vec<PathBuf>> {
         bail!("cargo xtask fmu: only {PLATFORM} binaries are built (this host is another platform)");
     }
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    // With xtask in the same build, the features are the xtask's own, so the library the
+    // xtask itself was built with is reused rather than rebuilt with another feature set.
     let status = Command::new(cargo)
-        .args(["build", "--quiet", "-p", "mrdamp-fmu", "--lib"])
+        .args(["build", "--quiet", "-p", "xtask", "-p", "mrdamp-fmu", "--lib"])
         .current_dir(root)
         .status()
         .context("running cargo build -p mrdamp-fmu")?;

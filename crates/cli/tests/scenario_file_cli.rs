@@ -21,8 +21,18 @@ fn a_saved_scenario_reruns_to_the_same_bytes() {
     let saved = dir.path().join("run.toml");
     let saved = saved.to_str().unwrap();
     for flags in [
-        &["--plant", "seat", "--road", "iso8608:D", "--suspension", "smc+inverse-rnn", "--base", "skyhook+cs"][..],
-        &["--plant", "half-car", "--road", "band-limited", "--suspension", "groundhook+cs", "--speed", "12"][..],
+        &[
+            "--plant",
+            "seat",
+            "--road",
+            "iso8608:D",
+            "--suspension",
+            "smc+inverse-rnn",
+            "--base",
+            "skyhook+cs",
+        ][..],
+        &["--plant", "half-car", "--road", "band-limited", "--suspension", "groundhook+cs", "--speed", "12"]
+            [..],
         &["--plant", "quarter-car", "--road", "random", "--suspension", "smc+cs", "--smc-mu", "1.5"][..],
     ] {
         let mut args = vec!["simulate", "--duration", "0.5", "--format", "json", "--save-scenario", saved];
@@ -42,7 +52,17 @@ fn a_bad_field_exits_2_naming_the_file_and_the_field() {
     let dir = tempfile::tempdir().unwrap();
     let saved = dir.path().join("run.toml");
     let s = saved.to_str().unwrap();
-    ok(&run(&["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "passive", "--save-scenario", s]));
+    ok(&run(&[
+        "simulate",
+        "--plant",
+        "quarter-car",
+        "--road",
+        "bump",
+        "--suspension",
+        "passive",
+        "--save-scenario",
+        s,
+    ]));
     let text = std::fs::read_to_string(&saved).unwrap();
     for (from, to, field) in [
         ("substeps = 10", "substeps = \"ten\"", "sim.substeps"),

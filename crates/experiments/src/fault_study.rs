@@ -170,7 +170,9 @@ pub fn fault_study(cfg: &FaultStudyConfig) -> Result<FaultStudy, Error> {
             let base_dtl = rms(column(&base.record, "dynamic_tyre_load")?);
             let mut out = Vec::new();
             let none = (String::from("none"), None);
-            for (name, fault) in std::iter::once(none).chain(cfg.faults.iter().map(|(n, f)| (n.clone(), Some(*f)))) {
+            for (name, fault) in
+                std::iter::once(none).chain(cfg.faults.iter().map(|(n, f)| (n.clone(), Some(*f))))
+            {
                 let faulty = Scenario { faults: fault.into_iter().collect(), ..scenario.clone() };
                 let result = if fault.is_some() { run(&faulty) } else { Ok(base.clone()) };
                 let row = match result {

@@ -6,8 +6,8 @@ use mrdamp_core::Error;
 use mrdamp_experiments::fault_study::{BODY_BOUND, FaultRun, FaultStudy, FaultStudyConfig, fault_study};
 use serde_json::json;
 
-use crate::sources::Sources;
 use crate::artifact::{Artifact, GENERATED};
+use crate::sources::Sources;
 
 fn percent(x: f64) -> String {
     if x.is_finite() { format!("{:+.1} %", 100.0 * x) } else { "—".to_string() }
@@ -31,7 +31,11 @@ fn summary(s: &FaultStudy, dt: f64) -> String {
             latencies.sort_by(f64::total_cmp);
             let median = latencies.get(latencies.len() / 2).copied();
             let max = latencies.last().copied();
-            let steps = runs.iter().filter_map(|r| r.fallback_latency).map(|t| (t / dt).round()).fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+            let steps = runs
+                .iter()
+                .filter_map(|r| r.fallback_latency)
+                .map(|t| (t / dt).round())
+                .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
             let stat = |f: fn(&FaultRun) -> f64| {
                 let v: Vec<f64> = runs.iter().map(|r| f(r)).collect();
                 let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;

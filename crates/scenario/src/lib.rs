@@ -3,9 +3,9 @@
 
 mod comfort;
 mod dispatch;
+mod faulted;
 mod grid;
 mod in_order;
-mod faulted;
 mod network;
 mod resolve;
 mod scenario_file;
@@ -27,9 +27,9 @@ use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
-pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
 pub use resolve::{

@@ -178,8 +178,7 @@ fn read_data(
     decimate: usize,
 ) -> Result<mrdamp_records::DamperRecord, CliError> {
     if data == Path::new(DYKE_1996) {
-        return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, decimate)
-            .map_err(core(&[]));
+        return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, decimate).map_err(core(&[]));
     }
     let beside_fit = fit_file.and_then(Path::parent).map(|dir| dir.join(data));
     let path = match beside_fit {

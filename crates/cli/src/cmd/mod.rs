@@ -26,7 +26,7 @@ pub enum Command {
     /// Chebyshev restoring-force surfaces (thesis chapter 4): fit and validate.
     Chebyshev(chebyshev::Args),
     /// Simulate a quarter car or a seat on a road with a suspension.
-    Simulate(simulate::Args),
+    Simulate(Box<simulate::Args>),
     /// Sweep a grid over the scenario's fields (rayon, resumable JSON lines, a summary table).
     Sweep(sweep::Args),
     /// Drive a damper model with x = A·sin(2πft) at a constant voltage.
@@ -57,7 +57,7 @@ pub enum Command {
 pub fn dispatch(command: Command) -> Result<(), CliError> {
     match command {
         Command::Chebyshev(a) => chebyshev::run(a),
-        Command::Simulate(a) => simulate::run(a),
+        Command::Simulate(a) => simulate::run(*a),
         Command::Sweep(a) => sweep::run(a),
         Command::Damper(a) => damper::run(a),
         Command::Identify(a) => identify::run(a),

@@ -146,8 +146,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     match a.format {
         OutputFormat::Json => {
             let comfort = result.comfort();
-            let mut json =
-                serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort });
+            let mut json = serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort });
             if let Some(faults) = &result.faults {
                 json["faults"] = serde_json::json!(faults);
             }
@@ -181,7 +180,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
             outln!("{t}");
             for f in result.faults.iter().flat_map(|r| &r.faults) {
                 let at = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t} s"));
-                outln!("fault {}: detected {}, passive from {}", f.fault, at(f.detected_at), at(f.fallback_at));
+                outln!(
+                    "fault {}: detected {}, passive from {}",
+                    f.fault,
+                    at(f.detected_at),
+                    at(f.fallback_at)
+                );
             }
             Ok(())
         }
@@ -191,7 +195,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// One `--fault` value, parsed by the library's grammar (`mrdamp_sim::fault`).
 fn parse_fault<T: std::str::FromStr<Err = mrdamp_core::Error>>(text: &str) -> Result<T, CliError> {
     text.parse().map_err(|e: mrdamp_core::Error| match e {
-        mrdamp_core::Error::InvalidParameter { value, expected, .. } => CliError::usage("--fault", value, expected),
+        mrdamp_core::Error::InvalidParameter { value, expected, .. } => {
+            CliError::usage("--fault", value, expected)
+        }
         other => CliError::Usage(format!("--fault {text}: {other}")),
     })
 }

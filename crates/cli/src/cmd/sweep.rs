@@ -11,7 +11,7 @@ use mrdamp_scenario::{ExpandOptions, GridRun, SweepGrid, expand, run_in_order};
 
 use crate::error::CliError;
 use crate::output::OutFile;
-use crate::shipped::{DEFAULT_INVERSE, NETWORKS, ShippedNetwork};
+use mrdamp_scenario::shipped::{DEFAULT_INVERSE, NETWORKS, ShippedNetwork};
 
 mod results;
 mod summary;

@@ -70,7 +70,7 @@ impl ModelKind {
 #[derive(Debug)]
 pub enum AnyModel {
     /// The damper.
-    Damper(DamperFmu),
+    Damper(Box<DamperFmu>),
     /// The controller.
     Controller(Box<ControllerFmu>),
     /// The quarter car.
@@ -81,7 +81,7 @@ impl AnyModel {
     /// [`FmuModel::initialize`] of the model of `kind`.
     pub fn initialize(kind: ModelKind, io: &Rc<Io>, resources: Option<&Path>) -> Result<Self, Error> {
         Ok(match kind {
-            ModelKind::Damper => Self::Damper(DamperFmu::initialize(io, resources)?),
+            ModelKind::Damper => Self::Damper(Box::new(DamperFmu::initialize(io, resources)?)),
             ModelKind::Controller => Self::Controller(Box::new(ControllerFmu::initialize(io, resources)?)),
             ModelKind::QuarterCar => Self::QuarterCar(Box::new(QuarterCarFmu::initialize(io, resources)?)),
         })

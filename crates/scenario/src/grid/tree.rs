@@ -307,7 +307,8 @@ pub(super) fn attribute(e: Error, grid: &SweepGrid, point: &[(String, Value)]) -
     };
     if let Some((axis, (_, v))) = grid.axes.iter().zip(point).find(|(a, _)| blames(&a.path)) {
         // The key's own value at fault: say only what is expected of it.
-        let own = v.to_string() == value || v.as_str() == Some(value.as_str());
+        let rendered = v.to_string();
+        let own = rendered == value || v.as_str() == Some(value.as_str());
         if !own {
             return Error::invalid(&axis.key, v, detail);
         }

@@ -10,6 +10,9 @@ use serde_json::Value;
 use super::results::metrics_of;
 use crate::error::CliError;
 
+/// A run's values of the grid's axes other than the seed: `(key, value)` in axis order.
+type GridPoint = Vec<(String, Value)>;
+
 /// The metrics shown by default, where a run has them: comfort, working space, road holding.
 const DEFAULT_METRICS: [&str; 6] = [
     "body_acceleration",
@@ -53,9 +56,9 @@ pub fn print(
         ));
     }
     // Groups in grid order of their first run.
-    let mut groups: Vec<(Vec<(String, Value)>, Vec<usize>)> = Vec::new();
+    let mut groups: Vec<(GridPoint, Vec<usize>)> = Vec::new();
     for (i, run) in runs.iter().enumerate() {
-        let key: Vec<(String, Value)> = run.point.iter().filter(|(k, _)| !is_seed(k)).cloned().collect();
+        let key: GridPoint = run.point.iter().filter(|(k, _)| !is_seed(k)).cloned().collect();
         match groups.iter_mut().find(|(k, _)| *k == key) {
             Some((_, members)) => members.push(i),
             None => groups.push((key, vec![i])),

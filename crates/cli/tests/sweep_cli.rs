@@ -136,9 +136,10 @@ fn a_results_file_of_another_grid_is_refused_and_left_alone() {
     // A file that is not a results file at all.
     std::fs::write(dir.path().join("notes.jsonl"), "my notes\n").unwrap();
     assert_usage(&sweep(dir.path(), SMALL, "notes.jsonl", &[]), &["--out", "notes.jsonl", "line 1"]);
-    // More runs than the grid has.
+    // A smaller grid: its run 1 is another scenario than the file's (seeds vary fastest).
     let fewer = SMALL.replace("seeds = [1, 2]", "seeds = [1]");
-    assert_usage(&sweep(dir.path(), &fewer, "r.jsonl", &[]), &["--out", "beyond this grid"]);
+    assert_usage(&sweep(dir.path(), &fewer, "r.jsonl", &[]), &["--out", "r.jsonl", "another grid"]);
+    assert_eq!(std::fs::read(dir.path().join("r.jsonl")).unwrap(), before);
 }
 
 #[test]

@@ -224,7 +224,7 @@ fn codec(cfg: &FitConfig, fit: &DamperRecord) -> Result<Codec, Error> {
             held.push(("n".into(), 2.0));
         }
     }
-    if fit.voltage_span() < crate::identifiability::CONSTANT_VOLTAGE_SPAN {
+    if fit.voltage_span() < crate::model::CONSTANT_VOLTAGE_SPAN {
         // A constant voltage cannot separate `c0a` from `c0b·u` nor reveal η.
         for &name in voltage_parameters(cfg.model) {
             held.push((name.into(), if name == "eta" { 190.0 } else { 0.0 }));

@@ -4,11 +4,8 @@
 use mrdamp_records::DamperRecord;
 
 use crate::fit::{FitConfig, FitResult};
+pub use crate::model::CONSTANT_VOLTAGE_SPAN;
 use crate::model::voltage_parameters;
-
-/// Below this voltage span (V) of its fitted part a record counts as constant-voltage and
-/// the fit holds the voltage-dependent parameters fixed.
-pub const CONSTANT_VOLTAGE_SPAN: f64 = 0.05;
 
 /// The standard error, relative to the value, above which a parameter is reported as poorly
 /// identified (a fraction: 1 = the standard error is as large as the value).

@@ -136,6 +136,10 @@ pub fn specs(kind: ModelKind, rec: &DamperRecord, a: f64) -> Vec<ParamSpec> {
     }
 }
 
+/// Below this voltage span (V) of its fitted part a record counts as constant-voltage: the
+/// fit holds the [`voltage_parameters`] fixed, and [`crate::identifiability`] says so.
+pub const CONSTANT_VOLTAGE_SPAN: f64 = 0.05;
+
 /// The names of the voltage-dependent parameters of `kind` (their `b` coefficients and
 /// the filter rate `eta`), which a record at constant voltage cannot identify.
 pub fn voltage_parameters(kind: ModelKind) -> &'static [&'static str] {

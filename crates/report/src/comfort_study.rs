@@ -11,7 +11,7 @@ use plotters::prelude::*;
 use serde_json::json;
 
 use crate::artifact::{Artifact, GENERATED};
-use crate::reproduce::Sources;
+use crate::sources::Sources;
 use crate::svg::line_panel;
 use crate::tables::significant;
 

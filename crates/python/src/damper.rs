@@ -119,10 +119,11 @@ pub fn identify<'py>(
 }
 
 /// The NRMSE of a model's force against the record's over the samples after `warmup` s, as
-/// `mrdamp evaluate`: `{"nrmse": float, "samples": int}`. `model`/`params` as in
-/// `damper_force` (e.g. `params=identify(…)`).
+/// `mrdamp evaluate`: `{"nrmse": float, "samples": int, "data_quality": {…}}`, saturated
+/// samples left out unless `keep_saturated`. `model`/`params` as in `damper_force` (e.g.
+/// `params=identify(…)`).
 #[pyfunction]
-#[pyo3(signature = (model, x, voltage, force, dt, params=None, *, xdot=None, t0=0.0, warmup=0.0, motion="hermite"))]
+#[pyo3(signature = (model, x, voltage, force, dt, params=None, *, xdot=None, t0=0.0, warmup=0.0, motion="hermite", keep_saturated=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate<'py>(
     py: Python<'py>,
@@ -136,14 +137,16 @@ pub fn evaluate<'py>(
     t0: f64,
     warmup: f64,
     motion: &str,
+    keep_saturated: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = damper_model(model, params)?;
     let rec = record(x, xdot, voltage, Some(force), dt, t0, motion)?;
-    let (nrmse, samples) = py
-        .detach(|| mrdamp_identify::evaluate(&m, &rec, warmup))
+    let score = py
+        .detach(|| mrdamp_identify::evaluate_scored(&m, &rec, warmup, keep_saturated))
         .map_err(|e| flag_error(e, &["warmup"], &[]))?;
     let out = PyDict::new(py);
-    out.set_item("nrmse", nrmse)?;
-    out.set_item("samples", samples)?;
+    out.set_item("nrmse", score.nrmse)?;
+    out.set_item("samples", score.samples)?;
+    out.set_item("data_quality", to_py(py, &score.data_quality)?)?;
     Ok(out)
 }

@@ -110,7 +110,7 @@ def test_identify_and_evaluate_equal_the_cli(cli, tmp_path):
         "bingham", x, voltage, force, dt, xdot=xdot, t0=t[0], generations=10, population=16, seed=4, holdout=0.25
     )
     for d in (expected, got):
-        d.pop("wall_time")
+        d.pop("wall_time", None)  # the CLI keeps wall times out of its files
         for stage in d.get("stages", []):
             stage.pop("seconds", None)
     assert got["parameters"] == expected["parameters"]

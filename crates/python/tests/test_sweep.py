@@ -40,7 +40,7 @@ def test_each_run_is_the_simulation_of_its_settings():
     for run, result in zip(mrdamp.expand_grid(GRID), results):
         assert set(result) == {"scenario", "metrics"}
         one = mrdamp.simulate(**run, signals=False)
-        assert result == one
+        assert result == {"scenario": one["scenario"], "metrics": one["metrics"]}
         assert result["scenario"]["road"]["seed"] == run["seed"]
     # Different seeds, different roads, different metrics.
     assert results[0]["metrics"] != results[1]["metrics"]

@@ -185,10 +185,11 @@ def identify(
     differentiated from ``x``; ``motion`` is ``hermite`` or ``linear``."""
 
 class Score(TypedDict):
-    """NRMSE (a fraction) and the number of samples scored."""
+    """NRMSE (a fraction), the number of samples scored, and the record's sensor defects."""
 
     nrmse: float
     samples: int
+    data_quality: dict[str, Any]
 
 def evaluate(
     model: str | None,
@@ -202,9 +203,11 @@ def evaluate(
     t0: float = 0.0,
     warmup: float = 0.0,
     motion: str = "hermite",
+    keep_saturated: bool = False,
 ) -> Score:
     """The NRMSE of a model's force against the record's after ``warmup`` s, as
-    ``mrdamp evaluate``; ``model``/``params`` as in :func:`damper_force`."""
+    ``mrdamp evaluate`` (saturated samples left out unless ``keep_saturated``; the record's
+    ``data_quality`` beside it); ``model``/``params`` as in :func:`damper_force`."""
 
 class NarxNetwork:
     """A NARX network (thesis sections 5.4-5.5) from a network file. A direct network maps

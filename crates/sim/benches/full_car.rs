@@ -14,6 +14,7 @@
 //! |---|---|---|---|
 //! | before (main 56d6599) | 107.5 k (CS 93.7 k) | 70.9 k, 56.8 k steps/s | ≈ 5 |
 //! | after (branch `fullcar`) | 100.1 k (CS 84.8 k) | 7.9 k, 10.4 k steps/s | ≈ 21 |
+//! | after, idle machine (main 99efc79) | — | **169.9 k, 187.3 k steps/s** | 1.7 |
 //!
 //! The criterion figure after was taken at a load average of 21 on the 2 cores (each process
 //! gets about a tenth of a core), so it measures the contention, not the loop; compare the
@@ -26,7 +27,12 @@
 //! derivative into the stage (+7 %, register spills) and a fused RK4 closing update (−0.5 %,
 //! not worth a new `StateVector` method).
 //!
-//! Why 150 k is not reached: the stability rule cuts a sample into 18.6 sub-steps on average
+//! On the idle machine the target is met (169.9 k ≥ 150 k). The paragraph below was written
+//! from the loaded figures and its ≈ 7 G instructions/s assumption is wrong (the idle figure
+//! implies ≈ 17 G/s for the counted instructions, so callgrind's count likely includes work
+//! outside the control steps); it still says where the time goes.
+//!
+//! Where the instructions go: the stability rule cuts a sample into 18.6 sub-steps on average
 //! (the stiffest of the four Bouc-Wen dampers at twice its stroke speed sets it; 10 is the
 //! floor), and a sub-step costs ≈ 3.7 k instructions (four RK4 stages of four dampers and the
 //! car, the road under four wheels at two times, the state sums); the rest, ≈ 32 k per step,

@@ -7,7 +7,10 @@
 //!   [`MAX_CRATE_SHARE`] of the workspace's source lines;
 //! - no crate's top-level modules refer to each other in a circle;
 //! - nothing in the repository reads the `shared` folder that sits beside the developers'
-//!   checkout (a fresh clone does not have it).
+//!   checkout (a fresh clone does not have it);
+//! - a package built alone (`cargo run -p mrdamp-cli`, `cargo xtask`, maturin, `cargo xtask
+//!   fmu`) resolves the same features as `cargo test --workspace`, so it reuses the tests'
+//!   artifacts (`crates/workspace-hack`).
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // test helpers outside #[test] functions
 
@@ -302,4 +305,60 @@ fn nothing_reads_the_folder_beside_the_repository() {
         }
     }
     assert!(problems.is_empty(), "these files refer to {needle}: {}", problems.join(", "));
+}
+
+/// Each package's features, by `name version`, from `cargo tree` with the given selection and
+/// edge kinds.
+fn resolved_features(selection: &[&str], edges: &str) -> BTreeMap<String, BTreeSet<String>> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let out = std::process::Command::new(cargo)
+        .current_dir(root())
+        .args(["tree", "--locked", "--prefix", "none", "--format", "{p}|{f}", "-e", edges])
+        .args(selection)
+        .output()
+        .expect("cargo tree runs");
+    assert!(out.status.success(), "cargo tree {selection:?}: {}", String::from_utf8_lossy(&out.stderr));
+    let mut features: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let Some((package, list)) = line.split_once('|') else { continue };
+        if package.contains(" feature ") {
+            continue;
+        }
+        let name = package.split(" (").next().unwrap_or(package).trim().to_string();
+        let entry = features.entry(name).or_default();
+        entry.extend(
+            list.split(',').map(|f| f.replace("(*)", "").trim().to_string()).filter(|f| !f.is_empty()),
+        );
+    }
+    features
+}
+
+#[test]
+fn feature_union() {
+    let workspace = resolved_features(&["--workspace"], "normal,build,dev,features");
+    // (package, the edges its lone build follows): run and built packages leave out their
+    // dev-dependencies, `cargo run --example` takes them.
+    let entry_points = [
+        ("mrdamp-cli", "normal,build,features"),
+        ("xtask", "normal,build,features"),
+        ("mrdamp-python", "normal,build,features"),
+        ("mrdamp-fmu", "normal,build,features"),
+        ("mrdamp-examples", "normal,build,dev,features"),
+    ];
+    let mut differences = Vec::new();
+    for (package, edges) in entry_points {
+        for (name, alone) in resolved_features(&["-p", package], edges) {
+            let all = &workspace[&name];
+            if *all != alone {
+                let missing: Vec<_> = all.difference(&alone).collect();
+                differences.push(format!("{package}: {name} lacks {missing:?}"));
+            }
+        }
+    }
+    assert!(
+        differences.is_empty(),
+        "built alone, these packages resolve other features than `cargo test --workspace` and \
+         would recompile the tree; add the features to crates/workspace-hack/Cargo.toml:\n{}",
+        differences.join("\n")
+    );
 }

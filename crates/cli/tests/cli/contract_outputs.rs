@@ -1,15 +1,12 @@
-#![allow(clippy::unwrap_used)]
 //! Contract: every subcommand that writes files refuses an unsafe destination before any
 //! work (exit 2, naming the flag and why), never leaves a temporary file behind, never
 //! replaces a link, directory, FIFO or read-only file, and cleans up on SIGINT/SIGTERM/SIGHUP.
-
-mod common;
 
 use std::os::unix::fs::PermissionsExt;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use common::*;
+use crate::common::*;
 
 /// Each command with one output file: its arguments with `DEST` where the file goes, and
 /// the flag that names it.

@@ -1,4 +1,3 @@
-#![allow(clippy::unwrap_used)]
 //! Every reader of user files, fed arbitrary bytes, returns an error or a value and never
 //! panics: the record CSV reader, the network file, the Chebyshev fit file and the road
 //! profile CSV. 1000 cases each by default (a few seconds); set PROPTEST_CASES for more.

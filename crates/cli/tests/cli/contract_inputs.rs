@@ -1,13 +1,10 @@
-#![allow(clippy::unwrap_used)]
 //! Contract: bad or edge input on every subcommand exits 2 with one `error:` line naming the
 //! flag, field or file (and a human-sized number), writes nothing, and never panics (not
 //! even with stderr closed); valid input is never refused.
 
-mod common;
-
 use std::process::{Command, Stdio};
 
-use common::*;
+use crate::common::*;
 
 const SIM: &[&str] = &["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "0.1"];
 

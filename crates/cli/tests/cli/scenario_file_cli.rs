@@ -1,19 +1,7 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! `mrdamp simulate --save-scenario FILE.toml` and `--scenario FILE.toml`: a saved scenario
 //! reruns to the same bytes, flags override it, a bad field exits 2 naming file and field.
 
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().unwrap()
-}
-
-fn ok(out: &Output) -> String {
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
+use crate::common::*;
 
 #[test]
 fn a_saved_scenario_reruns_to_the_same_bytes() {
@@ -37,11 +25,12 @@ fn a_saved_scenario_reruns_to_the_same_bytes() {
     ] {
         let mut args = vec!["simulate", "--duration", "0.5", "--format", "json", "--save-scenario", saved];
         args.extend_from_slice(flags);
-        let first = ok(&run(&args));
-        let again = ok(&run(&["simulate", "--scenario", saved, "--format", "json"]));
+        let first = stdout_ok(&mrdamp(&args));
+        let again = stdout_ok(&mrdamp(&["simulate", "--scenario", saved, "--format", "json"]));
         assert_eq!(first, again, "{flags:?}");
         // A flag given overrides the file.
-        let other = ok(&run(&["simulate", "--scenario", saved, "--format", "json", "--duration", "0.4"]));
+        let other =
+            stdout_ok(&mrdamp(&["simulate", "--scenario", saved, "--format", "json", "--duration", "0.4"]));
         let v: serde_json::Value = serde_json::from_str(&other).unwrap();
         assert_eq!(v["scenario"]["sim"]["duration"], 0.4);
     }
@@ -52,7 +41,7 @@ fn a_bad_field_exits_2_naming_the_file_and_the_field() {
     let dir = tempfile::tempdir().unwrap();
     let saved = dir.path().join("run.toml");
     let s = saved.to_str().unwrap();
-    ok(&run(&[
+    stdout_ok(&mrdamp(&[
         "simulate",
         "--plant",
         "quarter-car",
@@ -71,7 +60,7 @@ fn a_bad_field_exits_2_naming_the_file_and_the_field() {
         ("kind = \"bump\"", "kind = \"gravel\"", "road.kind"),
     ] {
         std::fs::write(&saved, text.replace(from, to)).unwrap();
-        let out = run(&["simulate", "--scenario", s]);
+        let out = mrdamp(&["simulate", "--scenario", s]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{err}");
         assert!(err.starts_with(&format!("error: --scenario {s}: ")) && err.contains(field), "{err}");

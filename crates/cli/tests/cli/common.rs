@@ -1,6 +1,6 @@
 //! Helpers of the CLI contract tests: run the built binary, assert exit codes and messages,
 //! and check that nothing was left behind.
-#![allow(dead_code, clippy::unwrap_used, clippy::panic)]
+#![allow(dead_code)] // each suite uses some of them
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -11,6 +11,29 @@ pub const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
 /// Runs `mrdamp args` in `dir` (no standard input).
 pub fn run_in(dir: &Path, args: &[&str]) -> Output {
     Command::new(BIN).args(args).current_dir(dir).stdin(Stdio::null()).output().unwrap()
+}
+
+/// Runs `mrdamp args` in the current directory (no standard input).
+pub fn mrdamp(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).stdin(Stdio::null()).output().unwrap()
+}
+
+/// `mrdamp simulate` of the quarter car over the thesis bump for 1.5 s, with `extra` flags.
+pub fn simulate_bump(extra: &[&str]) -> Output {
+    let mut args = vec!["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1.5"];
+    args.extend_from_slice(extra);
+    mrdamp(&args)
+}
+
+/// Asserts exit code 0 and returns stdout as text.
+pub fn stdout_ok(out: &Output) -> String {
+    assert_eq!(out.status.code(), Some(0), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout.clone()).unwrap()
+}
+
+/// Asserts exit code 0 and parses stdout as JSON.
+pub fn json(out: &Output) -> serde_json::Value {
+    serde_json::from_str(&stdout_ok(out)).unwrap()
 }
 
 /// A fresh temporary directory, removed when dropped.
@@ -42,6 +65,15 @@ pub fn assert_error(out: &Output, code: i32, needles: &[&str]) {
 /// Asserts a usage error (exit 2) naming every one of `needles`.
 pub fn assert_usage(out: &Output, needles: &[&str]) {
     assert_error(out, 2, needles);
+}
+
+/// Asserts a usage error and nothing else: exit 2, stderr exactly one `error:` line naming
+/// every one of `needles`, stdout empty.
+pub fn assert_usage_line(out: &Output, needles: &[&str]) {
+    assert_usage(out, needles);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "one line expected: {err}");
+    assert!(out.stdout.is_empty(), "stdout: {}", String::from_utf8_lossy(&out.stdout));
 }
 
 /// The names in `dir`, sorted (to compare before and after a refused command).

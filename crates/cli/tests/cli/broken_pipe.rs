@@ -1,6 +1,5 @@
 //! A reader that closes the pipe early (`mrdamp … | head -1`) is not an error: the command
 //! stops quietly with exit code 0, without a panic message.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::process::{Command, Stdio};
 

@@ -1,37 +1,13 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! `mrdamp simulate --plant half-car|full-car`: per-corner signals in the CSV and JSON, the
 //! vehicle in the scenario JSON, and exit 2 naming the flag or field for a bad parameter
 //! file and for flags or suspensions that do not apply.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mrdamp-car-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn mrdamp(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().unwrap()
-}
-
-fn assert_usage(out: &Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line expected: {err}");
-    for n in needles {
-        assert!(err.contains(n), "`{n}` missing from: {err}");
-    }
-    assert!(out.stdout.is_empty());
-}
+use crate::common::*;
 
 #[test]
 fn full_car_writes_per_corner_signals_and_lists_the_vehicle() {
-    let dir = scratch("csv");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let csv = dir.join("car.csv");
     let out = mrdamp(&[
         "simulate",
@@ -63,7 +39,8 @@ fn full_car_writes_per_corner_signals_and_lists_the_vehicle() {
 
 #[test]
 fn bad_vehicle_files_and_misplaced_flags_exit_2() {
-    let dir = scratch("bad");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let sedan = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/vehicles/sedan.json");
     let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(sedan).unwrap()).unwrap();
     v["front"]["k_t"] = serde_json::json!(-1.0);
@@ -74,11 +51,11 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         args.extend_from_slice(extra);
         mrdamp(&args)
     };
-    assert_usage(
+    assert_usage_line(
         &car(&["--vehicle-params", bad.to_str().unwrap()]),
         &["--vehicle-params", "front.k_t = -1", "> 0"],
     );
-    assert_usage(&car(&["--base", "passive"]), &["--base", "--plant seat"]);
+    assert_usage_line(&car(&["--base", "passive"]), &["--base", "--plant seat"]);
     let smc = mrdamp(&[
         "simulate",
         "--plant",
@@ -90,10 +67,10 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--smc-lambda",
         "3",
     ]);
-    assert_usage(&smc, &["--smc-*", "full-car", "quarter-car|seat"]);
+    assert_usage_line(&smc, &["--smc-*", "full-car", "quarter-car|seat"]);
     let qc =
         mrdamp(&["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "modal-skyhook+cs"]);
-    assert_usage(&qc, &["--suspension", "modal-skyhook+cs", "half-car|full-car"]);
+    assert_usage_line(&qc, &["--suspension", "modal-skyhook+cs", "half-car|full-car"]);
     let qc = mrdamp(&[
         "simulate",
         "--plant",
@@ -105,10 +82,10 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--vehicle-params",
         sedan,
     ]);
-    assert_usage(&qc, &["--vehicle-params", "half-car|full-car"]);
+    assert_usage_line(&qc, &["--vehicle-params", "half-car|full-car"]);
     let modal =
         mrdamp(&["simulate", "--plant", "full-car", "--road", "bump", "--suspension", "modal-skyhook+x"]);
-    assert_usage(&modal, &["--suspension", "modal-skyhook+x"]);
+    assert_usage_line(&modal, &["--suspension", "modal-skyhook+x"]);
     let band = mrdamp(&[
         "simulate",
         "--plant",
@@ -120,5 +97,5 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--speed",
         "0",
     ]);
-    assert_usage(&band, &["--speed = 0", "> 0"]);
+    assert_usage_line(&band, &["--speed = 0", "> 0"]);
 }

@@ -1,26 +1,12 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! `mrdamp simulate --smc-…`: the sliding mode's settings reach the run and the scenario JSON;
 //! bad values exit 2 naming the flag and its range.
 
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-fn simulate(extra: &[&str]) -> Output {
-    let mut args = vec!["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1.5"];
-    args.extend_from_slice(extra);
-    Command::new(BIN).args(args).output().unwrap()
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use crate::common::*;
 
 #[test]
 fn lambda_zero_runs_and_changes_the_demand() {
-    let base = json(&simulate(&["--suspension", "smc+cs", "--format", "json"]));
-    let zero = json(&simulate(&["--suspension", "smc+cs", "--smc-lambda", "0", "--format", "json"]));
+    let base = json(&simulate_bump(&["--suspension", "smc+cs", "--format", "json"]));
+    let zero = json(&simulate_bump(&["--suspension", "smc+cs", "--smc-lambda", "0", "--format", "json"]));
     assert_eq!(base["scenario"]["sliding_mode"]["lambda"], 120.0);
     assert_eq!(zero["scenario"]["sliding_mode"]["lambda"], 0.0);
     assert_eq!(zero["scenario"]["sliding_mode"]["mu"], 1.25);
@@ -41,12 +27,12 @@ fn bad_values_name_the_flag_and_range() {
         ("--smc-k-ref", "0", "> 0"),
         ("--smc-m0", "inf", "> 0"),
     ] {
-        let out = simulate(&["--suspension", "smc+cs", flag, value]);
+        let out = simulate_bump(&["--suspension", "smc+cs", flag, value]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{flag} {value}: {err}");
         assert!(err.starts_with(&format!("error: {flag} = ")) && err.contains(needle), "{err}");
     }
-    let out = simulate(&["--suspension", "passive", "--smc-lambda", "3"]);
+    let out = simulate_bump(&["--suspension", "passive", "--smc-lambda", "3"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("smc+DAMPER"));
 }

@@ -1,43 +1,11 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! The built `mrdamp` binary on the parametric-model commands: `identify`, `evaluate`,
 //! `damper --params` and `simulate --damper-params`. Bad input must give exit code 2, one
 //! line on stderr naming the flag or field, and no output file; a small identification's
 //! JSON must be accepted by every command that takes a damper model.
 
+use crate::common::*;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-/// A fresh scratch directory for one test (removed first if a previous run left it).
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mrdamp-identify-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn mrdamp(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().unwrap()
-}
-
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// Asserts a usage error: exit code 2, one line on stderr that starts with `error:` and
-/// contains every one of `needles`, and nothing on stdout.
-fn assert_usage(out: &Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
-    let lines: Vec<&str> = err.trim_end().lines().collect();
-    assert_eq!(lines.len(), 1, "one line expected: {err}");
-    assert!(lines[0].starts_with("error: "), "{err}");
-    for n in needles {
-        assert!(lines[0].contains(n), "`{n}` missing from: {err}");
-    }
-    assert!(out.stdout.is_empty(), "stdout: {}", String::from_utf8_lossy(&out.stdout));
-}
 
 /// Nothing at `out`, and no temporary file beside it.
 fn assert_not_written(out: &Path) {
@@ -55,7 +23,7 @@ fn assert_not_written(out: &Path) {
 /// a random voltage so that the voltage parameters are identifiable).
 fn short_record(dir: &Path) -> PathBuf {
     let full = dir.join("v3.csv");
-    let out = mrdamp(&["rig", "--record", "validation-3", "--seed", "1", "--out", path(&full)]);
+    let out = mrdamp(&["rig", "--record", "validation-3", "--seed", "1", "--out", s(&full)]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(&full).unwrap();
     let short: Vec<&str> = text.lines().take(501).collect();
@@ -64,54 +32,44 @@ fn short_record(dir: &Path) -> PathBuf {
     p
 }
 
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
 #[test]
 fn identify_rejects_bad_input_without_writing() {
-    let dir = scratch("identify-bad");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let rec = short_record(&dir);
     let out = dir.join("p.json");
-    let base = ["identify", "--model", "bingham", "--data", path(&rec), "--out", path(&out)];
+    let base = ["identify", "--model", "bingham", "--data", s(&rec), "--out", s(&out)];
     let run = |extra: &[&str]| mrdamp(&[&base[..], extra].concat());
 
-    assert_usage(&run(&["--holdout", "1.5"]), &["--holdout", "1.5", "[0, 1)"]);
-    assert_usage(&run(&["--population", "2"]), &["--population", "2", "[4, 10000]"]);
-    assert_usage(&run(&["--warmup", "-1"]), &["--warmup", "-1"]);
-    assert_usage(&run(&["--decimate", "0"]), &["--decimate", "0"]);
-    assert_usage(&run(&["--format", "xml"]), &["xml", "--format"]);
+    assert_usage_line(&run(&["--holdout", "1.5"]), &["--holdout", "1.5", "[0, 1)"]);
+    assert_usage_line(&run(&["--population", "2"]), &["--population", "2", "[4, 10000]"]);
+    assert_usage_line(&run(&["--warmup", "-1"]), &["--warmup", "-1"]);
+    assert_usage_line(&run(&["--decimate", "0"]), &["--decimate", "0"]);
+    assert_usage_line(&run(&["--format", "xml"]), &["xml", "--format"]);
     // A parameter file of the wrong shape for --compare (a field missing, not JSON at all).
     let bad = write(&dir, "bad.json", r#"{"model": "bingham", "parameters": {"c0a": 1.0}}"#);
-    assert_usage(&run(&["--compare", path(&bad)]), &["--compare", "missing field"]);
+    assert_usage_line(&run(&["--compare", s(&bad)]), &["--compare", "missing field"]);
     let not_json = write(&dir, "not.json", "c0a = 1");
-    assert_usage(&run(&["--compare", path(&not_json)]), &["--compare", "not valid JSON"]);
+    assert_usage_line(&run(&["--compare", s(&not_json)]), &["--compare", "not valid JSON"]);
     assert_not_written(&out);
 
     // A missing data file, and a data file with a bad cell.
     let missing = dir.join("nope.csv");
-    let out2 = mrdamp(&["identify", "--model", "bingham", "--data", path(&missing), "--out", path(&out)]);
-    assert_usage(&out2, &["--data", "nope.csv", "cannot be read"]);
+    let out2 = mrdamp(&["identify", "--model", "bingham", "--data", s(&missing), "--out", s(&out)]);
+    assert_usage_line(&out2, &["--data", "nope.csv", "cannot be read"]);
     let cells = write(&dir, "cells.csv", "t,x,v,force\n0,0,1,1\n0.001,abc,1,1\n0.002,0,1,1\n");
-    let out3 = mrdamp(&["identify", "--model", "bingham", "--data", path(&cells), "--out", path(&out)]);
-    assert_usage(&out3, &["line 3", "`x`"]);
+    let out3 = mrdamp(&["identify", "--model", "bingham", "--data", s(&cells), "--out", s(&out)]);
+    assert_usage_line(&out3, &["line 3", "`x`"]);
     // An unknown model.
-    let out4 = mrdamp(&["identify", "--model", "spring", "--data", path(&rec), "--out", path(&out)]);
-    assert_usage(&out4, &["spring", "--model"]);
+    let out4 = mrdamp(&["identify", "--model", "spring", "--data", s(&rec), "--out", s(&out)]);
+    assert_usage_line(&out4, &["spring", "--model"]);
     assert_not_written(&out);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn parameter_file_consumers_reject_bad_files() {
-    let dir = scratch("consumers-bad");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let rec = short_record(&dir);
     let missing = dir.join("missing.json");
     let shape = write(&dir, "shape.json", r#"{"model": "bouc-wen", "parameters": {"c0a": 1.0}}"#);
@@ -122,23 +80,23 @@ fn parameter_file_consumers_reject_bad_files() {
     sign["parameters"]["eta"] = serde_json::json!(-3.0);
     let sign = write(&dir, "sign.json", &sign.to_string());
 
-    let evaluate = |p: &Path| mrdamp(&["evaluate", "--params", path(p), "--data", path(&rec)]);
-    assert_usage(&evaluate(&missing), &["--params", "missing.json", "cannot read"]);
-    assert_usage(&evaluate(&shape), &["--params", "missing field"]);
-    assert_usage(&evaluate(&array), &["--params", "JSON object"]);
-    assert_usage(&evaluate(&unknown), &["--params", "model = spring"]);
-    assert_usage(&evaluate(&sign), &["--params", "eta", "-3"]);
+    let evaluate = |p: &Path| mrdamp(&["evaluate", "--params", s(p), "--data", s(&rec)]);
+    assert_usage_line(&evaluate(&missing), &["--params", "missing.json", "cannot read"]);
+    assert_usage_line(&evaluate(&shape), &["--params", "missing field"]);
+    assert_usage_line(&evaluate(&array), &["--params", "JSON object"]);
+    assert_usage_line(&evaluate(&unknown), &["--params", "model = spring"]);
+    assert_usage_line(&evaluate(&sign), &["--params", "eta", "-3"]);
     let good = fixture("spencer-1997.json");
-    let e = mrdamp(&["evaluate", "--params", path(&good), "--data", path(&rec), "--warmup", "9"]);
-    assert_usage(&e, &["--warmup", "9"]);
-    let e = mrdamp(&["evaluate", "--params", path(&good), "--data", path(&dir.join("no.csv"))]);
-    assert_usage(&e, &["--data", "no.csv"]);
+    let e = mrdamp(&["evaluate", "--params", s(&good), "--data", s(&rec), "--warmup", "9"]);
+    assert_usage_line(&e, &["--warmup", "9"]);
+    let e = mrdamp(&["evaluate", "--params", s(&good), "--data", s(&dir.join("no.csv"))]);
+    assert_usage_line(&e, &["--data", "no.csv"]);
 
     let damper = |p: &Path| {
         mrdamp(&[
             "damper",
             "--params",
-            path(p),
+            s(p),
             "--amplitude",
             "0.01",
             "--frequency",
@@ -149,13 +107,13 @@ fn parameter_file_consumers_reject_bad_files() {
             "json",
         ])
     };
-    assert_usage(&damper(&missing), &["--params", "missing.json"]);
-    assert_usage(&damper(&shape), &["--params", "missing field"]);
-    assert_usage(&damper(&sign), &["--params", "eta = -3"]);
+    assert_usage_line(&damper(&missing), &["--params", "missing.json"]);
+    assert_usage_line(&damper(&shape), &["--params", "missing field"]);
+    assert_usage_line(&damper(&sign), &["--params", "eta = -3"]);
     let d = mrdamp(&[
         "damper",
         "--params",
-        path(&good),
+        s(&good),
         "--amplitude",
         "0.01",
         "--frequency",
@@ -165,7 +123,7 @@ fn parameter_file_consumers_reject_bad_files() {
         "--format",
         "json",
     ]);
-    assert_usage(&d, &["--frequency", "-2"]);
+    assert_usage_line(&d, &["--frequency", "-2"]);
 
     let out = dir.join("series.csv");
     let simulate = |p: &Path, suspension: &str| {
@@ -178,23 +136,22 @@ fn parameter_file_consumers_reject_bad_files() {
             "--suspension",
             suspension,
             "--damper-params",
-            path(p),
+            s(p),
             "--duration",
             "0.5",
             "--out",
-            path(&out),
+            s(&out),
         ])
     };
-    assert_usage(&simulate(&missing, "mr-passive"), &["--damper-params", "missing.json"]);
-    assert_usage(&simulate(&shape, "mr-passive"), &["--damper-params", "missing field"]);
-    assert_usage(&simulate(&unknown, "mr-passive"), &["--damper-params", "model = spring"]);
-    assert_usage(&simulate(&sign, "mr-passive"), &["--damper-params", "eta = -3"]);
+    assert_usage_line(&simulate(&missing, "mr-passive"), &["--damper-params", "missing.json"]);
+    assert_usage_line(&simulate(&shape, "mr-passive"), &["--damper-params", "missing field"]);
+    assert_usage_line(&simulate(&unknown, "mr-passive"), &["--damper-params", "model = spring"]);
+    assert_usage_line(&simulate(&sign, "mr-passive"), &["--damper-params", "eta = -3"]);
     // The passive suspension has no MR damper to take the file.
-    assert_usage(&simulate(&good, "passive"), &["--damper-params", "passive"]);
+    assert_usage_line(&simulate(&good, "passive"), &["--damper-params", "passive"]);
     // The published damper is stiff: 10 sub-steps are too few, and the message says so.
-    assert_usage(&simulate(&good, "mr-passive"), &["--substeps", "10", "substeps >="]);
+    assert_usage_line(&simulate(&good, "mr-passive"), &["--substeps", "10", "substeps >="]);
     assert_not_written(&out);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn fixture(name: &str) -> PathBuf {
@@ -204,7 +161,8 @@ fn fixture(name: &str) -> PathBuf {
 /// Identifies `model` on the short record with a small global stage, then feeds the file to
 /// `damper --params`, `simulate --damper-params` and `evaluate`.
 fn round_trip(model: &str) {
-    let dir = scratch(model);
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let rec = short_record(&dir);
     let params = dir.join("params.json");
     let fit = json(&mrdamp(&[
@@ -212,9 +170,9 @@ fn round_trip(model: &str) {
         "--model",
         model,
         "--data",
-        path(&rec),
+        s(&rec),
         "--out",
-        path(&params),
+        s(&params),
         "--generations",
         "3",
         "--population",
@@ -235,8 +193,7 @@ fn round_trip(model: &str) {
     assert!(fit.get("reference").is_none(), "no --compare, no reference");
 
     // evaluate: the model replayed from rest over the whole record.
-    let ev =
-        json(&mrdamp(&["evaluate", "--params", path(&params), "--data", path(&rec), "--format", "json"]));
+    let ev = json(&mrdamp(&["evaluate", "--params", s(&params), "--data", s(&rec), "--format", "json"]));
     assert_eq!(ev["samples"], 500);
     let nrmse = ev["nrmse"].as_f64().unwrap();
     assert!(nrmse.is_finite() && nrmse < 1.0, "{ev}");
@@ -244,7 +201,7 @@ fn round_trip(model: &str) {
     let damper = json(&mrdamp(&[
         "damper",
         "--params",
-        path(&params),
+        s(&params),
         "--amplitude",
         "0.005",
         "--frequency",
@@ -270,7 +227,7 @@ fn round_trip(model: &str) {
         "--suspension",
         "mr-passive",
         "--damper-params",
-        path(&params),
+        s(&params),
         "--duration",
         "0.5",
         "--substeps",
@@ -287,7 +244,6 @@ fn round_trip(model: &str) {
         assert_eq!(mr["parameters"], fit["parameters"], "{mr}");
     }
     assert!(sim["metrics"]["body_acceleration"]["rms"].as_f64().unwrap().is_finite());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -307,7 +263,8 @@ fn modified_bouc_wen_identification_feeds_every_command() {
 
 #[test]
 fn identify_compare_sets_a_reference_beside_the_fit() {
-    let dir = scratch("compare");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let rec = short_record(&dir);
     let params = dir.join("params.json");
     let reference = fixture("spencer-1997.json");
@@ -316,9 +273,9 @@ fn identify_compare_sets_a_reference_beside_the_fit() {
         "--model",
         "modified-bouc-wen",
         "--data",
-        path(&rec),
+        s(&rec),
         "--out",
-        path(&params),
+        s(&params),
         "--generations",
         "3",
         "--population",
@@ -326,7 +283,7 @@ fn identify_compare_sets_a_reference_beside_the_fit() {
         "--a-gauge",
         "301",
         "--compare",
-        path(&reference),
+        s(&reference),
     ];
     // One run (a fit at A = 301 is stiff): the table on stdout, the JSON in the file.
     let table = mrdamp(&[&args[..], &["--format", "table"]].concat());
@@ -342,7 +299,6 @@ fn identify_compare_sets_a_reference_beside_the_fit() {
     assert_eq!(r["samples_holdout"], fit["samples_holdout"], "{r}");
     assert!(r["nrmse_fit"].as_f64().unwrap().is_finite() && r["nrmse_holdout"].as_f64().unwrap().is_finite());
     // The file with its extra key still loads as a parameter file.
-    let ev = json(&mrdamp(&["evaluate", "--params", path(&params), "--data", path(&rec)]));
+    let ev = json(&mrdamp(&["evaluate", "--params", s(&params), "--data", s(&rec)]));
     assert!(ev["nrmse"].as_f64().unwrap().is_finite());
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1,12 +1,9 @@
-#![allow(clippy::unwrap_used)]
 //! What the data cannot tell is said: a fit of a constant-voltage record warns that the
 //! voltage terms are not identifiable, a record with a saturated channel is reported under
 //! `data_quality` and warned about, and `chebyshev fit --set dyke` needs no file (the record
 //! ships inside the binary) and its fit validates from another directory.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 /// A 2 s, 1 kHz SI record `t,x,v,force` at constant `voltage`, its force clipped at `clip` N.
 fn record(dir: &std::path::Path, name: &str, voltage: impl Fn(f64) -> f64, clip: f64) -> std::path::PathBuf {

@@ -1,10 +1,7 @@
-#![allow(clippy::unwrap_used)]
 //! `mrdamp plot` draws a CSV that mrdamp wrote, as SVG and PNG, the same bytes every time,
 //! and refuses bad input (exit 2, naming the flag or column) without writing anything.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 #[test]
 fn plots_a_damper_record_as_svg_and_png_deterministically() {

@@ -1,18 +1,11 @@
-#![allow(clippy::unwrap_used, clippy::panic)] // test helpers outside #[test] functions
 //! `mrdamp sweep GRID.toml --out results.jsonl`: the README's example grid, the same bytes
 //! for any thread count, resuming after lines are deleted or torn, refusing another grid's
 //! file, exit 2 naming the grid key for bad input, SIGINT leaving only whole lines.
 
-mod common;
-
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-use common::{BIN, assert_usage, run_in, s, tempdir};
-
-fn repository() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use crate::common::*;
 
 /// A small grid: 2 suspensions × 2 speeds × 2 seeds of 0.3 s.
 const SMALL: &str = r#"
@@ -34,10 +27,6 @@ fn sweep(dir: &Path, grid: &str, out: &str, extra: &[&str]) -> Output {
     run_in(dir, &args)
 }
 
-fn ok(out: &Output) {
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", String::from_utf8_lossy(&out.stderr));
-}
-
 fn lines(path: &Path) -> Vec<serde_json::Value> {
     std::fs::read_to_string(path).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
 }
@@ -45,9 +34,9 @@ fn lines(path: &Path) -> Vec<serde_json::Value> {
 #[test]
 fn the_readme_example_runs_and_each_line_is_simulate_s_run() {
     let dir = tempdir();
-    let grid = repository().join("examples/sweep.toml");
+    let grid = repo().join("examples/sweep.toml");
     let out = run_in(dir.path(), &["sweep", s(&grid), "--out", "results.jsonl"]);
-    ok(&out);
+    stdout_ok(&out);
     let results = lines(&dir.path().join("results.jsonl"));
     assert_eq!(results.len(), 27);
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -75,7 +64,7 @@ fn the_readme_example_runs_and_each_line_is_simulate_s_run() {
             "json",
         ],
     );
-    ok(&simulate);
+    stdout_ok(&simulate);
     let simulate: serde_json::Value = serde_json::from_slice(&simulate.stdout).unwrap();
     assert_eq!(run["scenario"], simulate["scenario"]);
     assert_eq!(run["metrics"], simulate["metrics"]);
@@ -84,8 +73,8 @@ fn the_readme_example_runs_and_each_line_is_simulate_s_run() {
 #[test]
 fn the_file_is_the_same_bytes_for_one_and_two_threads() {
     let dir = tempdir();
-    ok(&sweep(dir.path(), SMALL, "one.jsonl", &["--threads", "1"]));
-    ok(&sweep(dir.path(), SMALL, "two.jsonl", &["--threads", "2"]));
+    stdout_ok(&sweep(dir.path(), SMALL, "one.jsonl", &["--threads", "1"]));
+    stdout_ok(&sweep(dir.path(), SMALL, "two.jsonl", &["--threads", "2"]));
     let one = std::fs::read(dir.path().join("one.jsonl")).unwrap();
     assert_eq!(one, std::fs::read(dir.path().join("two.jsonl")).unwrap());
     let results = lines(&dir.path().join("one.jsonl"));
@@ -101,7 +90,7 @@ fn the_file_is_the_same_bytes_for_one_and_two_threads() {
 #[test]
 fn a_resumed_sweep_redoes_only_what_is_missing_and_gives_the_same_bytes() {
     let dir = tempdir();
-    ok(&sweep(dir.path(), SMALL, "full.jsonl", &[]));
+    stdout_ok(&sweep(dir.path(), SMALL, "full.jsonl", &[]));
     let full = std::fs::read_to_string(dir.path().join("full.jsonl")).unwrap();
     let all: Vec<&str> = full.split_inclusive('\n').collect();
     let cases: Vec<(&str, String, usize)> = vec![
@@ -116,7 +105,7 @@ fn a_resumed_sweep_redoes_only_what_is_missing_and_gives_the_same_bytes() {
         let path = dir.path().join(format!("{name}.jsonl"));
         std::fs::write(&path, start).unwrap();
         let out = sweep(dir.path(), SMALL, &format!("{name}.jsonl"), &[]);
-        ok(&out);
+        stdout_ok(&out);
         assert_eq!(std::fs::read_to_string(&path).unwrap(), full, "{name}");
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(stdout.contains(&format!("({redone} run now, {} kept", 8 - redone)), "{name}: {stdout}");
@@ -126,7 +115,7 @@ fn a_resumed_sweep_redoes_only_what_is_missing_and_gives_the_same_bytes() {
 #[test]
 fn a_results_file_of_another_grid_is_refused_and_left_alone() {
     let dir = tempdir();
-    ok(&sweep(dir.path(), SMALL, "r.jsonl", &[]));
+    stdout_ok(&sweep(dir.path(), SMALL, "r.jsonl", &[]));
     let before = std::fs::read(dir.path().join("r.jsonl")).unwrap();
     for other in [SMALL.replace("seeds = [1, 2]", "seeds = [1, 3]"), SMALL.replace("0.3", "0.2")] {
         let out = sweep(dir.path(), &other, "r.jsonl", &[]);
@@ -170,10 +159,10 @@ fn bad_keys_and_values_exit_2_naming_the_key_value_and_range_before_any_run() {
 fn progress_goes_to_stderr_only_on_a_terminal_or_when_asked() {
     let dir = tempdir();
     let quiet = sweep(dir.path(), SMALL, "a.jsonl", &[]);
-    ok(&quiet);
+    stdout_ok(&quiet);
     assert!(quiet.stderr.is_empty(), "{}", String::from_utf8_lossy(&quiet.stderr));
     let asked = sweep(dir.path(), SMALL, "b.jsonl", &["--progress"]);
-    ok(&asked);
+    stdout_ok(&asked);
     let err = String::from_utf8_lossy(&asked.stderr);
     assert!(err.contains("sweep: 8/8 runs") && err.contains("runs/s") && err.contains("ETA"), "{err}");
 }
@@ -182,7 +171,7 @@ fn progress_goes_to_stderr_only_on_a_terminal_or_when_asked() {
 fn sigint_leaves_whole_lines_that_a_rerun_completes_to_the_same_bytes() {
     let dir = tempdir();
     let grid = SMALL.replace("0.3", "1.0").replace("seeds = [1, 2]", "seeds = [1, 2, 3, 4, 5, 6]");
-    ok(&sweep(dir.path(), &grid, "reference.jsonl", &[]));
+    stdout_ok(&sweep(dir.path(), &grid, "reference.jsonl", &[]));
     let path = dir.path().join("r.jsonl");
     let mut child = Command::new(BIN)
         .args(["sweep", "grid.toml", "--out", "r.jsonl", "--threads", "1"])
@@ -210,6 +199,6 @@ fn sigint_leaves_whole_lines_that_a_rerun_completes_to_the_same_bytes() {
     } else {
         assert_eq!(status.code(), Some(0), "finished before the signal");
     }
-    ok(&run_in(dir.path(), &["sweep", "grid.toml", "--out", "r.jsonl"]));
+    stdout_ok(&run_in(dir.path(), &["sweep", "grid.toml", "--out", "r.jsonl"]));
     assert_eq!(std::fs::read_to_string(&path).unwrap(), reference);
 }

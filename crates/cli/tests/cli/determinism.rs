@@ -1,12 +1,9 @@
-#![allow(clippy::unwrap_used)]
 //! Same command, same bytes: each fast subcommand runs twice (in two directories) and its
 //! stdout and output files are compared byte for byte. No wall time reaches a file.
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 
 /// Runs `args` in a fresh directory (with the record `rec.csv` when `record`) and returns
 /// stdout and every file it wrote, by name.

@@ -1,41 +1,13 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! The built `mrdamp` binary on `road` (ISO 8608), `comfort` (ISO 2631-1) and the ISO road
 //! and `comfort` object of `simulate`. Bad input must give exit code 2 and one line on stderr
 //! naming the flag and the valid range.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mrdamp-road-comfort-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn mrdamp(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().unwrap()
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn assert_usage(out: &Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line expected: {err}");
-    for n in needles {
-        assert!(err.contains(n), "`{n}` missing from: {err}");
-    }
-}
+use crate::common::*;
 
 #[test]
 fn road_writes_the_csv_simulate_reads_and_the_same_bytes_twice() {
-    let dir = scratch("road");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let (a, b) = (dir.join("a.csv"), dir.join("b.csv"));
     for p in [&a, &b] {
         let args = ["road", "--profile", "iso8608:C", "--speed", "20", "--duration", "2", "--seed", "1"];
@@ -64,7 +36,6 @@ fn road_writes_the_csv_simulate_reads_and_the_same_bytes_twice() {
     assert!(a_w > 0.0 && a_w < rms(&direct), "Wk attenuates the wheel-hop band: {a_w}");
     assert!(direct["comfort"]["body"]["vdv"].as_f64().unwrap() > 0.0);
     assert!(direct["comfort"].get("seat").is_none());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -91,7 +62,8 @@ fn simulate_reports_seat_comfort_under_a_seat() {
 fn comfort_of_a_sine_column() {
     // 20 s of 2·sin(2π·4t) at 1 ms: a_w = |Wk(4 Hz)|·2/√2 = 0.967·√2 (ISO 2631-1 Table 3),
     // within the 1.5 % of the digital filter plus the start-up transient.
-    let dir = scratch("comfort");
+    let tmp = tempdir();
+    let dir = tmp.path().to_path_buf();
     let path = dir.join("a.csv");
     let mut text = String::from("t,seat_acceleration\n");
     for k in 0..20_000 {
@@ -118,41 +90,46 @@ fn comfort_of_a_sine_column() {
         "json",
     ]));
     assert!((wd["a_w"].as_f64().unwrap() / (0.512 * 2f64.sqrt()) - 1.0).abs() < 0.015, "{wd}");
-    assert_usage(&mrdamp(&["comfort", "--data", p, "--column", "x"]), &["--column x", "missing column `x`"]);
-    assert_usage(
+    assert_usage_line(
+        &mrdamp(&["comfort", "--data", p, "--column", "x"]),
+        &["--column x", "missing column `x`"],
+    );
+    assert_usage_line(
         &mrdamp(&["comfort", "--data", p, "--column", "seat_acceleration", "--weighting", "wb"]),
         &["--weighting", "wk, wd, wf"],
     );
-    assert_usage(
+    assert_usage_line(
         &mrdamp(&["comfort", "--data", "/nonexistent.csv", "--column", "a"]),
         &["--data", "cannot read"],
     );
     let coarse = dir.join("coarse.csv");
     std::fs::write(&coarse, "t,a\n0,0\n0.01,1\n0.02,0\n").unwrap();
-    assert_usage(
+    assert_usage_line(
         &mrdamp(&["comfort", "--data", coarse.to_str().unwrap(), "--column", "a"]),
         &["dt = 0.01", "(0, 0.0025]"],
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn bad_road_input_names_the_flag_and_range() {
-    assert_usage(
+    assert_usage_line(
         &mrdamp(&["road", "--profile", "iso8608:Z"]),
         &["--profile", "must be one of A, B, C, D, E, F, G, H"],
     );
-    assert_usage(&mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]), &["--speed = 0", "> 0 (m/s)"]);
-    assert_usage(
+    assert_usage_line(
+        &mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]),
+        &["--speed = 0", "> 0 (m/s)"],
+    );
+    assert_usage_line(
         &mrdamp(&["road", "--profile", "iso8608:C,n_min=0.0001"]),
         &["n_min = 0.0001", "[0.001, 10)"],
     );
-    assert_usage(&mrdamp(&["road", "--profile", "iso8608:C,n_max=50"]), &["n_max = 50", "(0.011, 10]"]);
-    assert_usage(
+    assert_usage_line(&mrdamp(&["road", "--profile", "iso8608:C,n_max=50"]), &["n_max = 50", "(0.011, 10]"]);
+    assert_usage_line(
         &mrdamp(&["road", "--profile", "iso8608:C", "--speed", "30", "--duration", "600"]),
         &["--duration = 600", "8192 m"],
     );
-    assert_usage(&mrdamp(&["road", "--profile", "bump"]), &["--profile = bump", "iso8608:CLASS"]);
+    assert_usage_line(&mrdamp(&["road", "--profile", "bump"]), &["--profile = bump", "iso8608:CLASS"]);
     let sim = |road: &str, speed: &str| {
         mrdamp(&[
             "simulate",
@@ -166,7 +143,7 @@ fn bad_road_input_names_the_flag_and_range() {
             speed,
         ])
     };
-    assert_usage(&sim("iso8608:Q", "20"), &["--road = iso8608:Q", "A, B, C"]);
-    assert_usage(&sim("iso8608:C", "-1"), &["--speed = -1", "> 0 (m/s)"]);
-    assert_usage(&sim("iso8608:gd=1e-4,w=7", "20"), &["w = 7", "[0.5, 4]"]);
+    assert_usage_line(&sim("iso8608:Q", "20"), &["--road = iso8608:Q", "A, B, C"]);
+    assert_usage_line(&sim("iso8608:C", "-1"), &["--speed = -1", "> 0 (m/s)"]);
+    assert_usage_line(&sim("iso8608:gd=1e-4,w=7", "20"), &["w = 7", "[0.5, 4]"]);
 }

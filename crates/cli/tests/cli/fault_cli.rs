@@ -1,20 +1,13 @@
-#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 //! `mrdamp simulate --fault`: faults reach the scenario and the run's JSON reports their
 //! detection and fallback; bad values exit 2 naming the flag, the text and the valid choices.
 
-use std::process::{Command, Output};
+use crate::common::*;
 
-const BIN: &str = env!("CARGO_BIN_EXE_mrdamp");
-
-fn simulate(extra: &[&str]) -> Output {
-    let mut args = vec!["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1.5"];
-    args.extend_from_slice(extra);
-    Command::new(BIN).args(args).output().unwrap()
-}
+use std::process::Command;
 
 #[test]
 fn faults_are_listed_and_their_detection_reported() {
-    let out = simulate(&[
+    let out = simulate_bump(&[
         "--suspension",
         "smc+cs",
         "--fault",
@@ -35,7 +28,7 @@ fn faults_are_listed_and_their_detection_reported() {
     assert_eq!(faults[1]["check"], "power-loss");
     assert!(v["metrics"]["voltage"]["max_abs"].as_f64().unwrap() <= 2.0);
     // Without --fault the JSON has neither key.
-    let plain = simulate(&["--suspension", "smc+cs", "--format", "json"]);
+    let plain = simulate_bump(&["--suspension", "smc+cs", "--format", "json"]);
     let p: serde_json::Value = serde_json::from_slice(&plain.stdout).unwrap();
     assert!(p["scenario"].get("faults").is_none() && p.get("faults").is_none());
 }
@@ -54,7 +47,7 @@ fn bad_faults_exit_2_naming_the_flag_the_text_and_the_choices() {
         ("sws:loss@1", "only to `power`"),
         ("sws:noise=-1@1", "> 0"),
     ] {
-        let out = simulate(&["--suspension", "smc+cs", "--fault", text]);
+        let out = simulate_bump(&["--suspension", "smc+cs", "--fault", text]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{text}: {err}");
         assert!(err.contains(&format!("--fault = {text}:")), "{text}: {err}");

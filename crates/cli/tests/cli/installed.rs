@@ -1,13 +1,10 @@
-#![allow(clippy::unwrap_used)]
 //! An installed `mrdamp` works from any directory with the source tree out of reach: the
 //! binary, copied alone into an empty temporary directory, runs `simulate … smc+inverse-rnn`
 //! with the network built into it, and names it by name, not by the build machine's path.
 
-mod common;
-
 use std::process::{Command, Stdio};
 
-use common::*;
+use crate::common::*;
 
 #[test]
 fn the_binary_copied_alone_runs_the_shipped_network() {

@@ -1,0 +1,22 @@
+//! The command-line contract of the built `mrdamp` binary, one test binary for every CLI
+//! suite (one module per topic; the shared helpers in `common`): linking one binary instead of
+//! fifteen keeps `cargo test` fast, and the helpers exist once.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // test helpers outside #[test] functions
+
+mod common;
+
+mod broken_pipe;
+mod car_cli;
+mod contract_inputs;
+mod contract_outputs;
+mod determinism;
+mod fault_cli;
+mod identify_cli;
+mod identify_warnings;
+mod installed;
+mod plot_cli;
+mod readers_proptest;
+mod road_comfort_cli;
+mod scenario_file_cli;
+mod smc_flags_cli;
+mod sweep_cli;

@@ -194,6 +194,30 @@ pub struct RunMetrics {
 }
 
 impl RunMetrics {
+    /// From the seat's and the body's `(a_w, VDV, RMS)` (as `acceleration_metrics` gives them),
+    /// the RMS travel (m), the RMS dynamic tyre load (N) and the mean damper power (W).
+    fn new(
+        seat: (f64, f64, f64),
+        body: (f64, f64, f64),
+        travel_rms: f64,
+        tyre_load_rms: f64,
+        damper_power: f64,
+    ) -> Self {
+        Self {
+            seat_a_w: seat.0,
+            seat_vdv: seat.1,
+            seat_rms: seat.2,
+            body_a_w: body.0,
+            body_vdv: body.1,
+            body_rms: body.2,
+            travel_rms,
+            tyre_load_rms,
+            damper_power,
+        }
+    }
+}
+
+impl RunMetrics {
     /// The metric names, in [`RunMetrics::values`] order.
     pub const NAMES: [&'static str; 9] = [
         "seat_a_w",
@@ -283,17 +307,13 @@ pub fn run_one(cfg: &ComfortStudyConfig, key: &RunKey) -> Result<RunMetrics, Err
             let seat = acceleration_metrics(column(&result.record, "seat_acceleration")?, dt, skip)?;
             let car = acceleration_metrics(column(body, "body_acceleration")?, dt, skip)?;
             let travel = column(body, "sws")?;
-            Ok(RunMetrics {
-                seat_a_w: seat.0,
-                seat_vdv: seat.1,
-                seat_rms: seat.2,
-                body_a_w: car.0,
-                body_vdv: car.1,
-                body_rms: car.2,
-                travel_rms: rms(&travel[skip.min(travel.len())..]),
-                tyre_load_rms: rms(&column(body, "dynamic_tyre_load")?[skip..]),
-                damper_power: damper_power(column(body, "damper_force")?, travel, dt, skip),
-            })
+            Ok(RunMetrics::new(
+                seat,
+                car,
+                rms(&travel[skip.min(travel.len())..]),
+                rms(&column(body, "dynamic_tyre_load")?[skip..]),
+                damper_power(column(body, "damper_force")?, travel, dt, skip),
+            ))
         }
         ComfortPlant::FullCar => {
             let scenario =
@@ -311,17 +331,7 @@ pub fn run_one(cfg: &ComfortStudyConfig, key: &RunKey) -> Result<RunMetrics, Err
                 power += damper_power(column(r, &format!("damper_force_{c}"))?, travel, dt, skip);
             }
             let n = corners.len() as f64;
-            Ok(RunMetrics {
-                seat_a_w: seat.0,
-                seat_vdv: seat.1,
-                seat_rms: seat.2,
-                body_a_w: car.0,
-                body_vdv: car.1,
-                body_rms: car.2,
-                travel_rms: (travel2 / n).sqrt(),
-                tyre_load_rms: (load2 / n).sqrt(),
-                damper_power: power / n,
-            })
+            Ok(RunMetrics::new(seat, car, (travel2 / n).sqrt(), (load2 / n).sqrt(), power / n))
         }
     }
 }

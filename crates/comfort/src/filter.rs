@@ -105,19 +105,69 @@ impl WeightingFilter {
     }
 
     /// The weighted signal (the input's unit, e.g. m/s²): `signal` sampled at `dt` through
-    /// the cascade (transposed direct form II), every state zero before the first sample.
+    /// the cascade (transposed direct form II), every state zero before the first sample;
+    /// sample by sample through [`WeightingFilter::start`], so that both give the same bytes.
     pub fn apply(&self, signal: &[f64]) -> Vec<f64> {
-        let mut y = signal.to_vec();
-        for stage in &self.stages {
-            let (mut s1, mut s2) = (0.0, 0.0);
-            for v in y.iter_mut() {
-                let x = *v;
-                let out = stage.b[0] * x + s1;
-                s1 = stage.b[1] * x - stage.a[0] * out + s2;
-                s2 = stage.b[2] * x - stage.a[1] * out;
-                *v = out;
-            }
+        let mut running = self.start();
+        signal.iter().map(|&x| running.push(x)).collect()
+    }
+
+    /// The filter at rest, to be fed one sample at a time ([`RunningFilter::push`]): the
+    /// weighting of a signal as it is produced, in constant memory.
+    pub fn start(&self) -> RunningFilter {
+        RunningFilter { stages: self.stages.iter().map(|&b| (b, [0.0; 2])).collect() }
+    }
+}
+
+/// A [`WeightingFilter`] run online: each biquad with its two states (transposed direct
+/// form II).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunningFilter {
+    stages: Vec<(Biquad, [f64; 2])>,
+}
+
+impl RunningFilter {
+    /// The weighted value (the input's unit) of the next input sample `x`.
+    #[inline]
+    pub fn push(&mut self, x: f64) -> f64 {
+        let mut v = x;
+        for (stage, s) in &mut self.stages {
+            let out = stage.b[0] * v + s[0];
+            s[0] = stage.b[1] * v - stage.a[0] * out + s[1];
+            s[1] = stage.b[2] * v - stage.a[1] * out;
+            v = out;
         }
-        y
+        v
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn online_filter_gives_the_cascade_bit_for_bit() {
+        // The cascade as it stood before the online form: each stage over the whole signal in
+        // turn. Sample by sample through every stage is the same arithmetic in another order
+        // of the loops, so the bits must agree.
+        let x: Vec<f64> = (0..5000).map(|k| (0.013 * k as f64).sin() + 0.3 * (0.41 * k as f64).cos()).collect();
+        for weighting in Weighting::ALL {
+            let dt = if weighting == Weighting::Wf { 0.05 } else { 1e-3 };
+            let f = WeightingFilter::new(weighting, dt).unwrap();
+            let mut reference = x.clone();
+            for stage in &f.stages {
+                let (mut s1, mut s2) = (0.0, 0.0);
+                for v in &mut reference {
+                    let input = *v;
+                    let out = stage.b[0] * input + s1;
+                    s1 = stage.b[1] * input - stage.a[0] * out + s2;
+                    s2 = stage.b[2] * input - stage.a[1] * out;
+                    *v = out;
+                }
+            }
+            let online = f.apply(&x);
+            assert!(online.iter().zip(&reference).all(|(a, b)| a.to_bits() == b.to_bits()), "{weighting}");
+        }
     }
 }

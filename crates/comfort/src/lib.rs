@@ -5,8 +5,8 @@ mod filter;
 mod metrics;
 mod weighting;
 
-pub use filter::WeightingFilter;
+pub use filter::{RunningFilter, WeightingFilter};
 pub use metrics::{
-    AxisFactors, ComfortMetrics, MTVV_TAU, WeightedSummary, crest_factor, mtvv, vdv, vibration_total_value,
+    AxisFactors, ComfortMetrics, MTVV_TAU, RunningSummary, WeightedSummary, crest_factor, mtvv, vdv, vibration_total_value,
 };
 pub use weighting::{Weighting, WeightingParams};

@@ -9,16 +9,82 @@ use crate::{Weighting, WeightingFilter};
 pub const MTVV_TAU: f64 = 1.0;
 
 fn root_mean_square(signal: &[f64]) -> f64 {
-    if signal.is_empty() {
-        return 0.0;
-    }
-    (signal.iter().map(|x| x * x).sum::<f64>() / signal.len() as f64).sqrt()
+    PowerSums::of(signal).rms()
 }
 
 /// The vibration dose value `VDV = (∫ a_w⁴ dt)^(1/4)` (m/s^1.75 for `a_w` in m/s²) of the
 /// weighted acceleration `weighted` sampled at `dt` (s), by the rectangle rule.
 pub fn vdv(weighted: &[f64], dt: f64) -> f64 {
-    (weighted.iter().map(|a| a.powi(4)).sum::<f64>() * dt).powf(0.25)
+    PowerSums::of(weighted).vdv(dt)
+}
+
+/// The running `Σ a²`, `Σ a⁴` and count of a (weighted) acceleration: its RMS and VDV
+/// online; [`vdv`] and the RMS of [`WeightedSummary`] and [`ComfortMetrics`] fold through it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct PowerSums {
+    n: usize,
+    squares: f64,
+    fourth: f64,
+}
+
+impl PowerSums {
+    fn of(signal: &[f64]) -> Self {
+        let mut s = Self::default();
+        signal.iter().for_each(|&a| s.push(a));
+        s
+    }
+
+    #[inline]
+    fn push(&mut self, a: f64) {
+        self.squares += a * a;
+        self.fourth += a.powi(4);
+        self.n += 1;
+    }
+
+    /// `sqrt(Σ a² / N)` (m/s²); 0 before any sample.
+    fn rms(&self) -> f64 {
+        if self.n == 0 {
+            return 0.0;
+        }
+        (self.squares / self.n as f64).sqrt()
+    }
+
+    /// `(Σ a⁴ · dt)^(1/4)` (m/s^1.75).
+    fn vdv(&self, dt: f64) -> f64 {
+        (self.fourth * dt).powf(0.25)
+    }
+}
+
+/// [`WeightedSummary`] online: an acceleration (m/s²) pushed sample by sample through the
+/// weighting filter ([`WeightingFilter::start`]) into running sums, in constant memory and
+/// with the same bytes as [`WeightedSummary::of`] the whole record (which folds through it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunningSummary {
+    filter: crate::RunningFilter,
+    sums: PowerSums,
+    dt: f64,
+}
+
+impl RunningSummary {
+    /// A summary at rest of an acceleration sampled at `dt` (s) under `weighting`.
+    ///
+    /// # Errors
+    /// As [`WeightingFilter::new`].
+    pub fn new(weighting: Weighting, dt: f64) -> Result<Self> {
+        Ok(Self { filter: WeightingFilter::new(weighting, dt)?.start(), sums: PowerSums::default(), dt })
+    }
+
+    /// Adds the next acceleration sample (m/s²).
+    #[inline]
+    pub fn push(&mut self, acceleration: f64) {
+        let weighted = self.filter.push(acceleration);
+        self.sums.push(weighted);
+    }
+
+    /// `a_w` and VDV of the samples so far.
+    pub fn summary(&self) -> WeightedSummary {
+        WeightedSummary { a_w: self.sums.rms(), vdv: self.sums.vdv(self.dt) }
+    }
 }
 
 /// The maximum transient vibration value (m/s²): the largest running RMS
@@ -69,8 +135,9 @@ impl WeightedSummary {
     /// # Errors
     /// As [`WeightingFilter::new`].
     pub fn of(acceleration: &[f64], dt: f64, weighting: Weighting) -> Result<Self> {
-        let weighted = WeightingFilter::new(weighting, dt)?.apply(acceleration);
-        Ok(Self { a_w: root_mean_square(&weighted), vdv: vdv(&weighted, dt) })
+        let mut running = RunningSummary::new(weighting, dt)?;
+        acceleration.iter().for_each(|&a| running.push(a));
+        Ok(running.summary())
     }
 }
 
@@ -183,6 +250,21 @@ mod tests {
             assert!(v[key].is_number(), "{key}");
         }
         assert!(ComfortMetrics::of(&x, 0.01, Weighting::Wk).is_err());
+    }
+
+    #[test]
+    fn running_summary_is_the_batch_summary_bit_for_bit() {
+        // The batch formulas as they stood before the running sums: RMS and VDV over the
+        // whole weighted record.
+        let (dt, x) = (1e-3, sine(1.3, 4.0, 7.0, 1e-3));
+        let weighted = WeightingFilter::new(Weighting::Wk, dt).unwrap().apply(&x);
+        let a_w = (weighted.iter().map(|a| a * a).sum::<f64>() / weighted.len() as f64).sqrt();
+        let vdv_batch = (weighted.iter().map(|a| a.powi(4)).sum::<f64>() * dt).powf(0.25);
+        let mut running = RunningSummary::new(Weighting::Wk, dt).unwrap();
+        x.iter().for_each(|&a| running.push(a));
+        let s = running.summary();
+        assert_eq!((s.a_w.to_bits(), s.vdv.to_bits()), (a_w.to_bits(), vdv_batch.to_bits()));
+        assert_eq!(WeightedSummary::of(&x, dt, Weighting::Wk).unwrap(), s);
     }
 
     #[test]

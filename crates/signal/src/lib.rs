@@ -6,7 +6,9 @@ mod noise;
 mod rng;
 mod spectrum;
 
-pub use metrics::{Metrics, max_abs, mean, nrmse, peak_to_peak, rms, std_dev};
+pub use metrics::{
+    Extremes, Metrics, RunningMetrics, SumOfSquares, max_abs, mean, nrmse, peak_to_peak, rms, std_dev,
+};
 pub use noise::band_limited_noise;
 pub use rand_chacha::ChaCha8Rng;
 pub use rng::{fnv1a_64, standard_normal, stream, uniform};

@@ -10,32 +10,100 @@ use serde::{Deserialize, Serialize};
 /// Largest minus smallest sample (signal unit); 0 for an empty slice, `NaN` if any sample is
 /// `NaN`. The peak-to-peak (PTP) value of the thesis tables (e.g. Table 6.4).
 pub fn peak_to_peak(signal: &[f64]) -> f64 {
-    if signal.is_empty() {
-        return 0.0;
-    }
-    if signal.iter().any(|x| x.is_nan()) {
-        return f64::NAN;
-    }
-    let (lo, hi) =
-        signal.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
-    hi - lo
+    Extremes::of(signal).peak_to_peak()
 }
 
 /// Root mean square `sqrt(Σ xᵢ² / N)` (signal unit); 0 for an empty slice.
 pub fn rms(signal: &[f64]) -> f64 {
-    if signal.is_empty() {
-        return 0.0;
-    }
-    (signal.iter().map(|x| x * x).sum::<f64>() / signal.len() as f64).sqrt()
+    SumOfSquares::of(signal).rms()
 }
 
 /// Largest absolute sample `max |xᵢ|` (signal unit); 0 for an empty slice, `NaN` if any
 /// sample is `NaN`.
 pub fn max_abs(signal: &[f64]) -> f64 {
-    if signal.iter().any(|x| x.is_nan()) {
-        return f64::NAN;
+    Extremes::of(signal).max_abs()
+}
+
+/// The running `Σ xᵢ²` and count of a signal, sample by sample: its RMS online, the same
+/// bytes as [`rms`] of the whole signal (which folds through it).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SumOfSquares {
+    n: usize,
+    sum: f64,
+}
+
+impl SumOfSquares {
+    /// The sums of `signal`.
+    pub fn of(signal: &[f64]) -> Self {
+        let mut s = Self::default();
+        signal.iter().for_each(|&x| s.push(x));
+        s
     }
-    signal.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
+
+    /// Adds one sample (signal unit).
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        self.sum += x * x;
+        self.n += 1;
+    }
+
+    /// `sqrt(Σ xᵢ² / N)` (signal unit); 0 before any sample.
+    pub fn rms(&self) -> f64 {
+        if self.n == 0 {
+            return 0.0;
+        }
+        (self.sum / self.n as f64).sqrt()
+    }
+}
+
+/// The running smallest, largest and largest absolute sample of a signal, and whether any
+/// was `NaN`: [`peak_to_peak`] and [`max_abs`] online (both fold through it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extremes {
+    lo: f64,
+    hi: f64,
+    abs: f64,
+    n: usize,
+    nan: bool,
+}
+
+impl Default for Extremes {
+    fn default() -> Self {
+        Self { lo: f64::INFINITY, hi: f64::NEG_INFINITY, abs: 0.0, n: 0, nan: false }
+    }
+}
+
+impl Extremes {
+    /// The extremes of `signal`.
+    pub fn of(signal: &[f64]) -> Self {
+        let mut e = Self::default();
+        signal.iter().for_each(|&x| e.push(x));
+        e
+    }
+
+    /// Adds one sample (signal unit).
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        self.nan |= x.is_nan();
+        self.lo = self.lo.min(x);
+        self.hi = self.hi.max(x);
+        self.abs = self.abs.max(x.abs());
+        self.n += 1;
+    }
+
+    /// Largest minus smallest sample; 0 before any sample, `NaN` after a `NaN` one.
+    pub fn peak_to_peak(&self) -> f64 {
+        match (self.n, self.nan) {
+            (0, _) => 0.0,
+            (_, true) => f64::NAN,
+            _ => self.hi - self.lo,
+        }
+    }
+
+    /// Largest absolute sample; 0 before any sample, `NaN` after a `NaN` one.
+    pub fn max_abs(&self) -> f64 {
+        if self.nan { f64::NAN } else { self.abs }
+    }
 }
 
 /// Arithmetic mean `Σ xᵢ / N` (signal unit); `NaN` for an empty slice (undefined).
@@ -94,9 +162,37 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// The metrics of `signal` (signal unit).
+    /// The metrics of `signal` (signal unit), folded through [`RunningMetrics`].
     pub fn of(signal: &[f64]) -> Self {
-        Self { ptp: peak_to_peak(signal), rms: rms(signal), max_abs: max_abs(signal) }
+        let mut m = RunningMetrics::default();
+        signal.iter().for_each(|&x| m.push(x));
+        m.metrics()
+    }
+}
+
+/// [`Metrics`] online, sample by sample: the same bytes as [`Metrics::of`] of the whole
+/// signal (which folds through it), in constant memory.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunningMetrics {
+    extremes: Extremes,
+    squares: SumOfSquares,
+}
+
+impl RunningMetrics {
+    /// Adds one sample (signal unit).
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        self.extremes.push(x);
+        self.squares.push(x);
+    }
+
+    /// The metrics of the samples so far.
+    pub fn metrics(&self) -> Metrics {
+        Metrics {
+            ptp: self.extremes.peak_to_peak(),
+            rms: self.squares.rms(),
+            max_abs: self.extremes.max_abs(),
+        }
     }
 }
 
@@ -149,6 +245,30 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn online_metrics_are_the_batch_formulas_bit_for_bit(
+            x in proptest::collection::vec(prop_oneof![-1e3f64..1e3, Just(0.0), Just(-0.0)], 0..300)
+        ) {
+            // The formulas as they stood before the running forms (one pass each over the
+            // whole slice): the online fold must give the same bits, or a streamed run's
+            // metrics would differ from a recorded one's.
+            let ptp = if x.is_empty() { 0.0 } else {
+                let (lo, hi) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+                hi - lo
+            };
+            let rms = if x.is_empty() { 0.0 } else { (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt() };
+            let max_abs = x.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+            let m = Metrics::of(&x);
+            prop_assert_eq!(m.ptp.to_bits(), ptp.to_bits());
+            prop_assert_eq!(m.rms.to_bits(), rms.to_bits());
+            prop_assert_eq!(m.max_abs.to_bits(), max_abs.to_bits());
+            let mut running = RunningMetrics::default();
+            for &v in &x {
+                running.push(v);
+            }
+            prop_assert_eq!(running.metrics(), m);
+        }
+
         #[test]
         fn metric_relations(x in proptest::collection::vec(-1e3f64..1e3, 1..200)) {
             let (p, r, a, s) = (peak_to_peak(&x), rms(&x), max_abs(&x), std_dev(&x));

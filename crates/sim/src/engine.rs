@@ -6,7 +6,7 @@ use mrdamp_core::{
 };
 
 use crate::integrate::{self, Node};
-use crate::{Record, SimConfig};
+use crate::{Record, SimConfig, Sink};
 
 /// The most sub-steps one sample is ever cut into.
 const MAX_SUBSTEPS: usize = 10_000;
@@ -217,7 +217,8 @@ where
 /// Runs the closed loop over `cfg.duration` and returns every signal at every sample:
 /// the plant's outputs, then `voltage` (V), `desired_force` (N) and `fail_safe` (0 or 1),
 /// then the plant's states by name. The controllers see the plant through `lp.sensors`, sampled
-/// once per sample; the record holds the plant's true signals.
+/// once per sample; the record holds the plant's true signals. [`simulate_into`] into a
+/// [`Record`].
 pub fn simulate<P, D, R, S, C, N>(
     lp: &mut ClosedLoop<P, D, R, S, C, N>,
     cfg: &SimConfig,
@@ -230,19 +231,42 @@ where
     C: DamperController,
     N: Sensors,
 {
+    let mut rec = Record::default();
+    simulate_into(lp, cfg, &mut rec)?;
+    Ok(rec)
+}
+
+/// [`simulate`] with every sample pushed into `sink` as the run goes (the columns of
+/// [`simulate`]'s record, `t` first), so that a long run needs no memory for its record.
+///
+/// # Errors
+/// Those of [`ClosedLoop::start`] and [`ClosedLoop::advance`], and the sink's own.
+pub fn simulate_into<P, D, R, S, C, N, K>(
+    lp: &mut ClosedLoop<P, D, R, S, C, N>,
+    cfg: &SimConfig,
+    sink: &mut K,
+) -> Result<(), Error>
+where
+    P: Plant,
+    D: Damper,
+    R: Road,
+    S: SystemController,
+    C: DamperController,
+    N: Sensors,
+    K: Sink + ?Sized,
+{
     let mut run = lp.start(cfg)?;
     let n = cfg.samples();
     let dt = cfg.dt;
 
     let plant_states = lp.plant.state_names();
-    let names = lp
-        .plant
-        .output_names()
-        .iter()
-        .chain(ENGINE_COLUMNS.iter())
-        .chain(plant_states.iter())
-        .map(|s| (*s).to_string());
-    let mut rec = Record::with_columns(dt, names, n + 1);
+    let names: Vec<String> = std::iter::once("t")
+        .chain(lp.plant.output_names().iter().copied())
+        .chain(ENGINE_COLUMNS)
+        .chain(plant_states.iter().copied())
+        .map(str::to_string)
+        .collect();
+    sink.begin(dt, &names, n + 1)?;
     let width = 1 + P::OUTPUTS + ENGINE_COLUMNS.len() + P::State::LEN;
     let mut row = vec![0.0; width];
 
@@ -258,11 +282,11 @@ where
         for i in 0..P::State::LEN {
             row[base + 3 + i] = run.y.0.get(i);
         }
-        rec.push(&row);
+        sink.push(&row)?;
         if k == n {
             break;
         }
         lp.advance(&mut run, &s, cfg)?;
     }
-    Ok(rec)
+    Ok(())
 }

@@ -2,6 +2,10 @@
 
 use std::io::Write;
 
+use mrdamp_core::Error;
+
+use crate::{CsvRows, Sink};
+
 /// Signals recorded at every sample, column by column, with time first.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Record {
@@ -19,14 +23,6 @@ impl Record {
         names.shrink_to_fit();
         let columns = names.iter().map(|_| Vec::with_capacity(capacity)).collect();
         Self { dt, names, columns }
-    }
-
-    /// Appends one sample: `row[0]` is time, then one value per column.
-    #[inline]
-    pub(crate) fn push(&mut self, row: &[f64]) {
-        for (column, value) in self.columns.iter_mut().zip(row) {
-            column.push(*value);
-        }
     }
 
     /// Column names, `t` first.
@@ -54,35 +50,44 @@ impl Record {
         self.len() == 0
     }
 
-    /// Writes the chosen columns as CSV, `t` first, with a header row. Values are written
-    /// with Rust's shortest round-trip formatting, so the bytes are deterministic.
-    pub fn write_csv<W: Write>(&self, mut w: W, columns: &[&str]) -> std::io::Result<()> {
-        let mut idx = vec![0usize];
-        for c in columns {
-            match self.names.iter().position(|n| n == c) {
-                Some(i) if i != 0 => idx.push(i),
-                Some(_) => {}
-                None => {
-                    return Err(std::io::Error::new(
-                        std::io::ErrorKind::InvalidInput,
-                        format!("no column `{c}`"),
-                    ));
+    /// Writes the chosen columns as CSV, `t` first, with a header row, through the streaming
+    /// writer [`CsvRows`] (every sample), so that a record written whole and a run streamed
+    /// to a file give the same bytes.
+    pub fn write_csv<W: Write>(&self, w: W, columns: &[&str]) -> std::io::Result<()> {
+        let invalid = |e: Error| std::io::Error::new(std::io::ErrorKind::InvalidInput, e.to_string());
+        let mut csv = CsvRows::new(w, columns, 1).map_err(invalid)?;
+        let replay = |csv: &mut CsvRows<W>| -> Result<(), Error> {
+            csv.begin(self.dt, &self.names, self.len())?;
+            let mut row = vec![0.0; self.columns.len()];
+            for k in 0..self.len() {
+                for (value, column) in row.iter_mut().zip(&self.columns) {
+                    *value = column[k];
                 }
+                csv.push(&row)?;
             }
+            Ok(())
+        };
+        match replay(&mut csv) {
+            Ok(()) => Ok(()),
+            Err(e) => Err(csv.take_io_error().unwrap_or_else(|| invalid(e))),
         }
-        let header: Vec<&str> = idx.iter().map(|&i| self.names[i].as_str()).collect();
-        writeln!(w, "{}", header.join(","))?;
-        let mut line = String::new();
-        for k in 0..self.len() {
-            line.clear();
-            for (j, &i) in idx.iter().enumerate() {
-                if j > 0 {
-                    line.push(',');
-                }
-                // `+ 0.0` writes a negative zero as `0`.
-                line.push_str(&format!("{}", self.columns[i][k] + 0.0));
-            }
-            writeln!(w, "{line}")?;
+    }
+}
+
+/// A record keeps every sample: `begin` names its columns (reserving `samples` in each, so
+/// that pushing never allocates), `push` appends a row.
+impl Sink for Record {
+    fn begin(&mut self, dt: f64, names: &[String], samples: usize) -> Result<(), Error> {
+        self.dt = dt;
+        self.names = names.to_vec();
+        self.columns = names.iter().map(|_| Vec::with_capacity(samples)).collect();
+        Ok(())
+    }
+
+    #[inline]
+    fn push(&mut self, row: &[f64]) -> Result<(), Error> {
+        for (column, value) in self.columns.iter_mut().zip(row) {
+            column.push(*value);
         }
         Ok(())
     }

@@ -7,7 +7,7 @@ use mrdamp_core::{
 };
 
 use crate::integrate::{self, Node};
-use crate::{Record, SimConfig};
+use crate::{Record, SimConfig, Sink};
 
 /// The most sub-steps one sample is ever cut into (as in [`crate::simulate`]).
 const MAX_SUBSTEPS: usize = 10_000;
@@ -123,18 +123,11 @@ where
     }
 }
 
-/// Runs the vehicle loop over `cfg.duration` and returns every signal at every sample: the
-/// vehicle's outputs, then per corner `voltage_*` (V) and `desired_force_*` (N), then
-/// `fail_safe` (1 when any corner's controller fell back to 0 V), then the vehicle's states.
-///
-/// Each sample: the true observation → the system controller's desired forces → each
-/// corner's damper controller (its own corner observation) → voltages held over the sample;
-/// discrete-time dampers update in `on_sample`; the sample is integrated by RK4 in at least
-/// `cfg.substeps` sub-steps, cut finer by the stability rule where the stiffest damper needs
-/// it. Starts from static equilibrium with every coil unpowered.
+/// Runs the vehicle loop over `cfg.duration` and returns every signal at every sample
+/// ([`simulate_vehicle_into`] into a [`Record`]).
 ///
 /// # Errors
-/// Invalid settings, no static equilibrium, or [`Error::Diverged`].
+/// Those of [`simulate_vehicle_into`].
 pub fn simulate_vehicle<P, D, R, S, C, const N: usize>(
     lp: &mut VehicleLoop<P, D, R, S, C, N>,
     cfg: &SimConfig,
@@ -145,6 +138,37 @@ where
     R: WheelRoad<N>,
     S: VehicleController<N>,
     C: DamperController,
+{
+    let mut rec = Record::default();
+    simulate_vehicle_into(lp, cfg, &mut rec)?;
+    Ok(rec)
+}
+
+/// Runs the vehicle loop over `cfg.duration` and pushes every signal at every sample into
+/// `sink` as the run goes (`t` first): the
+/// vehicle's outputs, then per corner `voltage_*` (V) and `desired_force_*` (N), then
+/// `fail_safe` (1 when any corner's controller fell back to 0 V), then the vehicle's states.
+///
+/// Each sample: the true observation → the system controller's desired forces → each
+/// corner's damper controller (its own corner observation) → voltages held over the sample;
+/// discrete-time dampers update in `on_sample`; the sample is integrated by RK4 in at least
+/// `cfg.substeps` sub-steps, cut finer by the stability rule where the stiffest damper needs
+/// it. Starts from static equilibrium with every coil unpowered.
+///
+/// # Errors
+/// Invalid settings, no static equilibrium, [`Error::Diverged`], or the sink's own error.
+pub fn simulate_vehicle_into<P, D, R, S, C, K, const N: usize>(
+    lp: &mut VehicleLoop<P, D, R, S, C, N>,
+    cfg: &SimConfig,
+    sink: &mut K,
+) -> Result<(), Error>
+where
+    P: Vehicle<N>,
+    D: Damper,
+    R: WheelRoad<N>,
+    S: VehicleController<N>,
+    C: DamperController,
+    K: Sink + ?Sized,
 {
     cfg.validate()?;
     let plant_rate = lp.plant.max_rate(0.0);
@@ -166,12 +190,15 @@ where
     lp.check(&y, 0.0, cfg.divergence_limit)?;
 
     let corners = lp.plant.corner_names();
-    let mut names: Vec<String> = lp.plant.output_names().iter().map(|s| (*s).to_string()).collect();
+    let mut names: Vec<String> = std::iter::once("t")
+        .chain(lp.plant.output_names().iter().copied())
+        .map(str::to_string)
+        .collect();
     names.extend(corners.iter().map(|c| format!("voltage_{c}")));
     names.extend(corners.iter().map(|c| format!("desired_force_{c}")));
     names.push("fail_safe".to_string());
     names.extend(lp.plant.state_names().iter().map(|s| (*s).to_string()));
-    let mut rec = Record::with_columns(dt, names, n + 1);
+    sink.begin(dt, &names, n + 1)?;
     let width = 1 + P::OUTPUTS + 2 * N + 1 + P::State::LEN;
     let mut row = vec![0.0; width];
 
@@ -200,7 +227,7 @@ where
         for i in 0..P::State::LEN {
             row[base + 2 * N + 1 + i] = y.0.get(i);
         }
-        rec.push(&row);
+        sink.push(&row)?;
         if k == n {
             break;
         }
@@ -220,5 +247,5 @@ where
         }
         lp.check(&y, t + dt, cfg.divergence_limit)?;
     }
-    Ok(rec)
+    Ok(())
 }

@@ -1,9 +1,8 @@
 //! The ride comfort of a run (ISO 2631-1 through `mrdamp-comfort`): the `comfort` object of
 //! `mrdamp simulate --format json` and of the Python package's `simulate`.
 
-use mrdamp_comfort::{WeightedSummary, Weighting};
+use mrdamp_comfort::WeightedSummary;
 use mrdamp_core::Error;
-use mrdamp_sim::Record;
 use serde::Serialize;
 
 use crate::ScenarioResult;
@@ -21,20 +20,23 @@ pub struct RunComfort {
     pub weighting: &'static str,
 }
 
-/// Wk `a_w` and VDV of `column` of `record`, or `None` when it has no such column.
-fn summary(record: &Record, column: &str) -> Result<Option<WeightedSummary>, Error> {
-    record.column(column).map(|c| WeightedSummary::of(c, record.dt, Weighting::Wk)).transpose()
+/// The comfort of a run from the summaries of its body and seat accelerations (`Ok(None)`
+/// for a column the run has not); `None` when the sample interval is too coarse for the
+/// weighting (`dt` > 2.5 ms).
+pub(crate) fn run_comfort(
+    body: Result<Option<WeightedSummary>, Error>,
+    seat: Result<Option<WeightedSummary>, Error>,
+) -> Option<RunComfort> {
+    match (body, seat) {
+        (Ok(body), Ok(seat)) => Some(RunComfort { body, seat, weighting: "wk" }),
+        _ => None,
+    }
 }
 
 impl ScenarioResult {
     /// The run's comfort; `None` when the sample interval is too coarse for the weighting
     /// (`dt` > 2.5 ms).
     pub fn comfort(&self) -> Option<RunComfort> {
-        let body = summary(self.vehicle_record.as_ref().unwrap_or(&self.record), "body_acceleration");
-        let seat = summary(&self.record, "seat_acceleration");
-        match (body, seat) {
-            (Ok(body), Ok(seat)) => Some(RunComfort { body, seat, weighting: "wk" }),
-            _ => None,
-        }
+        self.ride_comfort
     }
 }

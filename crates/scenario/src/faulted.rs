@@ -2,17 +2,16 @@
 //! damper controller under the fail-safe supervisor, and the run reports each fault's
 //! detection and fallback times.
 
-use mrdamp_bouc_wen::LinearViscous;
 use mrdamp_core::{Damper, Error, IdealSensors, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, Seat, SeatParams};
 use mrdamp_sim::fault::{
     FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard,
 };
-use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
+use mrdamp_sim::{ClosedLoop, Record, SimConfig, Sink, simulate_into};
 
 use crate::{
-    NetworkSource, PlantKind, Scenario, ScenarioResult, SlidingModeSettings, Suspension, Target, body_motion,
-    controllers_with, finish, run_plant_with,
+    NetworkSource, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension, Target,
+    controllers_with, seat_base, summary_of,
 };
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
@@ -38,6 +37,42 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
     faults: &[Fault],
     monitor: &MonitorSettings,
 ) -> Result<(Record, FaultReport), Error> {
+    let mut record = Record::default();
+    let report = run_plant_faulted_into(
+        plant,
+        road,
+        suspension,
+        mr,
+        target,
+        smc,
+        network,
+        sim,
+        faults,
+        monitor,
+        &mut record,
+    )?;
+    Ok((record, report))
+}
+
+/// [`run_plant_faulted`] with every sample pushed into `sink` as the run goes; returns the
+/// fault report.
+///
+/// # Errors
+/// As [`run_plant_faulted`], and the sink's own.
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_faulted_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+    faults: &[Fault],
+    monitor: &MonitorSettings,
+    sink: &mut K,
+) -> Result<FaultReport, Error> {
     if suspension == Suspension::Passive {
         return Err(Error::invalid(
             "fault",
@@ -54,14 +89,17 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
         system: SystemGuard(system),
         controller: PowerCut::new(FailSafe::new(controller, *monitor), faults),
     };
-    let record = simulate(&mut lp, sim)?;
-    let report = FaultReport::new(faults, Some(lp.controller.inner().log()), lp.controller.losses());
-    Ok((record, report))
+    simulate_into(&mut lp, sim, sink)?;
+    Ok(FaultReport::new(faults, Some(lp.controller.inner().log()), lp.controller.losses()))
 }
 
 /// [`crate::run`] for a scenario with faults (quarter car, or the seat: the faults are in the
 /// seat's own loop, the quarter car beneath it runs fault-free).
-pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+pub(crate) fn run_faulted<D: Damper + Copy>(
+    scenario: &Scenario,
+    mr: D,
+    mut sinks: Sinks<'_>,
+) -> Result<RunSummary, Error> {
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
         return Err(Error::invalid(
             "fault",
@@ -79,23 +117,16 @@ pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Resul
     let smc = &scenario.sliding_mode;
     let monitor = MonitorSettings::default();
     let faults = &scenario.faults;
-    let (record, names, report, vehicle_record) = if scenario.plant == PlantKind::Seat {
-        let base = scenario.base.unwrap_or(Suspension::Passive);
-        let body = run_plant_with(
-            quarter,
-            road,
-            base,
-            LinearViscous::table_6_1(),
-            mr,
-            Target::Vehicle,
-            smc,
-            net,
-            sim,
-        )?;
+    let reported = |names: &[&str]| -> Vec<String> {
+        names.iter().copied().chain(["voltage", "desired_force", "fail_safe"]).map(String::from).collect()
+    };
+    if scenario.plant == PlantKind::Seat {
+        let (base, body) = seat_base(scenario, (quarter, road), mr, &mut *sinks.vehicle)?;
         let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-        let (r, report) = run_plant_faulted(
+        let mut sum = sinks.summarise(reported(seat.output_names()), &["seat_acceleration"]);
+        let report = run_plant_faulted_into(
             seat,
-            body_motion(&body)?,
+            base,
             scenario.suspension,
             mr,
             Target::Seat,
@@ -104,10 +135,13 @@ pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Resul
             sim,
             faults,
             &monitor,
+            &mut sum,
         )?;
-        (r, seat.output_names(), report, Some(body))
+        Ok(summary_of(scenario, sum, Some(body), Some(report)))
     } else {
-        let (r, report) = run_plant_faulted(
+        let comfort = &["body_acceleration", "seat_acceleration"];
+        let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
+        let report = run_plant_faulted_into(
             quarter,
             road,
             scenario.suspension,
@@ -118,15 +152,10 @@ pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Resul
             sim,
             faults,
             &monitor,
+            &mut sum,
         )?;
-        (r, quarter.output_names(), report, None)
-    };
-    let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
-    names.extend(["voltage", "desired_force", "fail_safe"].map(String::from));
-    let mut result = finish(scenario, record, names);
-    result.vehicle_record = vehicle_record;
-    result.faults = Some(report);
-    Ok(result)
+        Ok(summary_of(scenario, sum, None, Some(report)))
+    }
 }
 
 /// The faults as `--fault` texts, space-separated.

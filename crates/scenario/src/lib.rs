@@ -10,6 +10,7 @@ mod network;
 mod resolve;
 mod scenario_file;
 pub mod shipped;
+mod summary;
 mod suspension;
 mod vehicle;
 
@@ -19,15 +20,17 @@ use std::str::FromStr;
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
 use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
-use mrdamp_road::{BaseMotion, RoadSpec};
+use mrdamp_road::{AnyRoad, BaseMotion, RoadSpec};
+use mrdamp_comfort::WeightedSummary;
 use mrdamp_signal::Metrics;
 use mrdamp_sim::fault::{Fault, FaultReport};
-use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
+use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
+use summary::{Columns, Forward, Summarise};
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
-pub use faulted::{FAULT_SEED, run_plant_faulted};
+pub use faulted::{FAULT_SEED, run_plant_faulted, run_plant_faulted_into};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
@@ -219,6 +222,24 @@ pub struct ScenarioResult {
     /// For a run with faults: each fault's detection and fallback times.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub faults: Option<FaultReport>,
+    /// The ride comfort ([`ScenarioResult::comfort`]), computed as the run went.
+    #[serde(skip)]
+    pub ride_comfort: Option<RunComfort>,
+}
+
+/// The outcome of a streamed run ([`run_streaming`]): a [`ScenarioResult`] without its records.
+#[derive(Clone, Debug)]
+pub struct RunSummary {
+    /// The resolved scenario.
+    pub scenario: Scenario,
+    /// PTP, RMS and max |·| of each reported signal, by name.
+    pub metrics: BTreeMap<String, Metrics>,
+    /// The names of the reported signals, in order.
+    pub signals: Vec<String>,
+    /// The ride comfort (see [`ScenarioResult::comfort`]).
+    pub comfort: Option<RunComfort>,
+    /// For a run with faults: each fault's detection and fallback times.
+    pub faults: Option<FaultReport>,
 }
 
 /// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
@@ -253,6 +274,28 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
     network: Option<&NetworkSource>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
+    let mut record = Record::default();
+    run_plant_into(plant, road, suspension, passive, mr, target, smc, network, sim, &mut record)?;
+    Ok(record)
+}
+
+/// [`run_plant_with`] with every sample pushed into `sink` as the run goes.
+///
+/// # Errors
+/// As [`run_plant_with`], and the sink's own.
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+    sink: &mut K,
+) -> Result<(), Error> {
     if suspension == Suspension::Passive {
         let mut lp = ClosedLoop {
             plant,
@@ -262,12 +305,13 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
             system: NoController,
             controller: ConstantVoltage(0.0),
         };
-        return simulate(&mut lp, sim);
+        return simulate_into(&mut lp, sim, sink);
     }
     let (system, controller) = controllers_with(suspension, target, smc, network)?;
-    simulate(
+    simulate_into(
         &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
         sim,
+        sink,
     )
 }
 
@@ -282,25 +326,111 @@ pub fn body_motion(record: &Record) -> Result<BaseMotion, Error> {
     BaseMotion::new(record.dt, col("x_b")?, col("xdot_b")?, col("body_acceleration")?)
 }
 
-/// Runs the scenario.
+/// The columns of the quarter car's record that drive a seat ([`body_motion`]).
+const BASE_COLUMNS: &[&str] = &["x_b", "xdot_b", "body_acceleration"];
+
+/// The base motion of the columns [`BASE_COLUMNS`] (moved, not copied).
+fn base_motion(record: Record) -> Result<BaseMotion, Error> {
+    let dt = record.dt;
+    let mut columns: BTreeMap<String, Vec<f64>> = record.into_columns().collect();
+    let mut take = |name: &str| {
+        columns.remove(name).ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
+    };
+    BaseMotion::new(dt, take("x_b")?, take("xdot_b")?, take("body_acceleration")?)
+}
+
+/// Where a run's samples go: the plant's own rows (all columns, or the reported signals only)
+/// and, for the seat, the rows of the quarter car beneath it.
+pub(crate) struct Sinks<'a> {
+    pub(crate) rows: &'a mut dyn Sink,
+    pub(crate) forward: Forward,
+    pub(crate) vehicle: &'a mut dyn Sink,
+}
+
+impl Sinks<'_> {
+    /// The summarising sink of the plant's own run: metrics of `signals`, comfort of the
+    /// `comfort` columns.
+    pub(crate) fn summarise(&mut self, signals: Vec<String>, comfort: &[&'static str]) -> Summarise<'_> {
+        Summarise::new(signals, comfort, self.forward, &mut *self.rows)
+    }
+}
+
+/// Runs the scenario and keeps its records ([`ScenarioResult::record`], and for the seat the
+/// quarter car's beneath it).
 pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
+    let (mut record, mut vehicle) = (Record::default(), Record::default());
+    let sinks = Sinks { rows: &mut record, forward: Forward::All, vehicle: &mut vehicle };
+    let summary = run_into(scenario, sinks)?;
+    Ok(ScenarioResult {
+        scenario: summary.scenario,
+        metrics: summary.metrics,
+        record,
+        signals: summary.signals,
+        vehicle_record: (scenario.plant == PlantKind::Seat).then_some(vehicle),
+        faults: summary.faults,
+        ride_comfort: summary.comfort,
+    })
+}
+
+/// Runs the scenario without keeping its record: `rows` receives, sample by sample, `t` and
+/// the reported signals ([`RunSummary::signals`], the columns `mrdamp simulate --out` writes);
+/// the metrics and the comfort are computed as the run goes (the same bytes as [`run`]'s).
+/// The memory does not grow with the duration, except for the seat, whose quarter car beneath
+/// is kept as its base motion (three columns).
+///
+/// # Errors
+/// As [`run`], and the sink's own.
+pub fn run_streaming(scenario: &Scenario, rows: &mut dyn Sink) -> Result<RunSummary, Error> {
+    run_into(scenario, Sinks { rows, forward: Forward::Reported, vehicle: &mut Discard })
+}
+
+fn run_into(scenario: &Scenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     scenario.sim.validate()?;
     let model = scenario
         .mr_damper
         .map_or(ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()), |d| d.model());
     match model {
         // The thesis's damper keeps its own (monomorphised) type in the loop.
-        ParametricModel::ModifiedBoucWen(p) => run_with(scenario, ModifiedBoucWen::new(p)?),
-        other => run_with(scenario, other.damper()?),
+        ParametricModel::ModifiedBoucWen(p) => run_with(scenario, ModifiedBoucWen::new(p)?, sinks),
+        other => run_with(scenario, other.damper()?, sinks),
     }
 }
 
-fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
+/// The quarter car beneath a seat, run with the base suspension into `vehicle`: its body
+/// motion (the seat's base) and the comfort of its body acceleration.
+pub(crate) fn seat_base<D: Damper + Copy>(
+    scenario: &Scenario,
+    (quarter, road): (QuarterCar, AnyRoad),
+    mr: D,
+    vehicle: &mut dyn Sink,
+) -> Result<(BaseMotion, Result<Option<WeightedSummary>, Error>), Error> {
+    let sim = &scenario.sim;
+    let mut base = Columns::new(BASE_COLUMNS);
+    let mut tee = (&mut base, vehicle);
+    let mut below = Summarise::new(Vec::new(), &["body_acceleration"], Forward::All, &mut tee);
+    run_plant_into(
+        quarter,
+        road,
+        scenario.base.unwrap_or(Suspension::Passive),
+        LinearViscous::table_6_1(),
+        mr,
+        Target::Vehicle,
+        &scenario.sliding_mode,
+        scenario.network.as_ref(),
+        sim,
+        &mut below,
+    )?;
+    let body = below.comfort("body_acceleration");
+    drop(below);
+    Ok((base_motion(base.record)?, body))
+}
+
+fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     if !scenario.faults.is_empty() {
-        return faulted::run_faulted(scenario, mr);
+        return faulted::run_faulted(scenario, mr, sinks);
     }
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
-        return vehicle::run_car(scenario, mr);
+        return vehicle::run_car(scenario, mr, sinks);
     }
     if let s @ Suspension::ModalSkyhook(_) = scenario.suspension {
         return Err(vehicle::only_for_vehicles(s));
@@ -312,29 +442,20 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    // The quarter car runs with the scenario's suspension, or under a seat with the base's.
-    let vehicle_suspension = match scenario.plant {
-        PlantKind::Seat => scenario.base.unwrap_or(Suspension::Passive),
-        _ => scenario.suspension,
-    };
     let smc = &scenario.sliding_mode;
-    let body = run_plant_with(
-        quarter,
-        road,
-        vehicle_suspension,
-        LinearViscous::table_6_1(),
-        mr,
-        Target::Vehicle,
-        smc,
-        net,
-        sim,
-    )?;
-    let mut vehicle_record = None;
-    let (record, names) = match scenario.plant {
+    let reported = |names: &[&str]| {
+        let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
+        if scenario.suspension.uses_mr_damper() {
+            names.extend(["voltage", "desired_force"].map(String::from));
+        }
+        names
+    };
+    match scenario.plant {
         PlantKind::Seat => {
+            let (base, body) = seat_base(scenario, (quarter, road), mr, &mut *sinks.vehicle)?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-            let base = body_motion(&body)?;
-            let r = run_plant_with(
+            let mut sum = sinks.summarise(reported(seat.output_names()), &["seat_acceleration"]);
+            run_plant_into(
                 seat,
                 base,
                 scenario.suspension,
@@ -344,37 +465,41 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
                 smc,
                 net,
                 sim,
+                &mut sum,
             )?;
-            vehicle_record = Some(body);
-            (r, seat.output_names())
+            Ok(summary_of(scenario, sum, Some(body), None))
         }
-        _ => (body, quarter.output_names()),
-    };
-    let mut names: Vec<&str> = names.to_vec();
-    if scenario.suspension.uses_mr_damper() {
-        names.extend(["voltage", "desired_force"]);
+        _ => {
+            let comfort = &["body_acceleration", "seat_acceleration"];
+            let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
+            run_plant_into(
+                quarter,
+                road,
+                scenario.suspension,
+                LinearViscous::table_6_1(),
+                mr,
+                Target::Vehicle,
+                smc,
+                net,
+                sim,
+                &mut sum,
+            )?;
+            Ok(summary_of(scenario, sum, None, None))
+        }
     }
-    let mut result = finish(scenario, record, names.iter().map(|s| (*s).to_string()).collect());
-    result.vehicle_record = vehicle_record;
-    Ok(result)
 }
 
-/// The result of a run: the metrics of the signals `names` of `record`.
-fn finish(scenario: &Scenario, record: Record, names: Vec<String>) -> ScenarioResult {
-    let mut metrics = BTreeMap::new();
-    for name in &names {
-        if let Some(c) = record.column(name) {
-            metrics.insert(name.clone(), Metrics::of(c));
-        }
-    }
-    ScenarioResult {
-        scenario: scenario.clone(),
-        metrics,
-        signals: names,
-        record,
-        vehicle_record: None,
-        faults: None,
-    }
+/// The summary of a finished run: the metrics and comfort `sum` kept (the body's comfort from
+/// `body`, the quarter car beneath a seat, when given) and the fault report.
+pub(crate) fn summary_of(
+    scenario: &Scenario,
+    sum: Summarise<'_>,
+    body: Option<Result<Option<WeightedSummary>, Error>>,
+    faults: Option<FaultReport>,
+) -> RunSummary {
+    let body = body.unwrap_or_else(|| sum.comfort("body_acceleration"));
+    let comfort = comfort::run_comfort(body, sum.comfort("seat_acceleration"));
+    RunSummary { scenario: scenario.clone(), metrics: sum.metrics(), signals: sum.into_signals(), comfort, faults }
 }
 
 #[cfg(test)]

@@ -9,14 +9,15 @@ use mrdamp_core::{
 };
 use mrdamp_plants::{Car, FullCar, HalfCar, VehicleParams};
 use mrdamp_road::{AnyRoad, Iso8608Road, RoadSpec, Side, SingleTrack, TwoTracks, wheelbase_delay};
-use mrdamp_sim::{Record, SimConfig, VehicleLoop, simulate_vehicle};
+use mrdamp_sim::{SimConfig, VehicleLoop, simulate_vehicle_into};
 use mrdamp_system_control::{
     CornerProperties, Groundhook, GroundhookParams, Hybrid, HybridParams, ModalSkyhook, ModalSkyhookParams,
     PerCorner, Skyhook, SkyhookParams, SlidingMode, SlidingModeParams,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{AnyDamperController, AnySystem, PlantKind, Scenario, ScenarioResult, Suspension, SystemKind};
+use crate::summary::Summarise;
+use crate::{AnyDamperController, AnySystem, PlantKind, RunSummary, Scenario, Sinks, Suspension, SystemKind};
 
 /// The forward speed (m/s) assumed for the rear wheels' delay on a road that carries no
 /// speed of its own (band-limited, csv) unless one is given: 20 m/s (72 km/h).
@@ -158,7 +159,11 @@ pub fn modal_skyhook<const N: usize, const D: usize>(car: &Car<N, D>) -> Result<
 
 /// Runs a half- or full-car scenario with the MR damper `mr` at every corner (the
 /// conventional dampers `c_s` of the vehicle's parameters for `passive`).
-pub(crate) fn run_car<M: Damper + Copy>(scenario: &Scenario, mr: M) -> Result<ScenarioResult, Error> {
+pub(crate) fn run_car<M: Damper + Copy>(
+    scenario: &Scenario,
+    mr: M,
+    sinks: Sinks<'_>,
+) -> Result<RunSummary, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
     setup.params.validate()?;
     let delay = wheelbase_delay(setup.params.wheelbase(), setup.forward_speed(&scenario.road)?)?;
@@ -166,10 +171,10 @@ pub(crate) fn run_car<M: Damper + Copy>(scenario: &Scenario, mr: M) -> Result<Sc
     match scenario.plant {
         PlantKind::HalfCar => {
             let car = HalfCar::new(&setup.params.half_car())?;
-            run_on(scenario, car, SingleTrack::new(left, delay)?, mr)
+            run_on(scenario, car, SingleTrack::new(left, delay)?, mr, sinks)
         }
         PlantKind::FullCar => {
-            run_on(scenario, FullCar::new(&setup.params)?, TwoTracks::new(left, right, delay)?, mr)
+            run_on(scenario, FullCar::new(&setup.params)?, TwoTracks::new(left, right, delay)?, mr, sinks)
         }
         other => Err(Error::invalid("plant", format!("{other:?}"), "half-car or full-car")),
     }
@@ -180,37 +185,40 @@ fn run_on<const N: usize, const D: usize, R: WheelRoad<N>, M: Damper + Copy>(
     car: Car<N, D>,
     road: R,
     mr: M,
-) -> Result<ScenarioResult, Error> {
+    mut sinks: Sinks<'_>,
+) -> Result<RunSummary, Error> {
     let sim = &scenario.sim;
     let network = scenario.network.as_ref();
     let constant = || std::array::from_fn(|_| ConstantVoltage(0.0));
-    let record = match scenario.suspension {
-        Suspension::Passive => {
-            let dampers = car.passive_damping().map(|c| LinearViscous { c });
-            let none = PerCorner::new([NoController; N]);
-            run_loop(sim, car, dampers, road, none, constant())?
-        }
-        Suspension::MrPassive => {
-            run_loop(sim, car, [mr; N], road, PerCorner::new([NoController; N]), constant())?
-        }
-        Suspension::Controlled(kind, damper) => {
-            let controller = AnyDamperController::build(damper, network)?;
-            let controllers = std::array::from_fn(|_| controller.clone());
-            run_loop(sim, car, [mr; N], road, per_corner(kind, &car)?, controllers)?
-        }
-        Suspension::ModalSkyhook(damper) => {
-            let controller = AnyDamperController::build(damper, network)?;
-            let controllers = std::array::from_fn(|_| controller.clone());
-            run_loop(sim, car, [mr; N], road, modal_skyhook(&car)?, controllers)?
-        }
-    };
     let mut names: Vec<String> = car.output_names().iter().map(|s| (*s).to_string()).collect();
     if scenario.suspension.uses_mr_damper() {
         for prefix in ["voltage", "desired_force"] {
             names.extend(car.corner_names().iter().map(|c| format!("{prefix}_{c}")));
         }
     }
-    Ok(crate::finish(scenario, record, names))
+    let mut sum = sinks.summarise(names, &["body_acceleration", "seat_acceleration"]);
+    let sink = &mut sum;
+    match scenario.suspension {
+        Suspension::Passive => {
+            let dampers = car.passive_damping().map(|c| LinearViscous { c });
+            let none = PerCorner::new([NoController; N]);
+            run_loop(sim, car, dampers, road, none, constant(), sink)?;
+        }
+        Suspension::MrPassive => {
+            run_loop(sim, car, [mr; N], road, PerCorner::new([NoController; N]), constant(), sink)?;
+        }
+        Suspension::Controlled(kind, damper) => {
+            let controller = AnyDamperController::build(damper, network)?;
+            let controllers = std::array::from_fn(|_| controller.clone());
+            run_loop(sim, car, [mr; N], road, per_corner(kind, &car)?, controllers, sink)?;
+        }
+        Suspension::ModalSkyhook(damper) => {
+            let controller = AnyDamperController::build(damper, network)?;
+            let controllers = std::array::from_fn(|_| controller.clone());
+            run_loop(sim, car, [mr; N], road, modal_skyhook(&car)?, controllers, sink)?;
+        }
+    }
+    Ok(crate::summary_of(scenario, sum, None, None))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -221,7 +229,8 @@ fn run_loop<P, D, R, S, C, const N: usize>(
     road: R,
     system: S,
     controllers: [C; N],
-) -> Result<Record, Error>
+    sink: &mut Summarise<'_>,
+) -> Result<(), Error>
 where
     P: VehicleDynamics<N> + VehicleOutputs<N>,
     D: Damper,
@@ -229,5 +238,5 @@ where
     S: VehicleController<N>,
     C: DamperController,
 {
-    simulate_vehicle(&mut VehicleLoop { plant, dampers, road, system, controllers }, sim)
+    simulate_vehicle_into(&mut VehicleLoop { plant, dampers, road, system, controllers }, sim, sink)
 }

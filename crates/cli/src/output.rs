@@ -193,6 +193,11 @@ impl OutFile {
         Ok(Self { flag, path: path.to_path_buf() })
     }
 
+    /// The destination.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
     /// The same check for another file that goes with this one (a sidecar), by `path`.
     pub fn sibling(&self, path: &Path) -> Result<Self, CliError> {
         Self::check(self.flag, path)
@@ -315,7 +320,8 @@ pub struct Staging {
     dirs: Vec<(Temp<TempDir>, OutDir)>,
 }
 
-fn write_error(path: &Path, e: impl Into<anyhow::Error>) -> CliError {
+/// An I/O failure writing `path` (exit 1, naming the path).
+pub fn write_error(path: &Path, e: impl Into<anyhow::Error>) -> CliError {
     CliError::Other(e.into().context(format!("writing {}", path.display())))
 }
 
@@ -326,6 +332,17 @@ impl Staging {
         out: &OutFile,
         write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
     ) -> Result<(), CliError> {
+        self.stream(out, |w| write(w).map_err(|e| write_error(&out.path, e)))
+    }
+
+    /// Writes `out`'s content to a new temporary file beside it as `write` produces it (a
+    /// long run streaming its rows), returning what `write` returns. On an error (`write`'s
+    /// own, or a failed write), the temporary file is removed and nothing is staged.
+    pub fn stream<T>(
+        &mut self,
+        out: &OutFile,
+        write: impl FnOnce(&mut dyn Write) -> Result<T, CliError>,
+    ) -> Result<T, CliError> {
         // A file inside a directory being created goes into that directory's staging copy.
         if let Some((dir, dest)) = self.dirs.iter().find(|(_, d)| out.path.starts_with(&d.path)) {
             let rel = out.path.strip_prefix(&dest.path).unwrap_or(&out.path);
@@ -334,7 +351,7 @@ impl Staging {
                 fs::create_dir_all(p).map_err(|e| write_error(p, e))?;
             }
             let file = fs::File::create(&target).map_err(|e| write_error(&out.path, e))?;
-            return fill(file, write).map_err(|e| write_error(&out.path, e));
+            return fill(file, &out.path, write);
         }
         let name = out.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
         let temp = {
@@ -349,14 +366,13 @@ impl Staging {
             Temp { path: file.path().to_path_buf(), inner: Some(file) }
         };
         let file = temp.inner.as_ref().map(|f| f.as_file());
-        let result = match file.map(fs::File::try_clone) {
-            Some(Ok(f)) => fill(f, write),
-            Some(Err(e)) => Err(e),
-            None => Ok(()),
+        let value = match file.map(fs::File::try_clone) {
+            Some(Ok(f)) => fill(f, &out.path, write)?,
+            Some(Err(e)) => return Err(write_error(&out.path, e)),
+            None => return Err(write_error(&out.path, std::io::Error::other("temporary file gone"))),
         };
-        result.map_err(|e| write_error(&out.path, e))?;
         self.files.push((temp, out.clone()));
-        Ok(())
+        Ok(value)
     }
 
     /// Stages a directory that does not exist yet: a temporary directory beside it, which
@@ -433,11 +449,17 @@ fn temp_dir_of(path: &Path) -> PathBuf {
     dir
 }
 
-fn fill(file: fs::File, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> std::io::Result<()> {
+fn fill<T>(
+    file: fs::File,
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<T, CliError>,
+) -> Result<T, CliError> {
     let mut w = BufWriter::new(file);
-    write(&mut w)?;
-    w.flush()?;
-    w.into_inner().map_err(|e| e.into_error())?.sync_all()
+    let value = write(&mut w)?;
+    let io = |e: std::io::Error| write_error(path, e);
+    w.flush().map_err(io)?;
+    w.into_inner().map_err(|e| io(e.into_error()))?.sync_all().map_err(io)?;
+    Ok(value)
 }
 
 /// `rw-rw-rw-` less the umask, as a file created by `open(2)` would have (the temporary

@@ -8,7 +8,9 @@ use comfy_table::Table;
 use mrdamp_scenario::{self as scenario, PlantKind, SimulateArgs};
 
 use crate::error::CliError;
-use crate::output::{OutFile, OutputFormat, Staging, print_json};
+use mrdamp_sim::{CsvRows, Discard, MAX_RECORD_EVERY};
+
+use crate::output::{OutFile, OutputFormat, Staging, print_json, write_error};
 
 mod smc_flags;
 
@@ -60,9 +62,14 @@ pub struct Args {
         )
     )]
     pub format: OutputFormat,
-    /// Also write the time series as CSV (header row, `t` first).
+    /// Also write the time series as CSV (header row, `t` first, then the reported signals),
+    /// streamed as the run goes (memory does not grow with --duration).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// With --out: write every N-th sample only (t = 0, N·dt, 2N·dt, …), N within
+    /// [1, 1000000000]; the metrics and comfort still use every sample [default: 1].
+    #[arg(long, value_name = "N")]
+    pub record_every: Option<usize>,
     /// The MR damper's model and parameters from a file (`{"model", "parameters"}` with model
     /// modified-bouc-wen, bouc-wen or bingham, e.g. written by `mrdamp identify`) instead of
     /// Table 4.1.
@@ -113,6 +120,7 @@ impl Args {
 /// Runs `mrdamp simulate`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
+    let every = record_every(a.record_every, out.is_some())?;
     let save = a.save_scenario.as_deref().map(|p| OutFile::check("--save-scenario", p)).transpose()?;
     let settings = a.settings();
     let scenario = match &a.scenario {
@@ -130,13 +138,20 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
     let flags: Vec<&str> = scenario::SIMULATE_FLAGS.iter().copied().chain(["fault"]).collect();
-    let result = scenario::run(&scenario).map_err(|e| CliError::from_core(e, &flags))?;
+    let core = |e| CliError::from_core(e, &flags);
 
+    // The rows stream into --out's temporary file as the run goes; the metrics and comfort
+    // are running sums (`mrdamp_scenario::run_streaming`), so memory does not grow with the
+    // duration.
     let mut staged = Staging::default();
-    if let Some(out) = &out {
-        let cols: Vec<&str> = result.signals.iter().map(String::as_str).collect();
-        staged.file(out, |w| result.record.write_csv(w, &cols))?;
-    }
+    let result = match &out {
+        Some(out) => staged.stream(out, |w| {
+            let mut csv = CsvRows::every_column(w, every).map_err(core)?;
+            let run = scenario::run_streaming(&scenario, &mut csv);
+            run.map_err(|e| csv.take_io_error().map_or_else(|| core(e), |io| write_error(out.path(), io)))
+        })?,
+        None => scenario::run_streaming(&scenario, &mut Discard).map_err(core)?,
+    };
     if let Some(save) = &save {
         let text =
             scenario::scenario_to_toml(&result.scenario).map_err(|e| CliError::Usage(e.to_string()))?;
@@ -145,7 +160,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     staged.commit()?;
     match a.format {
         OutputFormat::Json => {
-            let comfort = result.comfort();
+            let comfort = result.comfort;
             let mut json = serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics, "comfort": comfort });
             if let Some(faults) = &result.faults {
                 json["faults"] = serde_json::json!(faults);
@@ -190,6 +205,27 @@ pub fn run(a: Args) -> Result<(), CliError> {
             Ok(())
         }
     }
+}
+
+/// The `--record-every` of a run: 1 by default; given, it must be within [1,
+/// `MAX_RECORD_EVERY`] and come with --out (it thins the rows written there, nothing else).
+fn record_every(every: Option<usize>, has_out: bool) -> Result<usize, CliError> {
+    let Some(n) = every else { return Ok(1) };
+    if !(1..=MAX_RECORD_EVERY).contains(&n) {
+        return Err(CliError::usage(
+            "--record-every",
+            n,
+            format!("must be within [1, {MAX_RECORD_EVERY}] (write every N-th sample to --out)"),
+        ));
+    }
+    if !has_out {
+        return Err(CliError::usage(
+            "--record-every",
+            n,
+            "needs --out (it thins the rows written there; the metrics use every sample)",
+        ));
+    }
+    Ok(n)
 }
 
 /// One `--fault` value, parsed by the library's grammar (`mrdamp_sim::fault`).

@@ -151,7 +151,8 @@ mod tests {
         // The cascade as it stood before the online form: each stage over the whole signal in
         // turn. Sample by sample through every stage is the same arithmetic in another order
         // of the loops, so the bits must agree.
-        let x: Vec<f64> = (0..5000).map(|k| (0.013 * k as f64).sin() + 0.3 * (0.41 * k as f64).cos()).collect();
+        let x: Vec<f64> =
+            (0..5000).map(|k| (0.013 * k as f64).sin() + 0.3 * (0.41 * k as f64).cos()).collect();
         for weighting in Weighting::ALL {
             let dt = if weighting == Weighting::Wf { 0.05 } else { 1e-3 };
             let f = WeightingFilter::new(weighting, dt).unwrap();

@@ -7,6 +7,7 @@ mod weighting;
 
 pub use filter::{RunningFilter, WeightingFilter};
 pub use metrics::{
-    AxisFactors, ComfortMetrics, MTVV_TAU, RunningSummary, WeightedSummary, crest_factor, mtvv, vdv, vibration_total_value,
+    AxisFactors, ComfortMetrics, MTVV_TAU, RunningSummary, WeightedSummary, crest_factor, mtvv, vdv,
+    vibration_total_value,
 };
 pub use weighting::{Weighting, WeightingParams};

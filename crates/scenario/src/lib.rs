@@ -18,17 +18,16 @@ use std::collections::BTreeMap;
 use std::str::FromStr;
 
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
+use mrdamp_comfort::WeightedSummary;
 use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{AnyRoad, BaseMotion, RoadSpec};
-use mrdamp_comfort::WeightedSummary;
 use mrdamp_signal::Metrics;
 use mrdamp_sim::fault::{Fault, FaultReport};
 use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
-use summary::{Columns, Forward, Summarise};
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
 pub use faulted::{FAULT_SEED, run_plant_faulted, run_plant_faulted_into};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
@@ -41,6 +40,7 @@ pub use resolve::{
 };
 pub use scenario_file::{read_scenario, scenario_from_toml, scenario_to_toml};
 pub use shipped::ShippedNetwork;
+use summary::{Columns, Forward, Summarise};
 pub use suspension::{DamperKind, Suspension, SystemKind};
 pub use vehicle::{
     CarSetup, DEFAULT_SPEED, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner,
@@ -499,7 +499,13 @@ pub(crate) fn summary_of(
 ) -> RunSummary {
     let body = body.unwrap_or_else(|| sum.comfort("body_acceleration"));
     let comfort = comfort::run_comfort(body, sum.comfort("seat_acceleration"));
-    RunSummary { scenario: scenario.clone(), metrics: sum.metrics(), signals: sum.into_signals(), comfort, faults }
+    RunSummary {
+        scenario: scenario.clone(),
+        metrics: sum.metrics(),
+        signals: sum.into_signals(),
+        comfort,
+        faults,
+    }
 }
 
 #[cfg(test)]

@@ -104,8 +104,10 @@ impl Sink for Summarise<'_> {
         match self.forward {
             Forward::All => self.rows.begin(dt, names, samples),
             Forward::Reported => {
-                let reported: Vec<String> =
-                    std::iter::once(0).chain(self.columns.iter().copied()).map(|c| names[c].clone()).collect();
+                let reported: Vec<String> = std::iter::once(0)
+                    .chain(self.columns.iter().copied())
+                    .map(|c| names[c].clone())
+                    .collect();
                 self.picked = Vec::with_capacity(reported.len());
                 self.rows.begin(dt, &reported, samples)
             }

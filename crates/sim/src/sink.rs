@@ -106,15 +106,7 @@ impl<W: Write> CsvRows<W> {
                 format!("must be within [1, {MAX_RECORD_EVERY}] (samples)"),
             ));
         }
-        Ok(Self {
-            out,
-            columns: None,
-            idx: Vec::new(),
-            every,
-            count: 0,
-            line: String::new(),
-            io_error: None,
-        })
+        Ok(Self { out, columns: None, idx: Vec::new(), every, count: 0, line: String::new(), io_error: None })
     }
 
     /// The write error that stopped the run, if one did.

@@ -190,10 +190,8 @@ where
     lp.check(&y, 0.0, cfg.divergence_limit)?;
 
     let corners = lp.plant.corner_names();
-    let mut names: Vec<String> = std::iter::once("t")
-        .chain(lp.plant.output_names().iter().copied())
-        .map(str::to_string)
-        .collect();
+    let mut names: Vec<String> =
+        std::iter::once("t").chain(lp.plant.output_names().iter().copied()).map(str::to_string).collect();
     names.extend(corners.iter().map(|c| format!("voltage_{c}")));
     names.extend(corners.iter().map(|c| format!("desired_force_{c}")));
     names.push("fail_safe".to_string());

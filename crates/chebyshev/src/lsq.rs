@@ -10,7 +10,8 @@ use crate::series::validate_shape;
 use crate::{ChebyshevSeries, Range};
 
 /// The coefficients minimising `Σ_p (F̂(x_p) − F_p)²` over the series with `terms[d]` terms per
-/// variable, by a Householder QR of the `N × Π terms` design matrix (faer), whose entries are
+/// variable, by a Householder QR of the `N × Π terms` design matrix (faer; in blocks of rows
+/// for a long record, so that memory stays bounded: [`BLOCK_BYTES`]), whose entries are
 /// the products `T_k(η_p)·T_l(ω_p)·T_z(ψ_p)` (eq 4.8) with the variables normalised by
 /// `ranges` (eq 4.11).
 ///
@@ -47,23 +48,87 @@ pub fn fit_least_squares(
         return Err(Error::invalid(format!("values[{i}]"), values[i], "must be finite (N)"));
     }
     let mut t: Vec<Vec<f64>> = terms.iter().map(|&k| vec![0.0; k]).collect();
-    let mut row = vec![0.0; m];
-    let mut a = Mat::<f64>::zeros(n, m);
-    for p in 0..n {
+    let design_row = |p: usize, row: &mut [f64]| {
         for d in 0..dim {
             basis(ranges[d].normalise(points[p * dim + d]), &mut t[d]);
         }
-        tensor_row(&t, &mut row);
-        for (j, r) in row.iter().enumerate() {
-            a[(p, j)] = *r;
-        }
-    }
-    let b = Mat::<f64>::from_fn(n, 1, |i, _| values[i]);
-    let x = a.qr().solve_lstsq(&b);
+        tensor_row(&t, row);
+    };
+    let coeffs = solve_in_blocks(m, values, block_rows(m), design_row);
     mrdamp_optim::cpu::clear_upper_simd_state();
-    let coeffs: Vec<f64> = (0..m).map(|j| x[(j, 0)]).collect();
     ChebyshevSeries::new(ranges, terms, coeffs)
         .map_err(|e| Error::data("least-squares fit", format!("the solution is not usable: {e}")))
+}
+
+/// The bytes of design matrix factored at once (64 MiB): a record of any length is fitted in
+/// blocks of rows, so the memory does not grow with the number of points.
+const BLOCK_BYTES: usize = 64 << 20;
+
+/// Rows per block for `m` coefficients: [`BLOCK_BYTES`] of an `m + 1`-column block, and at
+/// least `2(m + 1)` rows.
+fn block_rows(m: usize) -> usize {
+    (BLOCK_BYTES / (8 * (m + 1))).max(2 * (m + 1))
+}
+
+/// The least-squares solution of `A x ≈ values` (`A` has `m` columns, row `p` written by
+/// `design_row(p, row)`), by Householder QR in blocks of `block` rows: each block but the
+/// last is factored with the right-hand side as an extra column, `[A_k | b_k] = Q [R c; 0 ρ]`,
+/// and its `(m + 1) × (m + 1)` triangle is carried on top of the next block — the stacked
+/// system has the same least-squares objective (`‖A_k x − b_k‖² = ‖R x − c‖² + ρ²` plus the
+/// part orthogonal to `Q`'s range, which no `x` changes). The last block (the only one when
+/// `values.len() ≤ block`, as for the shipped Dyke record) is solved by faer's
+/// `solve_lstsq`, exactly as a single factorisation of the whole matrix.
+fn solve_in_blocks(
+    m: usize,
+    values: &[f64],
+    block: usize,
+    mut design_row: impl FnMut(usize, &mut [f64]),
+) -> Vec<f64> {
+    let n = values.len();
+    let mut row = vec![0.0; m];
+    let mut carried: Option<Mat<f64>> = None;
+    let mut start = 0;
+    loop {
+        let end = if n - start <= block { n } else { start + block };
+        let top = carried.as_ref().map_or(0, Mat::nrows);
+        let last = end == n;
+        // The block's rows under the carried triangle; the right-hand side in column `m` of
+        // an intermediate block, in its own matrix for the last.
+        let mut a = Mat::<f64>::zeros(top + end - start, if last { m } else { m + 1 });
+        let mut b = Mat::<f64>::zeros(if last { top + end - start } else { 0 }, 1);
+        if let Some(r) = &carried {
+            for i in 0..top {
+                for j in i..m {
+                    a[(i, j)] = r[(i, j)];
+                }
+                if last {
+                    b[(i, 0)] = r[(i, m)];
+                } else {
+                    a[(i, m)] = r[(i, m)];
+                }
+            }
+        }
+        for p in start..end {
+            let i = top + p - start;
+            design_row(p, &mut row);
+            for (j, r) in row.iter().enumerate() {
+                a[(i, j)] = *r;
+            }
+            if last {
+                b[(i, 0)] = values[p];
+            } else {
+                a[(i, m)] = values[p];
+            }
+        }
+        if last {
+            let x = a.qr().solve_lstsq(&b);
+            return (0..m).map(|j| x[(j, 0)]).collect();
+        }
+        let qr = a.qr();
+        let r = qr.thin_R();
+        carried = Some(Mat::from_fn(m + 1, m + 1, |i, j| if j >= i { r[(i, j)] } else { 0.0 }));
+        start = end;
+    }
 }
 
 /// The row-major outer product of the basis vectors `t[0] ⊗ t[1] ⊗ …` into `out`.
@@ -116,6 +181,30 @@ mod tests {
         for (a, b) in fit.coefficients().iter().zip(truth.coefficients()) {
             assert!((a - b).abs() < 1e-10, "{a} vs {b}");
         }
+    }
+
+    #[test]
+    fn blocks_give_the_single_factorisation_up_to_round_off() {
+        // 500 noisy points of a 4 × 3 series, solved at once and in blocks of 40 rows (13
+        // blocks): the same least-squares problem, so the same coefficients up to the round-off
+        // of a well-conditioned QR (observed ≈ 1e-15; 1e-11 leaves room, and a stacking error
+        // — a dropped block or a lost right-hand side — moves them by ≈ 1e-2).
+        let (m, n) = (12, 500);
+        let mut state = 12345u64;
+        let mut noise = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let rows: Vec<Vec<f64>> = (0..n).map(|_| (0..m).map(|_| noise()).collect()).collect();
+        let values: Vec<f64> = rows.iter().map(|r| r.iter().sum::<f64>() + 0.1 * noise()).collect();
+        let fill = |p: usize, row: &mut [f64]| row.copy_from_slice(&rows[p]);
+        let whole = solve_in_blocks(m, &values, n, fill);
+        let blocked = solve_in_blocks(m, &values, 40, fill);
+        for (a, b) in whole.iter().zip(&blocked) {
+            assert!((a - b).abs() < 1e-11, "{a} vs {b}");
+        }
+        let dropped = solve_in_blocks(m, &values[..460], 40, fill);
+        assert!(whole.iter().zip(&dropped).any(|(a, b)| (a - b).abs() > 1e-6));
     }
 
     #[test]

@@ -108,16 +108,16 @@ fn solve_in_blocks(
                 }
             }
         }
-        for p in start..end {
-            let i = top + p - start;
+        for (i, (p, value)) in (start..end).zip(&values[start..end]).enumerate() {
+            let i = top + i;
             design_row(p, &mut row);
             for (j, r) in row.iter().enumerate() {
                 a[(i, j)] = *r;
             }
             if last {
-                b[(i, 0)] = values[p];
+                b[(i, 0)] = *value;
             } else {
-                a[(i, m)] = values[p];
+                a[(i, m)] = *value;
             }
         }
         if last {

@@ -14,7 +14,7 @@ use common::{BIN, tempdir};
 /// Peak resident memory (bytes) of `mrdamp args`, from the kernel's accounting of the
 /// child (`wait4`'s `ru_maxrss`, in KiB on Linux), and its standard output. `std` reaps a
 /// child without its resource usage, hence the one `libc` call.
-#[allow(unsafe_code)]
+#[allow(unsafe_code, clippy::zombie_processes)] // reaped by `wait4` below
 fn peak_rss(dir: &Path, args: &[&str]) -> (u64, Vec<u8>) {
     use std::io::Read;
     let mut child = Command::new(BIN)

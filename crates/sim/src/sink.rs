@@ -154,7 +154,7 @@ impl<W: Write> Sink for CsvRows<W> {
     }
 
     fn push(&mut self, row: &[f64]) -> Result<(), Error> {
-        let keep = self.count % self.every == 0;
+        let keep = self.count.is_multiple_of(self.every);
         self.count += 1;
         if !keep {
             return Ok(());

@@ -3,7 +3,7 @@
 //! the sliding mode with a skyhook reference (Table 6.2) and the continuous-state damper
 //! controller (eq 6.12), beside the same car with the damper's driver off (MR passive).
 //!
-//! `cargo run --release -p mrdamp-examples --example closed_loop [SEED]`
+//! `cargo run -p mrdamp-examples --example closed_loop [SEED]`
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::{ConstantVoltage, DamperController, IdealSensors, NoController, SystemController};

@@ -5,7 +5,7 @@
 //! decimated to ≈ 1 kHz, with a global stage cut down so that the program runs in seconds;
 //! `mrdamp identify` runs the full settings.
 //!
-//! `cargo run --release -p mrdamp-examples --example identify_from_csv [FILE.csv [si|dyke]]`
+//! `cargo run -p mrdamp-examples --example identify_from_csv [FILE.csv [si|dyke]]`
 
 use std::path::PathBuf;
 

@@ -5,7 +5,7 @@
 //! network has not seen. The network is smaller and trained for fewer iterations than the
 //! shipped ones (`cargo xtask train-networks`), so that the program runs in seconds.
 //!
-//! `cargo run --release -p mrdamp-examples --example train_narx [SEED]`
+//! `cargo run -p mrdamp-examples --example train_narx [SEED]`
 
 use mrdamp_nn::{NarxSpec, NetworkKind, TrainConfig, prediction_nrmse, train};
 use mrdamp_rig::{Program, Rig, RigConfig};

@@ -69,6 +69,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Err(CliError::usage("--data", a.data.display(), "must be a readable CSV file"));
     }
     let rec = read_csv(&a.data, [&cols[0], &cols[1], &cols[2], &cols[3]], units, spec.dt).map_err(core)?;
+    refuse_constant_columns(&a.data, &rec)?;
     let base = NetworksConfig::standard(a.seed);
     let mut cfg = if kind.feedback() == mrdamp_nn::Feedback::Parallel { base.rnn } else { base.fnn };
     if let Some(n) = a.iterations {
@@ -93,6 +94,30 @@ pub fn run(a: Args) -> Result<(), CliError> {
         net.provenance.errors.get("train_one_step_nrmse").copied().unwrap_or(f64::NAN),
         net.provenance.errors.get("train_free_run_nrmse").copied().unwrap_or(f64::NAN),
     );
+    Ok(())
+}
+
+/// Refuses a record with a constant displacement, voltage or force column (every network
+/// takes all three; a constant one has no standard deviation to normalise by), naming the
+/// column and its value.
+fn refuse_constant_columns(
+    data: &std::path::Path,
+    rec: &mrdamp_records::DamperRecord,
+) -> Result<(), CliError> {
+    for (column, unit, values) in
+        [("displacement", "m", &rec.x), ("voltage", "V", &rec.voltage), ("force", "N", &rec.force)]
+    {
+        if let Some(&first) = values.first()
+            && values.iter().all(|&v| v == first)
+        {
+            return Err(CliError::Usage(format!(
+                "--data {}: the {column} column is constant ({first} {unit} in all {} samples): a network \
+                 cannot learn from it; train on a record whose {column} varies (e.g. `mrdamp rig --record training`)",
+                data.display(),
+                values.len()
+            )));
+        }
+    }
     Ok(())
 }
 

@@ -25,7 +25,7 @@ pub mod validate;
 pub enum Command {
     /// Chebyshev restoring-force surfaces (thesis chapter 4): fit and validate.
     Chebyshev(chebyshev::Args),
-    /// Simulate a quarter car or a seat on a road with a suspension.
+    /// Simulate a quarter car, a seat, a half or a full car on a road with a suspension.
     Simulate(Box<simulate::Args>),
     /// Sweep a grid over the scenario's fields (rayon, resumable JSON lines, a summary table).
     Sweep(sweep::Args),

@@ -4,6 +4,8 @@
 //! figure is an upper bound of the child's own.
 #![allow(clippy::unwrap_used, clippy::panic)]
 
+// The CLI suites' helpers (crates/cli/tests/cli); this suite is a binary of its own, see above.
+#[path = "cli/common.rs"]
 mod common;
 
 use std::path::Path;

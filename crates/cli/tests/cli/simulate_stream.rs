@@ -2,14 +2,11 @@
 //! whole (the library's `mrdamp_scenario::run`, metrics and comfort recomputed from the kept
 //! record's columns), and `--record-every N` thins the written rows only. (Its memory:
 //! `simulate_memory.rs`.)
-#![allow(clippy::unwrap_used, clippy::panic)]
-
-mod common;
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use common::{assert_error, run_in, s, tempdir};
+use crate::common::{assert_error, run_in, s, tempdir};
 use mrdamp_comfort::{WeightedSummary, Weighting};
 use mrdamp_signal::Metrics;
 

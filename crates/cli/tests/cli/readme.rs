@@ -13,7 +13,6 @@
 //! - a block preceded by `<!-- readme-test: skip (REASON) -->` is not run, one preceded by
 //!   `<!-- readme-test: slow (REASON) -->` only with `MRDAMP_README_SLOW=1` (the reason is
 //!   required; keep such blocks few).
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -161,13 +160,9 @@ fn copy_dir(from: &Path, to: &Path) {
     }
 }
 
-fn repository() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
-}
-
 #[test]
 fn every_worked_example_prints_what_the_readme_shows() {
-    let root = repository();
+    let root = crate::common::repo();
     let text = std::fs::read_to_string(root.join("README.md")).unwrap();
     let scratch = tempfile::Builder::new().prefix("mrdamp-readme.").tempdir().unwrap();
     let work = scratch.path().join("mrdamp");
@@ -240,7 +235,7 @@ fn subcommands() -> Vec<String> {
 
 #[test]
 fn every_subcommand_has_a_worked_example() {
-    let text = std::fs::read_to_string(repository().join("README.md")).unwrap();
+    let text = std::fs::read_to_string(crate::common::repo().join("README.md")).unwrap();
     let mut used = std::collections::BTreeSet::new();
     for ex in blocks(&text).iter().flat_map(|b| &b.examples) {
         let words: Vec<&str> = ex.command.split_whitespace().collect();

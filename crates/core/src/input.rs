@@ -1,0 +1,55 @@
+//! The one policy for the text of a user's file, shared by every reader (CSV records and
+//! profiles, JSON parameter, vehicle, network and scenario files): a UTF-8 byte-order mark
+//! is accepted and dropped, and file content quoted in a message is escaped ([`shown`]) so
+//! that control characters never reach a terminal raw.
+
+use std::path::Path;
+
+use crate::Error;
+
+/// `text` without a leading UTF-8 byte-order mark (written by some spreadsheet programs).
+pub fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// The text of the file at `path`, a byte-order mark dropped ([`strip_bom`]).
+///
+/// # Errors
+/// [`Error::Data`] naming the path when it cannot be read or is not UTF-8.
+pub fn read_text(path: &Path) -> Result<String, Error> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
+}
+
+/// `text` (a cell, a header: content of a user's file) fit to quote in a one-line message:
+/// control characters (but tab) escaped as `\u{1b}`, `\n`, …
+pub fn shown(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() && c != '\t' {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn boms_are_dropped_and_control_characters_escaped() {
+        assert_eq!(strip_bom("\u{feff}{}"), "{}");
+        assert_eq!(strip_bom("{}"), "{}");
+        assert_eq!(shown("x\u{1b}[2J\ty\r"), "x\\u{1b}[2J\ty\\r");
+        let e = read_text(Path::new("/nonexistent/mrdamp.json")).unwrap_err().to_string();
+        assert!(e.starts_with("/nonexistent/mrdamp.json: cannot read"), "{e}");
+    }
+}

@@ -27,7 +27,7 @@ impl BumpParams {
         Self { amplitude: 0.035, width: 0.8, speed, start: 0.5 }
     }
 
-    /// Checks every field: `amplitude ≥ 0` (m), `width > 0` (m), `speed > 0` (m/s),
+    /// Checks every field: `amplitude ≥ 0` (m), `width > 0` (m), `speed` within (0, [`crate::MAX_SPEED`]] (m/s),
     /// `start ≥ 0` (s), all finite.
     ///
     /// # Errors
@@ -35,7 +35,7 @@ impl BumpParams {
     pub fn validate(&self) -> Result<()> {
         ensure_non_negative("amplitude", self.amplitude, "m")?;
         ensure_positive("width", self.width, "m")?;
-        ensure_positive("speed", self.speed, "m/s")?;
+        crate::ensure_speed("speed", self.speed)?;
         ensure_non_negative("start", self.start, "s")
     }
 
@@ -143,7 +143,7 @@ mod tests {
     #[test]
     fn validation_names_the_field() {
         let e = Bump::thesis(0.0).unwrap_err();
-        assert_eq!(e.to_string(), "speed = 0: must be finite and > 0 (m/s)");
+        assert_eq!(e.to_string(), "speed = 0: must be within (0, 100] (m/s)");
         let bad = BumpParams { width: f64::NAN, ..BumpParams::thesis(1.0) };
         assert!(Bump::new(bad).unwrap_err().to_string().starts_with("width = NaN"));
         let bad = BumpParams { amplitude: -0.01, ..BumpParams::thesis(1.0) };

@@ -47,7 +47,7 @@ impl<R: Road> Road for Delayed<R> {
 /// When either is not finite and > 0 (m, m/s).
 pub fn wheelbase_delay(wheelbase: f64, speed: f64) -> Result<f64> {
     ensure_positive("wheelbase", wheelbase, "m")?;
-    ensure_positive("speed", speed, "m/s")?;
+    crate::ensure_speed("speed", speed)?;
     Ok(wheelbase / speed)
 }
 

@@ -184,7 +184,7 @@ impl Iso8608Road {
     /// [`Error::InvalidParameter`] when `speed` is not finite and > 0 or `delay` not finite
     /// and ≥ 0.
     pub fn wheel(&self, side: Side, speed: f64, delay: f64) -> Result<Iso8608Wheel> {
-        ensure_positive("speed", speed, "m/s")?;
+        crate::ensure_speed("speed", speed)?;
         ensure_non_negative("delay", delay, "s")?;
         let track = match side {
             Side::Left => Arc::clone(&self.left),
@@ -200,7 +200,7 @@ impl Iso8608Road {
 /// [`Error::InvalidParameter`] when `wheelbase` (m) or `speed` (m/s) is not finite and > 0.
 pub fn rear_delay(wheelbase: f64, speed: f64) -> Result<f64> {
     ensure_positive("wheelbase", wheelbase, "m")?;
-    ensure_positive("speed", speed, "m/s")?;
+    crate::ensure_speed("speed", speed)?;
     Ok(wheelbase / speed)
 }
 

@@ -11,6 +11,7 @@ mod iso8608_road;
 mod random;
 mod sampled;
 mod spec;
+mod speed;
 mod uniform;
 
 pub use band_limited::{BandLimitedRoad, BandLimitedRoadConfig};
@@ -25,4 +26,5 @@ pub use iso8608_road::{Iso8608Road, Iso8608Wheel, Side, SpatialTrack, TrackPoint
 pub use random::{RandomRoad, RandomRoadConfig};
 pub use sampled::SampledProfile;
 pub use spec::{AnyRoad, RoadSpec};
+pub use speed::{MAX_SPEED, ensure_speed};
 pub use uniform::MAX_SAMPLES;

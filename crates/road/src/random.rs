@@ -28,14 +28,14 @@ impl RandomRoadConfig {
         Self { rho: 0.45, sigma2: 300e-6, speed: 20.0, duration, seed }
     }
 
-    /// Checks `rho > 0` (1/m), `sigma2 ≥ 0` (m²), `speed > 0` (m/s), `duration > 0` (s).
+    /// Checks `rho > 0` (1/m), `sigma2 ≥ 0` (m²), `speed` within (0, [`crate::MAX_SPEED`]] (m/s), `duration > 0` (s).
     ///
     /// # Errors
     /// [`mrdamp_core::Error::InvalidParameter`] naming the first offending field.
     pub fn validate(&self) -> Result<()> {
         ensure_positive("rho", self.rho, "1/m")?;
         ensure_non_negative("sigma2", self.sigma2, "m^2")?;
-        ensure_positive("speed", self.speed, "m/s")?;
+        crate::ensure_speed("speed", self.speed)?;
         ensure_positive("duration", self.duration, "s")
     }
 

@@ -5,10 +5,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::integrate;
 
+/// The range of the controller sample interval `dt` (s): 1 µs (a fast ECU; below it a run of
+/// any useful length exceeds the 10⁷ samples) to 0.1 s.
+pub const DT_RANGE: (f64, f64) = (1e-6, 0.1);
+
 /// Settings of one simulation run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimConfig {
-    /// Controller sample interval Δ (s).
+    /// Controller sample interval Δ (s), within [`DT_RANGE`].
     pub dt: f64,
     /// RK4 sub-steps per sample (the integration step is `dt / substeps`); a floor: the engine
     /// cuts a sample finer where the damper's local stiffness needs it for stability.
@@ -39,12 +43,12 @@ impl SimConfig {
         (self.duration / self.dt).round() as usize
     }
 
-    /// Checks the settings on their own: positive `dt` ≤ 0.1 s, `duration` ≥ `dt` and at most
+    /// Checks the settings on their own: `dt` within [`DT_RANGE`] (s), `duration` ≥ `dt` and at most
     /// 10⁷ samples, 1 ≤ `substeps` ≤ 10 000.
     pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("dt", self.dt, "s")?;
-        if self.dt > 0.1 {
-            return Err(Error::invalid("dt", self.dt, "must be within (0, 0.1] (s)"));
+        let (lo, hi) = DT_RANGE;
+        if !(self.dt.is_finite() && (lo..=hi).contains(&self.dt)) {
+            return Err(Error::invalid("dt", self.dt, format!("must be within [{lo:e}, {hi}] (s)")));
         }
         ensure_positive("duration", self.duration, "s")?;
         if self.duration < self.dt || self.duration / self.dt > 1e7 {

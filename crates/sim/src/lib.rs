@@ -9,7 +9,7 @@ pub mod prescribed;
 mod record;
 mod vehicle;
 
-pub use config::SimConfig;
+pub use config::{DT_RANGE, SimConfig};
 pub use engine::{ClosedLoop, LoopSample, RunningLoop, simulate};
 pub use prescribed::Sine;
 pub use record::Record;

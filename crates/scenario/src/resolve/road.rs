@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use mrdamp_core::Error;
-use mrdamp_road::{BumpParams, Iso8608Profile, RoadSpec, SampledProfile};
+use mrdamp_road::{BumpParams, Iso8608Profile, RoadSpec, SampledProfile, ensure_speed};
 
 use super::{DEFAULT_SEED, SimulateArgs, flagged, is_car};
 use crate::{PlantKind, Scenario};
@@ -56,15 +56,20 @@ fn csv_duration(path: &Path, duration: Option<f64>) -> Result<f64, Error> {
     Ok(d)
 }
 
-/// Checks that `speed` (m/s) and `duration` (s) are positive and that the drive stays within
+/// `--speed` if given (checked), else `default` (m/s).
+fn speed_or(a: &SimulateArgs, default: f64) -> Result<f64, Error> {
+    let speed = a.speed.unwrap_or(default);
+    ensure_speed("--speed", speed)?;
+    Ok(speed)
+}
+
+/// Checks that `speed` (m/s) is within the vehicle speeds and `duration` (s) positive and that the drive stays within
 /// one period of the ISO 8608 road `profile` (errors name `--speed` and `--duration`).
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] naming the flag.
 pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) -> Result<(), Error> {
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(Error::invalid("--speed", speed, "must be finite and > 0 (m/s)"));
-    }
+    ensure_speed("--speed", speed)?;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(Error::invalid("--duration", duration, "must be finite and > 0 (s)"));
     }
@@ -102,12 +107,12 @@ fn from_text(text: &str, a: &SimulateArgs, plant: Option<PlantKind>) -> Result<(
     }
     match text {
         "bump" => Ok((
-            RoadSpec::Bump { speed: a.speed.unwrap_or(BumpParams::THESIS_SPEED) },
+            RoadSpec::Bump { speed: speed_or(a, BumpParams::THESIS_SPEED)? },
             check_duration(a.duration.unwrap_or(BUMP_DURATION))?,
         )),
         "random" => {
             let d = check_duration(a.duration.unwrap_or(DURATION))?;
-            Ok((RoadSpec::Random { seed, speed: a.speed.unwrap_or(ROAD_SPEED), duration: d }, d))
+            Ok((RoadSpec::Random { seed, speed: speed_or(a, ROAD_SPEED)?, duration: d }, d))
         }
         "band-limited" => {
             speed_only_for(a.speed, plant, "band-limited")?;
@@ -146,10 +151,10 @@ pub(super) fn road_and_duration(
         None => base.sim.duration,
     };
     match &mut road {
-        RoadSpec::Bump { speed } => *speed = a.speed.unwrap_or(*speed),
+        RoadSpec::Bump { speed } => *speed = speed_or(a, *speed)?,
         RoadSpec::Random { seed, speed, duration: length } => {
             *seed = a.seed.unwrap_or(*seed);
-            *speed = a.speed.unwrap_or(*speed);
+            *speed = speed_or(a, *speed)?;
             if a.duration.is_some() {
                 *length = duration;
             }

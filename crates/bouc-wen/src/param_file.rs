@@ -70,7 +70,8 @@ impl ParametricModel {
     /// parameter has the wrong sign.
     pub fn from_json_str(text: &str, source: &str) -> Result<Self, Error> {
         let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| Error::data(source, format!("not valid JSON: {e}")))?;
+            serde_json::from_str(mrdamp_core::strip_bom(text))
+                .map_err(|e| Error::data(source, format!("not valid JSON: {e}")))?;
         let Some(obj) = value.as_object() else {
             return Err(Error::data(source, "must be a JSON object with keys `model` and `parameters`"));
         };

@@ -234,7 +234,8 @@ impl Narx {
     /// # Errors
     /// [`Error::Data`] for malformed JSON, [`Error::InvalidParameter`] for invalid contents.
     pub fn from_json(source_name: &str, s: &str) -> Result<Self, Error> {
-        let n: Self = serde_json::from_str(s).map_err(|e| Error::data(source_name, e.to_string()))?;
+        let n: Self = serde_json::from_str(mrdamp_core::strip_bom(s))
+            .map_err(|e| Error::data(source_name, e.to_string()))?;
         n.validate()?;
         Ok(n)
     }

@@ -142,7 +142,7 @@ impl VehicleParams {
     /// [`Error::Data`] for malformed JSON, a missing or unknown field; the errors of
     /// [`VehicleParams::validate`].
     pub fn from_json(source_name: &str, text: &str) -> Result<Self, Error> {
-        let p: Self = serde_json::from_str(text)
+        let p: Self = serde_json::from_str(mrdamp_core::strip_bom(text))
             .map_err(|e| Error::data(source_name, format!("vehicle parameters: {e}")))?;
         p.validate()?;
         Ok(p)

@@ -6,6 +6,7 @@ use std::path::Path;
 use mrdamp_core::Error;
 
 use crate::csv::check_time;
+use crate::table::CsvText;
 
 /// One uniformly sampled signal read from a CSV file: the values of one column (in the
 /// file's unit, e.g. m/s²) at `t0 + k·dt` (s).
@@ -33,7 +34,7 @@ pub fn parse_column(text: &str, source: &str, column: &str) -> Result<SampledCol
 
 /// Parses the columns `names` of CSV `text` (every column but `t` when `names` is empty)
 /// against the time column `t` (s); `source` names the text in errors. The layout rules are
-/// those of [`crate::parse_csv`]: columns found by header name (quotes ignored), a UTF-8 BOM,
+/// [`crate::table`]'s, as for [`crate::parse_csv`]: columns found by header name (quotes ignored), a UTF-8 BOM,
 /// CRLF line ends, blank and `#` comment lines accepted, every row as many fields as the
 /// header, every used cell a finite number, `t` increasing and uniform within 0.1 % of its
 /// first interval, at least 2 rows. `dt` is the mean spacing (the first spacing when the two
@@ -42,58 +43,26 @@ pub fn parse_column(text: &str, source: &str, column: &str) -> Result<SampledCol
 /// # Errors
 /// [`Error::Data`] naming the source and the line (and the column).
 pub fn parse_columns(text: &str, source: &str, names: &[&str]) -> Result<Vec<SampledColumn>, Error> {
-    let err = |line: usize, msg: String| Error::data(source, format!("line {line}: {msg}"));
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
-        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
     let example = names.first().copied().unwrap_or("x");
-    let Some((header_line, header_text)) = lines.next() else {
-        return Err(Error::data(source, format!("empty file: expected a header row such as `t,{example}`")));
-    };
-    let header: Vec<&str> = header_text.split(',').map(|h| h.trim().trim_matches('"')).collect();
-    let find = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .ok_or_else(|| err(header_line, format!("header is `{header_text}`: missing column `{name}`")))
-    };
-    let it = find("t")?;
+    let mut csv = CsvText::new(text, source, &format!("t,{example}"))?;
+    let it = csv.require(&["t"])?;
     let used: Vec<usize> = if names.is_empty() {
-        (0..header.len()).filter(|&j| j != it && !header[j].is_empty()).collect()
+        (0..csv.header.len()).filter(|&j| j != it && !csv.header[j].is_empty()).collect()
     } else {
-        names.iter().map(|n| find(n)).collect::<Result<_, _>>()?
+        names.iter().map(|n| csv.require(&[n])).collect::<Result<_, _>>()?
     };
     if used.is_empty() {
-        return Err(err(header_line, format!("header is `{header_text}`: no column besides `t`")));
+        return Err(csv.at_header("no column besides `t`"));
     }
     let mut t = Vec::new();
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); used.len()];
-    for (line, l) in lines {
-        let fields: Vec<&str> = l.split(',').map(|f| f.trim().trim_matches('"')).collect();
-        if fields.len() != header.len() {
-            return Err(err(
-                line,
-                format!("{} fields, expected {} (`{header_text}`)", fields.len(), header.len()),
-            ));
-        }
-        let cell = |j: usize| -> Result<f64, Error> {
-            let f = fields[j];
-            let value: f64 = f.parse().map_err(|_| {
-                err(line, format!("column {} (`{}`): `{f}` is not a number", j + 1, header[j]))
-            })?;
-            if !value.is_finite() {
-                return Err(err(line, format!("column {} (`{}`): {value} is not finite", j + 1, header[j])));
-            }
-            Ok(value)
-        };
-        t.push(cell(it)?);
+    while let Some(row) = csv.next_row() {
+        let row = row?;
+        t.push(csv.number(&row, it, None)?);
         for (out, &j) in values.iter_mut().zip(&used) {
-            out.push(cell(j)?);
+            out.push(csv.number(&row, j, None)?);
         }
-        check_time(&t, true).map_err(|m| err(line, format!("column {} (`t`): {m}", it + 1)))?;
+        check_time(&t, true).map_err(|m| csv.at(row.line, format!("column {} (`t`): {m}", it + 1)))?;
     }
     let n = t.len();
     if n < 2 {
@@ -105,7 +74,7 @@ pub fn parse_columns(text: &str, source: &str, names: &[&str]) -> Result<Vec<Sam
     Ok(used
         .iter()
         .zip(values)
-        .map(|(&j, values)| SampledColumn { name: header[j].to_string(), dt, t0: t[0], values })
+        .map(|(&j, values)| SampledColumn { name: csv.header[j].to_string(), dt, t0: t[0], values })
         .collect())
 }
 
@@ -114,8 +83,7 @@ pub fn parse_columns(text: &str, source: &str, names: &[&str]) -> Result<Vec<Sam
 /// # Errors
 /// [`Error::Data`] naming the file when it cannot be read or is malformed.
 pub fn read_column(path: &Path, column: &str) -> Result<SampledColumn, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = mrdamp_core::read_text(path)?;
     parse_column(&text, &path.display().to_string(), column)
 }
 
@@ -125,8 +93,7 @@ pub fn read_column(path: &Path, column: &str) -> Result<SampledColumn, Error> {
 /// # Errors
 /// [`Error::Data`] naming the file when it cannot be read or is malformed.
 pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<SampledColumn>, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = mrdamp_core::read_text(path)?;
     parse_columns(&text, &path.display().to_string(), names)
 }
 

@@ -6,6 +6,7 @@ use std::path::Path;
 use mrdamp_core::Error;
 
 use crate::record::{DamperRecord, differentiate};
+use crate::table::{CsvText, PhysicalRange};
 use crate::units::{ColumnMap, ColumnSpec};
 
 /// A channel of a record, as a CSV column written by [`to_csv`] (SI units).
@@ -93,75 +94,46 @@ struct Table {
     rate: Option<f64>,
 }
 
-/// The index of the first of `spec`'s names in the header.
-fn find(header: &[&str], spec: &ColumnSpec) -> Option<usize> {
-    spec.names.iter().find_map(|n| header.iter().position(|h| h == n))
-}
-
 /// Parses the header and rows; `uniform` asks that `t` be uniformly spaced (unless the map
-/// names a rate column present in the file).
+/// names a rate column present in the file). The policy is [`crate::table`]'s; each channel's
+/// values (in SI) must lie within its [`PhysicalRange`].
 fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Result<Table, Error> {
-    let err = |line: usize, msg: String| Error::data(source, format!("line {line}: {msg}"));
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
-        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-    let Some((header_line, header_text)) = lines.next() else {
-        let names = map.required_names().join(",");
-        return Err(Error::data(source, format!("empty file: expected a header row such as `{names}`")));
-    };
-    let header: Vec<&str> = header_text.split(',').map(|h| h.trim().trim_matches('"')).collect();
-    let need = |spec: &ColumnSpec| {
-        find(&header, spec).ok_or_else(|| {
-            err(header_line, format!("header is `{header_text}`: missing column {}", spec.names.join(" or ")))
-        })
-    };
-    let (it, ix, iv, iforce) =
-        (need(&map.time)?, need(&map.displacement)?, need(&map.voltage)?, need(&map.force)?);
-    let ixd = map.velocity.as_ref().and_then(|s| find(&header, s));
-    let itemp = map.temperature.as_ref().and_then(|s| find(&header, s));
-    let irate = map.rate.as_ref().and_then(|r| header.iter().position(|h| h == r));
+    let mut csv = CsvText::new(text, source, &map.required_names().join(","))?;
+    let (it, ix, iv, iforce) = (
+        csv.require(&map.time.names)?,
+        csv.require(&map.displacement.names)?,
+        csv.require(&map.voltage.names)?,
+        csv.require(&map.force.names)?,
+    );
+    let ixd = map.velocity.as_ref().and_then(|s| csv.column(&s.names));
+    let itemp = map.temperature.as_ref().and_then(|s| csv.column(&s.names));
+    let irate = map.rate.as_ref().and_then(|r| csv.column(&[r]));
     let scale = |s: &Option<ColumnSpec>| s.as_ref().map_or(1.0, |s| s.scale);
-    let columns: Vec<(usize, f64)> = [
-        (Some(it), map.time.scale),
-        (Some(ix), map.displacement.scale),
-        (ixd, scale(&map.velocity)),
-        (Some(iv), map.voltage.scale),
-        (Some(iforce), map.force.scale),
-        (itemp, scale(&map.temperature)),
+    let columns: Vec<(usize, f64, Option<PhysicalRange>)> = [
+        (Some(it), map.time.scale, None),
+        (Some(ix), map.displacement.scale, Some(PhysicalRange::DISPLACEMENT)),
+        (ixd, scale(&map.velocity), Some(PhysicalRange::VELOCITY)),
+        (Some(iv), map.voltage.scale, Some(PhysicalRange::VOLTAGE)),
+        (Some(iforce), map.force.scale, Some(PhysicalRange::FORCE)),
+        (itemp, scale(&map.temperature), Some(PhysicalRange::TEMPERATURE)),
     ]
     .into_iter()
-    .filter_map(|(i, s)| i.map(|i| (i, s)))
+    .filter_map(|(i, s, r)| i.map(|i| (i, s, r)))
     .collect();
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
     let mut rate = None;
     let mut first_row = true;
-    for (line, l) in lines {
-        let fields: Vec<&str> = l.split(',').map(|f| f.trim().trim_matches('"')).collect();
-        if fields.len() != header.len() {
-            return Err(err(
-                line,
-                format!("{} fields, expected {} (`{header_text}`)", fields.len(), header.len()),
-            ));
-        }
-        for (c, &(j, s)) in cols.iter_mut().zip(&columns) {
-            let f = fields[j];
-            let value: f64 = f.parse().map_err(|_| {
-                err(line, format!("column {} (`{}`): `{f}` is not a number", j + 1, header[j]))
-            })?;
-            if !value.is_finite() {
-                return Err(err(line, format!("column {} (`{}`): {value} is not finite", j + 1, header[j])));
-            }
-            c.push(value * s);
+    while let Some(row) = csv.next_row() {
+        let row = row?;
+        for (c, (j, s, range)) in cols.iter_mut().zip(&columns) {
+            c.push(csv.scaled(&row, *j, *s, range.as_ref())?);
         }
         if let (Some(j), true) = (irate, first_row) {
-            rate = fields[j].parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
+            rate = csv.text(&row, j).parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
         }
         first_row = false;
         check_time(&cols[0], uniform && rate.is_none())
-            .map_err(|m| err(line, format!("column {} (`{}`): {m}", it + 1, header[it])))?;
+            .map_err(|m| csv.at(row.line, format!("column {} (`{}`): {m}", it + 1, csv.header[it])))?;
     }
     let n = cols[0].len();
     if n < 2 {
@@ -199,9 +171,11 @@ pub(crate) fn check_time(t: &[f64], uniform: bool) -> Result<(), String> {
 
 /// Parses a record from CSV text in the layout `map`; `source` names it in errors.
 ///
-/// Columns are found by header name (quotes around names and cells are ignored, a UTF-8 BOM,
-/// CRLF line ends, blank lines and `#` comment lines are accepted); every row must have as
-/// many fields as the header, and every used cell must be a finite number. The sample
+/// The layout rules are [`crate::table`]'s, the one policy of every CSV reader: columns
+/// found by header name (quotes around names and cells ignored, a UTF-8 BOM, CRLF line ends,
+/// blank lines and `#` comment lines accepted); every row as many fields as the header (an
+/// extra column is refused), every used cell a finite number within its channel's physical
+/// range ([`PhysicalRange`]: x within ±1 m, the voltage within [−1, 12] V, …). The sample
 /// interval is `1/rate` when the map's rate column holds a value on the first row (then `t`
 /// need only increase), otherwise `t` must be uniformly spaced (within 0.1 % of the first
 /// interval) and the interval is its mean spacing (the first spacing when the two agree to
@@ -252,8 +226,7 @@ pub fn parse_csv_resampled(
 }
 
 fn read_text(path: &Path) -> Result<String, Error> {
-    std::fs::read_to_string(path)
-        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))
+    mrdamp_core::read_text(path)
 }
 
 /// Reads a record file; see [`parse_csv`].

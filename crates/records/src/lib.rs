@@ -6,10 +6,12 @@ mod csv;
 mod ops;
 mod quality;
 mod record;
+pub mod table;
 mod units;
 
 pub use columns::{SampledColumn, parse_column, parse_columns, read_column, read_columns};
 pub use csv::{Channel, parse_csv, parse_csv_resampled, read_csv, read_csv_resampled, to_csv};
 pub use quality::{DataQuality, Offset, QualityConfig, SaturatedInterval, assess};
 pub use record::{DamperRecord, Motion, VelocitySource, differentiate};
+pub use table::{CsvText, PhysicalRange};
 pub use units::{ColumnMap, ColumnSpec, Units};

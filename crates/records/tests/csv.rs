@@ -37,11 +37,11 @@ fn errors_name_file_line_and_column() {
     let e = err("t,x,v,force\n0,0,1,10\n0.001,abc,1,11\n0.002,0,1,12\n");
     assert_eq!(e, "b.csv: line 3: column 2 (`x`): `abc` is not a number");
     let e = err("t,x,force\n0,0,1\n");
-    assert_eq!(e, "b.csv: line 1: header is `t,x,force`: missing column v or voltage");
+    assert_eq!(e, "b.csv: line 1: header is `t,x,force`: missing column `v` or `voltage`");
     let e = err("t,x,v,force\n0,0,1,1\n0,0,1,1\n1,0,1,1\n");
     assert_eq!(e, "b.csv: line 3: column 1 (`t`): 0 does not increase from 0");
     let e = err("t,x,v,force\n0,0,1,1\n0.001,0,1\n");
-    assert_eq!(e, "b.csv: line 3: 3 fields, expected 4 (`t,x,v,force`)");
+    assert_eq!(e, "b.csv: line 3: 3 fields, expected 4 (a missing column; the header is `t,x,v,force`)");
     let e = err("t,x,v,force\n0,0,1,1\n0.001,0,inf,1\n");
     assert_eq!(e, "b.csv: line 3: column 3 (`v`): inf is not finite");
     assert_eq!(err("t,x,v,force\n0,0,1,1\n"), "b.csv: 1 data rows, expected at least 2");
@@ -59,7 +59,7 @@ fn user_column_map_and_resampling() {
     assert!((r.x[1] - 0.02).abs() < 1e-15 && (r.force[1] - 7.0).abs() < 1e-12);
     assert!((r.xdot[0] - 10.0).abs() < 1e-9, "velocity differentiated after resampling");
     let e = parse_csv_resampled(text, "u.csv", &ColumnMap::of(Units::Si), 1e-3).unwrap_err();
-    assert!(e.to_string().contains("missing column t"), "{e}");
+    assert!(e.to_string().contains("missing column `t`"), "{e}");
 }
 
 #[test]

@@ -115,7 +115,7 @@ pub fn read_settings(csv: &Path) -> Result<RecordSettings> {
     let path = sidecar_path(csv);
     let name = path.display().to_string();
     let text = std::fs::read_to_string(&path).map_err(|e| Error::data(&name, format!("cannot read: {e}")))?;
-    serde_json::from_str(&text).map_err(|e| Error::data(&name, e.to_string()))
+    serde_json::from_str(mrdamp_core::strip_bom(&text)).map_err(|e| Error::data(&name, e.to_string()))
 }
 
 /// Writes the record to `csv` and its settings to the sidecar `FILE.json`, atomically: both

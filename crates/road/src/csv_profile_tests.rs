@@ -34,35 +34,45 @@ fn reads_named_and_positional_columns() {
     assert_eq!(p.displacements(), &[0.0, 0.01, -0.02]);
     assert!((p.excitation(0.25).displacement - 0.005).abs() < 1e-15);
 
-    let path = write("positional", "\u{feff}T,height\n0,1\n1,2\n".as_bytes());
+    let path = write("positional", "\u{feff}T,height\n0,0.1\n1,0.2\n".as_bytes());
     let p = SampledProfile::from_csv(&path).unwrap();
     std::fs::remove_file(&path).unwrap();
-    assert_eq!(p.displacements(), &[1.0, 2.0]);
+    assert_eq!(p.displacements(), &[0.1, 0.2]);
 }
 
 #[test]
 fn missing_file() {
     let path = std::env::temp_dir().join("mrdamp-road-definitely-missing.csv");
     let e = SampledProfile::from_csv(&path).unwrap_err();
-    assert!(matches!(&e, Error::Data { message, .. } if message.starts_with("cannot open")), "{e}");
+    assert!(matches!(&e, Error::Data { message, .. } if message.starts_with("cannot read")), "{e}");
 }
 
 #[test]
 fn every_malformed_input_names_its_line() {
-    let cases: [(&str, &[u8], &str); 10] = [
-        ("empty", b"", "no header row: the file is empty"),
-        ("no-header", b"0,0\n1,1\n", "line 1: no header row"),
-        ("wrong-first", b"time_ms,x\n0,0\n", "line 1: the first column must be `t`"),
-        ("one-column", b"t\n0\n1\n", "line 1: needs at least 2 columns"),
-        ("not-number", b"t,x\n0,0\n1,abc\n", "line 3: column `x`: `abc` is not a number"),
-        ("nan", b"t,x\n0,0\n1,NaN\n", "line 3: column `x`: NaN is not finite"),
-        ("short-row", b"t,y,x\n0,0,0\n1,1\n", "line 3: expected at least 3 fields, found 2"),
-        ("not-increasing", b"t,x\n0,0\n1,1\n1,2\n", "line 4: t = 1 s is not greater than the previous"),
+    let cases: [(&str, &[u8], &str); 12] = [
+        ("empty", b"", "empty file: expected a header row such as `t,x`"),
+        ("no-header", b"0,0\n1,1\n", "line 1: header is `0,0`: no header row"),
+        ("wrong-first", b"time_ms,x\n0,0\n", "line 1: header is `time_ms,x`: the first column must be `t`"),
+        ("one-column", b"t\n0\n1\n", "line 1: header is `t`: needs at least 2 columns"),
+        ("not-number", b"t,x\n0,0\n1,abc\n", "line 3: column 2 (`x`): `abc` is not a number"),
+        ("nan", b"t,x\n0,0\n1,NaN\n", "line 3: column 2 (`x`): NaN is not finite"),
+        ("short-row", b"t,y,x\n0,0,0\n1,1\n", "line 3: 2 fields, expected 3 (a missing column"),
+        ("extra-column", b"t,x\n0,0\n1,1,5\n", "line 3: 3 fields, expected 2 (an extra column"),
+        ("huge", b"t,x\n0,0\n1,1e300\n", "line 3: column 2 (`x`): 1e300 m is outside the physical range [-1, 1] m"),
+        ("not-increasing", b"t,x\n0,0\n1,0.1\n1,0.2\n", "line 4: t = 1 s is not greater than the previous"),
         ("one-row", b"t,x\n0,0\n", "needs at least 2 data rows, found 1"),
-        ("bad-utf8", b"t,x\n0,0\n1,\xff\n", "line 3: field 2 is not valid UTF-8"),
+        ("bad-utf8", b"t,x\n0,0\n1,\xff\n", "cannot read"),
     ];
     for (name, content, expected) in cases {
         let msg = data_error(name, content);
         assert!(msg.starts_with(expected), "{name}: `{msg}` does not start with `{expected}`");
     }
+}
+
+#[test]
+fn comments_and_crlf_follow_the_one_policy() {
+    let path = write("comments", b"# a profile\r\nt,x\r\n0,0\r\n# mid\r\n1,0.01\r\n");
+    let p = SampledProfile::from_csv(&path).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    assert_eq!(p.displacements(), &[0.0, 0.01]);
 }

@@ -46,17 +46,19 @@ impl SampledProfile {
         Ok(Self { t, x })
     }
 
-    /// Reads a profile from a CSV file (comma-separated, cells trimmed, blank lines skipped,
-    /// optional UTF-8 BOM). The first row is a header whose first column is `t` (time, s;
-    /// any letter case). The displacement (m) is the first later column named `x`, `x_r` or
-    /// `displacement` (any case), or else the second column; other columns are ignored.
-    /// Every data row must hold a finite number in both columns, with `t` strictly
+    /// Reads a profile from a CSV file by the one CSV policy of `mrdamp_records::table`
+    /// (cells trimmed and unquoted, blank and `#` lines skipped, optional UTF-8 BOM, CRLF;
+    /// every row as many fields as the header). The first row is a header whose first column
+    /// is `t` (time, s; any letter case). The displacement (m) is the first later column
+    /// named `x`, `x_r` or `displacement` (any case), or else the second column; other
+    /// columns are ignored. Every data row must hold a finite number in both columns, the
+    /// displacement within ±1 m (`PhysicalRange::DISPLACEMENT`), with `t` strictly
     /// increasing, and there must be at least 2 data rows.
     ///
     /// # Errors
     /// [`Error::Data`] naming the file and, where there is one, the line: missing or
     /// unreadable file, no header row, a header whose first column is not `t`, fewer than 2
-    /// columns or data rows, a short row, a non-numeric or non-finite cell, or times that do
+    /// columns or data rows, a row with more or fewer fields than the header, a non-numeric or non-finite cell, or times that do
     /// not strictly increase.
     pub fn from_csv(path: impl AsRef<Path>) -> Result<Self> {
         crate::csv_profile::read(path.as_ref())

@@ -57,7 +57,7 @@ fn load_grid(path: &std::path::Path) -> Result<(SweepGrid, Vec<GridRun>), CliErr
     let shown = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::usage("GRID", &shown, format!("cannot be read: {e}")))?;
-    let grid: SweepGrid = toml::from_str(&text).map_err(|e| {
+    let grid: SweepGrid = toml::from_str(mrdamp_core::strip_bom(&text)).map_err(|e| {
         let message: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
         CliError::Usage(format!("{shown}: {}", message.join(" ")))
     })?;

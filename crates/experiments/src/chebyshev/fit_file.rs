@@ -47,7 +47,7 @@ impl ChebyshevFitFile {
     /// [`Error::Data`] naming `source`, with serde's line and column, when the text is not a
     /// Chebyshev fit file.
     pub fn from_json(text: &str, source: &str) -> Result<Self> {
-        serde_json::from_str(text)
+        serde_json::from_str(mrdamp_core::strip_bom(text))
             .map_err(|e| Error::data(source, format!("is not a chebyshev fit file: {e}")))
     }
 }

@@ -48,7 +48,7 @@ mod tests {
         assert_eq!(r.len(), 2);
         assert!((r.x[1] - 0.02).abs() < 1e-15 && (r.force[1] - 7.0).abs() < 1e-12);
         let e = parse_csv("t,x\n0,1\n", "b.csv", SI, Units::Si, 1e-3).unwrap_err();
-        assert!(e.to_string().contains("missing column v"), "{e}");
+        assert!(e.to_string().contains("missing column `v`"), "{e}");
         let e = parse_csv("t,x,v,force\n0,1,2,x\n", "c.csv", SI, Units::Si, 1e-3).unwrap_err();
         assert!(e.to_string().contains("line 2"), "{e}");
     }

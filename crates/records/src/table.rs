@@ -1,0 +1,219 @@
+//! The one policy of every CSV reader of mrdamp (damper records, signal columns, road
+//! profiles):
+//!
+//! - a UTF-8 byte-order mark is accepted (and dropped), CRLF and LF line ends alike;
+//! - blank lines and lines starting with `#` are skipped; the first other line is the header;
+//! - columns are found by header name; quotes around names and cells and spaces around them
+//!   are ignored; columns no reader asks for are ignored;
+//! - **every** row has exactly as many fields as the header (an extra or a missing column is
+//!   refused with its line), and every used cell is a finite number, within the channel's
+//!   physical range where it has one ([`PhysicalRange`]);
+//! - every error names the source (the file), the line and the column (by number and name),
+//!   with the file's text escaped ([`mrdamp_core::shown`]: control characters never reach a
+//!   terminal raw).
+
+use mrdamp_core::{Error, shown};
+
+/// The range a physical channel's values must lie in (SI units), so that a record in the
+/// wrong units or with a corrupt cell is refused rather than fitted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PhysicalRange {
+    /// Smallest value.
+    pub lo: f64,
+    /// Largest value.
+    pub hi: f64,
+    /// The SI unit, for messages.
+    pub unit: &'static str,
+}
+
+impl PhysicalRange {
+    /// Displacement (m): ±1 m, beyond the stroke of any vehicle or seat damper (the Dyke
+    /// record's is ±3 cm, the thesis's roads' a few cm).
+    pub const DISPLACEMENT: Self = Self { lo: -1.0, hi: 1.0, unit: "m" };
+    /// Velocity (m/s): ±10 m/s, beyond any damper's stroke speed (the thesis's at most 1 m/s).
+    pub const VELOCITY: Self = Self { lo: -10.0, hi: 10.0, unit: "m/s" };
+    /// Command voltage (V): [−1, 12] V — a 12 V coil supply, and slightly negative readings
+    /// of a 0 V command through a noisy acquisition (the thesis drives 0–2.25 V).
+    pub const VOLTAGE: Self = Self { lo: -1.0, hi: 12.0, unit: "V" };
+    /// Force (N): ±1 MN, beyond any MR damper built (the largest, ≈ 200 kN).
+    pub const FORCE: Self = Self { lo: -1e6, hi: 1e6, unit: "N" };
+    /// Damper surface temperature (°C): [−60, 250] °C.
+    pub const TEMPERATURE: Self = Self { lo: -60.0, hi: 250.0, unit: "degC" };
+
+    /// `Ok` when `v` lies within the range, else the message `"{v} {unit} is outside …"`.
+    ///
+    /// # Errors
+    /// The message, for the caller to place (file, line, column).
+    pub fn check(&self, v: f64) -> Result<(), String> {
+        if (self.lo..=self.hi).contains(&v) {
+            Ok(())
+        } else {
+            let shown = if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") };
+            Err(format!("{shown} {} is outside the physical range [{}, {}] {}", self.unit, self.lo, self.hi, self.unit))
+        }
+    }
+}
+
+/// A CSV text read by the policy of this module: its header, and its rows one by one.
+pub struct CsvText<'a> {
+    source: &'a str,
+    /// The header's column names (trimmed, unquoted).
+    pub header: Vec<&'a str>,
+    /// The header's line (from 1).
+    pub header_line: usize,
+    header_text: &'a str,
+    lines: Box<dyn Iterator<Item = (usize, &'a str)> + 'a>,
+}
+
+/// One data row: its line (from 1) and its fields, as many as the header's.
+pub struct Row<'a> {
+    /// The line (from 1).
+    pub line: usize,
+    fields: Vec<&'a str>,
+}
+
+/// Splits a line into trimmed, unquoted fields.
+fn fields(line: &str) -> Vec<&str> {
+    line.split(',').map(|f| f.trim().trim_matches('"')).collect()
+}
+
+impl<'a> CsvText<'a> {
+    /// The header of `text` (`source` names it in errors; `example` is a header to suggest
+    /// for an empty file).
+    ///
+    /// # Errors
+    /// [`Error::Data`] for a text with no header row.
+    pub fn new(text: &'a str, source: &'a str, example: &str) -> Result<Self, Error> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+            .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+        let Some((header_line, header_text)) = lines.next() else {
+            return Err(Error::data(source, format!("empty file: expected a header row such as `{example}`")));
+        };
+        Ok(Self { source, header: fields(header_text), header_line, header_text, lines: Box::new(lines) })
+    }
+
+    /// The index of the first of `names` in the header.
+    pub fn column(&self, names: &[impl AsRef<str>]) -> Option<usize> {
+        names.iter().find_map(|n| self.header.iter().position(|h| *h == n.as_ref()))
+    }
+
+    /// The index of the first of `names` in the header, or an error naming the header.
+    ///
+    /// # Errors
+    /// [`Error::Data`] at the header's line: the header (escaped) and the names looked for.
+    pub fn require(&self, names: &[impl AsRef<str>]) -> Result<usize, Error> {
+        self.column(names).ok_or_else(|| {
+            let wanted: Vec<String> = names.iter().map(|n| format!("`{}`", n.as_ref())).collect();
+            self.at_header(format!("missing column {}", wanted.join(" or ")))
+        })
+    }
+
+    /// An error at the header's line, showing the header.
+    pub fn at_header(&self, message: impl std::fmt::Display) -> Error {
+        Error::data(
+            self.source,
+            format!("line {}: header is `{}`: {message}", self.header_line, shown(self.header_text)),
+        )
+    }
+
+    /// An error at `line`.
+    pub fn at(&self, line: usize, message: impl std::fmt::Display) -> Error {
+        Error::data(self.source, format!("line {line}: {message}"))
+    }
+
+    /// The next data row, its field count checked against the header's.
+    ///
+    /// # Errors
+    /// [`Error::Data`] naming the line, for a row with more or fewer fields than the header.
+    pub fn next_row(&mut self) -> Option<Result<Row<'a>, Error>> {
+        let (line, text) = self.lines.next()?;
+        let fields = fields(text);
+        if fields.len() != self.header.len() {
+            let (n, m) = (fields.len(), self.header.len());
+            let what = if n > m { "an extra column" } else { "a missing column" };
+            return Some(Err(self.at(
+                line,
+                format!("{n} fields, expected {m} ({what}; the header is `{}`)", shown(self.header_text)),
+            )));
+        }
+        Some(Ok(Row { line, fields }))
+    }
+
+    /// The finite number in column `j` of `row`, within `range` when given.
+    ///
+    /// # Errors
+    /// [`Error::Data`] naming the line and the column (number and name) and the cell.
+    pub fn number(&self, row: &Row<'_>, j: usize, range: Option<&PhysicalRange>) -> Result<f64, Error> {
+        self.scaled(row, j, 1.0, range)
+    }
+
+    /// [`CsvText::number`] multiplied by `scale` (to SI) before `range` is checked.
+    ///
+    /// # Errors
+    /// As [`CsvText::number`].
+    pub fn scaled(
+        &self,
+        row: &Row<'_>,
+        j: usize,
+        scale: f64,
+        range: Option<&PhysicalRange>,
+    ) -> Result<f64, Error> {
+        let f = row.fields[j];
+        let column = format!("column {} (`{}`)", j + 1, shown(self.header[j]));
+        let value: f64 =
+            f.parse().map_err(|_| self.at(row.line, format!("{column}: `{}` is not a number", shown(f))))?;
+        if !value.is_finite() {
+            return Err(self.at(row.line, format!("{column}: {value} is not finite")));
+        }
+        let value = value * scale;
+        if let Some(r) = range {
+            r.check(value).map_err(|m| self.at(row.line, format!("{column}: {m}")))?;
+        }
+        Ok(value)
+    }
+
+    /// The raw text of column `j` of `row`.
+    pub fn text<'r>(&self, row: &'r Row<'a>, j: usize) -> &'a str {
+        row.fields[j]
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_policy_holds_for_every_row() {
+        let text = "\u{feff}# c\r\nt,\"x\"\r\n\r\n0,1\r\n1,-0.5\n";
+        let mut csv = CsvText::new(text, "a.csv", "t,x").unwrap();
+        assert_eq!((csv.header.clone(), csv.header_line), (vec!["t", "x"], 2));
+        let mut got = Vec::new();
+        while let Some(row) = csv.next_row() {
+            let row = row.unwrap();
+            got.push((row.line, csv.number(&row, 1, Some(&PhysicalRange::DISPLACEMENT)).unwrap()));
+        }
+        assert_eq!(got, [(4, 1.0), (5, -0.5)]);
+        let err = |text: &str| {
+            let mut csv = CsvText::new(text, "a.csv", "t,x").unwrap();
+            let mut last = Ok(());
+            while let Some(row) = csv.next_row() {
+                last = row.and_then(|r| csv.number(&r, 1, Some(&PhysicalRange::DISPLACEMENT)).map(drop));
+                if last.is_err() {
+                    break;
+                }
+            }
+            last.unwrap_err().to_string()
+        };
+        assert!(err("t,x\n0,1\n1,2,3\n").contains("a.csv: line 3: 3 fields, expected 2 (an extra column"));
+        assert!(err("t,x\n0,1\n1\n").contains("line 3: 1 fields, expected 2 (a missing column"));
+        assert!(err("t,x\n0,1e300\n").contains("line 2: column 2 (`x`): 1e300 m is outside"));
+        assert!(err("t,x\n0,a\u{1b}b\n").contains("`a\\u{1b}b` is not a number"));
+        let e = CsvText::new("t,\u{7}x\n", "a.csv", "t,x").unwrap().require(&["x"]).unwrap_err().to_string();
+        assert!(e.contains("header is `t,\\u{7}x`: missing column `x`"), "{e}");
+    }
+}

@@ -20,7 +20,9 @@ fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
     if let Some(path) = a.road.as_deref().and_then(|r| r.strip_prefix("csv:")) {
         files.push(PathBuf::from(path));
     }
-    files.extend(a.damper_params.iter().chain(&a.vehicle_params).chain(&a.network).cloned());
+    files.extend(
+        a.damper_params.iter().chain(&a.vehicle_params).chain(&a.controller_params).chain(&a.network).cloned(),
+    );
     files
 }
 
@@ -48,6 +50,7 @@ fn base_of(scenario: Option<&Bound<'_, PyAny>>) -> PyResult<(Option<Scenario>, O
 #[pyo3(signature = (
     *, plant=None, road=None, suspension=None, speed=None, seed=None, duration=None, dt=None,
     substeps=None, base=None, damper_params=None, network=None, vehicle_params=None,
+    controller_params=None,
     smc_lambda=None, smc_mu=None, smc_phi=None, smc_boundary=None, smc_c_ref=None,
     smc_k_ref=None, smc_m0=None, smc_m_ref=None, scenario=None, signals=true
 ))]
@@ -66,6 +69,7 @@ pub fn simulate<'py>(
     damper_params: Option<PathBuf>,
     network: Option<PathBuf>,
     vehicle_params: Option<PathBuf>,
+    controller_params: Option<PathBuf>,
     smc_lambda: Option<f64>,
     smc_mu: Option<f64>,
     smc_phi: Option<f64>,
@@ -101,6 +105,7 @@ pub fn simulate<'py>(
         damper_params,
         smc,
         vehicle_params,
+        controller_params,
     };
     let (base_scenario, base_file) = base_of(scenario)?;
     let outcome = py.detach(|| {

@@ -4,16 +4,10 @@
 use mrdamp_core::{
     ConstantVoltage, DamperController, Error, NoController, Observation, SystemController, VoltageCommand,
 };
-use mrdamp_damper_control::{
-    ContinuousState, ContinuousStateParams, Heaviside, HeavisideParams, InverseRnnController,
-    InverseRnnParams, Signum, SignumParams,
-};
-use mrdamp_system_control::{
-    Groundhook, GroundhookParams, Hybrid, HybridParams, Skyhook, SkyhookParams, SlidingMode,
-    SlidingModeSettings,
-};
+use mrdamp_damper_control::{ContinuousState, Heaviside, InverseRnnController, Signum};
+use mrdamp_system_control::{Groundhook, Hybrid, Skyhook, SlidingMode, SlidingModeSettings};
 
-use crate::NetworkSource;
+use crate::{ControllerSettings, NetworkSource};
 use crate::suspension::{DamperKind, Suspension, SystemKind};
 
 /// Which plant a controller serves (the sliding mode's presets differ).
@@ -47,16 +41,27 @@ impl AnySystem {
     }
 
     /// The controller of a kind for a target; a sliding mode takes `smc`
-    /// ([`SlidingModeSettings::vehicle`] or [`SlidingModeSettings::seat`]).
+    /// ([`SlidingModeSettings::vehicle`] or [`SlidingModeSettings::seat`]), the others their presets.
     pub fn build_with(kind: SystemKind, target: Target, smc: &SlidingModeSettings) -> Result<Self, Error> {
+        Self::build_from(kind, target, smc, &ControllerSettings::default())
+    }
+
+    /// The controller of a kind for a target: a sliding mode from `smc`, the skyhook,
+    /// groundhook and hybrid from `gains` (one setting for the quarter car and the seat).
+    pub fn build_from(
+        kind: SystemKind,
+        target: Target,
+        smc: &SlidingModeSettings,
+        gains: &ControllerSettings,
+    ) -> Result<Self, Error> {
         Ok(match kind {
             SystemKind::Smc => Self::Smc(SlidingMode::new(match target {
                 Target::Vehicle => smc.vehicle()?,
                 Target::Seat => smc.seat()?,
             })?),
-            SystemKind::Skyhook => Self::Skyhook(Skyhook::new(SkyhookParams::quarter_car())?),
-            SystemKind::Groundhook => Self::Groundhook(Groundhook::new(GroundhookParams::quarter_car())?),
-            SystemKind::Hybrid => Self::Hybrid(Hybrid::new(HybridParams::quarter_car())?),
+            SystemKind::Skyhook => Self::Skyhook(Skyhook::new(gains.skyhook)?),
+            SystemKind::Groundhook => Self::Groundhook(Groundhook::new(gains.groundhook)?),
+            SystemKind::Hybrid => Self::Hybrid(Hybrid::new(gains.hybrid)?),
         })
     }
 }
@@ -113,10 +118,20 @@ impl AnyDamperController {
     /// The preset controller of a kind; the inverse RNN is loaded from `network`, which it
     /// needs (the others ignore it).
     pub fn build(kind: DamperKind, network: Option<&NetworkSource>) -> Result<Self, Error> {
+        Self::build_from(kind, &ControllerSettings::default(), network)
+    }
+
+    /// The controller of a kind with its settings from `settings`; the inverse RNN is loaded
+    /// from `network`, which it needs (the others ignore it).
+    pub fn build_from(
+        kind: DamperKind,
+        settings: &ControllerSettings,
+        network: Option<&NetworkSource>,
+    ) -> Result<Self, Error> {
         Ok(match kind {
-            DamperKind::Cs => Self::Cs(ContinuousState::new(ContinuousStateParams::section_6_3_2())?),
-            DamperKind::Hsf => Self::Hsf(Heaviside::new(HeavisideParams::vehicle())?),
-            DamperKind::Sfm => Self::Sfm(Signum::new(SignumParams::section_5_7_2())?),
+            DamperKind::Cs => Self::Cs(ContinuousState::new(settings.cs)?),
+            DamperKind::Hsf => Self::Hsf(Heaviside::new(settings.hsf)?),
+            DamperKind::Sfm => Self::Sfm(Signum::new(settings.sfm)?),
             DamperKind::InverseRnn => {
                 let network = network.ok_or_else(|| {
                     Error::invalid(
@@ -132,7 +147,7 @@ impl AnyDamperController {
                     ),
                     other => other,
                 })?;
-                Self::InverseRnn(Box::new(net.into_controller(InverseRnnParams::vehicle())?))
+                Self::InverseRnn(Box::new(net.into_controller(settings.inverse_rnn)?))
             }
         })
     }
@@ -177,13 +192,26 @@ pub fn controllers_with(
     smc: &SlidingModeSettings,
     network: Option<&NetworkSource>,
 ) -> Result<(AnySystem, AnyDamperController), Error> {
+    controllers_from(s, target, smc, &ControllerSettings::default(), network)
+}
+
+/// [`controllers_with`] with every other controller's settings from `gains` (a scenario's
+/// `controllers`).
+pub fn controllers_from(
+    s: Suspension,
+    target: Target,
+    smc: &SlidingModeSettings,
+    gains: &ControllerSettings,
+    network: Option<&NetworkSource>,
+) -> Result<(AnySystem, AnyDamperController), Error> {
     Ok(match s {
         Suspension::Passive | Suspension::MrPassive => {
             (AnySystem::None, AnyDamperController::Constant(ConstantVoltage(0.0)))
         }
-        Suspension::Controlled(sys, d) => {
-            (AnySystem::build_with(sys, target, smc)?, AnyDamperController::build(d, network)?)
-        }
+        Suspension::Controlled(sys, d) => (
+            AnySystem::build_from(sys, target, smc, gains)?,
+            AnyDamperController::build_from(d, gains, network)?,
+        ),
         Suspension::ModalSkyhook(_) => return Err(crate::vehicle::only_for_vehicles(s)),
     })
 }

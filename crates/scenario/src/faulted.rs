@@ -2,7 +2,6 @@
 //! damper controller under the fail-safe supervisor, and the run reports each fault's
 //! detection and fallback times.
 
-use mrdamp_bouc_wen::LinearViscous;
 use mrdamp_core::{Damper, Error, IdealSensors, Plant, PlantOutputs, Road};
 use mrdamp_plants::{QuarterCar, Seat, SeatParams};
 use mrdamp_sim::fault::{
@@ -11,8 +10,8 @@ use mrdamp_sim::fault::{
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 
 use crate::{
-    NetworkSource, PlantKind, Scenario, ScenarioResult, SlidingModeSettings, Suspension, Target, body_motion,
-    controllers_with, finish, run_plant_with,
+    ControllerSettings, NetworkSource, PlantKind, Scenario, ScenarioResult, SlidingModeSettings, Suspension,
+    Target, body_motion, controllers_from, finish, run_plant_from,
 };
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
@@ -38,6 +37,24 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
     faults: &[Fault],
     monitor: &MonitorSettings,
 ) -> Result<(Record, FaultReport), Error> {
+    let gains = ControllerSettings::default();
+    run_faulted_from(plant, road, suspension, mr, target, (smc, &gains), network, sim, faults, monitor)
+}
+
+/// [`run_plant_faulted`] with the sliding mode's and every other controller's settings.
+#[allow(clippy::too_many_arguments)]
+fn run_faulted_from<P: Plant + Copy, R: Road, D: Damper>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    mr: D,
+    target: Target,
+    (smc, gains): (&SlidingModeSettings, &ControllerSettings),
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+    faults: &[Fault],
+    monitor: &MonitorSettings,
+) -> Result<(Record, FaultReport), Error> {
     if suspension == Suspension::Passive {
         return Err(Error::invalid(
             "fault",
@@ -45,7 +62,7 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
             "apply only to a suspension with an MR damper (not passive: it has no sensors)",
         ));
     }
-    let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
     let mut lp = ClosedLoop {
         plant,
         damper: mr,
@@ -76,30 +93,31 @@ pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Resul
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    let smc = &scenario.sliding_mode;
+    let (smc, gains) = (&scenario.sliding_mode, &scenario.controllers);
     let monitor = MonitorSettings::default();
     let faults = &scenario.faults;
     let (record, names, report, vehicle_record) = if scenario.plant == PlantKind::Seat {
         let base = scenario.base.unwrap_or(Suspension::Passive);
-        let body = run_plant_with(
+        let body = run_plant_from(
             quarter,
             road,
             base,
-            LinearViscous::table_6_1(),
+            gains.passive_damper(false),
             mr,
             Target::Vehicle,
             smc,
+            gains,
             net,
             sim,
         )?;
         let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-        let (r, report) = run_plant_faulted(
+        let (r, report) = run_faulted_from(
             seat,
             body_motion(&body)?,
             scenario.suspension,
             mr,
             Target::Seat,
-            smc,
+            (smc, gains),
             net,
             sim,
             faults,
@@ -107,13 +125,13 @@ pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Resul
         )?;
         (r, seat.output_names(), report, Some(body))
     } else {
-        let (r, report) = run_plant_faulted(
+        let (r, report) = run_faulted_from(
             quarter,
             road,
             scenario.suspension,
             mr,
             Target::Vehicle,
-            smc,
+            (smc, gains),
             net,
             sim,
             faults,

@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 mod comfort;
+mod controller_settings;
 mod dispatch;
 mod faulted;
 mod grid;
@@ -11,6 +12,7 @@ mod resolve;
 mod scenario_file;
 pub mod shipped;
 mod suspension;
+mod value_tree;
 mod vehicle;
 
 use std::collections::BTreeMap;
@@ -26,7 +28,12 @@ use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
-pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use controller_settings::{
+    ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
+};
+pub use dispatch::{
+    AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with,
+};
 pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
@@ -114,6 +121,10 @@ pub struct Scenario {
     /// The sliding mode's settings (Table 6.2 by default; absent in older scenario files).
     #[serde(default)]
     pub sliding_mode: SlidingModeSettings,
+    /// Every other controller's gains and settings, and the passive suspension's dampers
+    /// (each field's preset by default; absent in older scenario files).
+    #[serde(default)]
+    pub controllers: ControllerSettings,
     /// For the half and full car: the vehicle's parameters and speed (absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<CarSetup>,
@@ -148,6 +159,7 @@ impl Scenario {
             mr_damper: uses_mr.then(|| MrDamper::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1())),
             network: None,
             sliding_mode: SlidingModeSettings::table_6_2(),
+            controllers: ControllerSettings::default(),
             vehicle: is_car.then(|| CarSetup::new(&road)),
             road,
             faults: Vec::new(),
@@ -253,6 +265,25 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
     network: Option<&NetworkSource>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
+    let gains = ControllerSettings::default();
+    run_plant_from(plant, road, suspension, passive, mr, target, smc, &gains, network, sim)
+}
+
+/// [`run_plant_with`] with every other controller's settings from `gains` (a scenario's
+/// `controllers`).
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_from<P: Plant + Copy, R: Road, D: Damper>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    gains: &ControllerSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+) -> Result<Record, Error> {
     if suspension == Suspension::Passive {
         let mut lp = ClosedLoop {
             plant,
@@ -264,7 +295,7 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
         };
         return simulate(&mut lp, sim);
     }
-    let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
     simulate(
         &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
         sim,
@@ -317,15 +348,16 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
         PlantKind::Seat => scenario.base.unwrap_or(Suspension::Passive),
         _ => scenario.suspension,
     };
-    let smc = &scenario.sliding_mode;
-    let body = run_plant_with(
+    let (smc, gains) = (&scenario.sliding_mode, &scenario.controllers);
+    let body = run_plant_from(
         quarter,
         road,
         vehicle_suspension,
-        LinearViscous::table_6_1(),
+        gains.passive_damper(false),
         mr,
         Target::Vehicle,
         smc,
+        gains,
         net,
         sim,
     )?;
@@ -334,14 +366,15 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
         PlantKind::Seat => {
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
             let base = body_motion(&body)?;
-            let r = run_plant_with(
+            let r = run_plant_from(
                 seat,
                 base,
                 scenario.suspension,
-                LinearViscous::seat_section_7_2(),
+                gains.passive_damper(true),
                 mr,
                 Target::Seat,
                 smc,
+                gains,
                 net,
                 sim,
             )?;

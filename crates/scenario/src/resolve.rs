@@ -7,7 +7,7 @@
 //! ([`resolve_onto`], `mrdamp simulate --scenario FILE.toml`): every setting left out keeps
 //! the base's value, every one given overrides it. The resolution is a sequence of small
 //! steps in the CLI's order of checks (plant and suspensions, road and duration, engine,
-//! network, sliding mode, vehicle, damper parameters); a new setting is one more field of
+//! network, controller parameters, sliding mode, vehicle, damper parameters); a new setting is one more field of
 //! [`SimulateArgs`] and one more step.
 
 use std::path::PathBuf;
@@ -43,7 +43,8 @@ pub struct SimulateArgs {
     /// base, it replaces the base's road, with `speed`, `seed` and `duration` from these
     /// settings or the road's defaults.
     pub road: Option<String>,
-    /// Vehicle speed (m/s) for bump (default 0.856), random and iso8608 (default 20); for the
+    /// Vehicle speed (m/s), within (0, [`mrdamp_road::MAX_SPEED`]], for bump (default 0.856),
+    /// random and iso8608 (default 20); for the
     /// half and full car on other roads, the forward speed that delays the rear wheels.
     pub speed: Option<f64>,
     /// Seed of the random, band-limited and iso8608 roads (default [`DEFAULT_SEED`]).
@@ -68,6 +69,10 @@ pub struct SimulateArgs {
     pub smc: SmcArgs,
     /// For the half and full car: a vehicle parameter file instead of the shipped sedan.
     pub vehicle_params: Option<PathBuf>,
+    /// A JSON file of controller settings laid over the presets (or the base's): any of the
+    /// scenario's `controllers` fields, and `sliding_mode` (under the `--smc-*` flags), see
+    /// [`crate::apply_controller_params`].
+    pub controller_params: Option<PathBuf>,
 }
 
 impl SimulateArgs {
@@ -247,6 +252,7 @@ fn resolve_with(a: &SimulateArgs, base: Option<&Scenario>) -> Result<Scenario, E
         inherit(&mut scenario, b);
     }
     network(&mut scenario, a, base)?;
+    controller_params(&mut scenario, a)?;
     sliding_mode(&mut scenario, a)?;
     vehicle(&mut scenario, a, base)?;
     damper_params(&mut scenario, a)?;
@@ -264,6 +270,7 @@ fn inherit(s: &mut Scenario, base: &Scenario) {
         s.mr_damper = base.mr_damper;
     }
     s.sliding_mode = base.sliding_mode;
+    s.controllers = base.controllers;
     if let (Some(v), Some(b)) = (s.vehicle.as_mut(), base.vehicle.as_ref()) {
         v.params = b.params.clone();
     }
@@ -282,6 +289,16 @@ fn network(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
         return Err(Error::invalid("--network", p.display(), "applies only to a …+inverse-rnn suspension"));
     }
     Ok(())
+}
+
+/// `--controller-params`: the controllers' settings (and the sliding mode's) from a file,
+/// over the presets or the base's.
+fn controller_params(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
+    let Some(p) = &a.controller_params else { return Ok(()) };
+    crate::load_controller_params(p, &mut s.controllers, &mut s.sliding_mode).map_err(|e| match e {
+        Error::Data { message, .. } => Error::data(format!("--controller-params {}", p.display()), message),
+        other => other,
+    })
 }
 
 /// The sliding mode's settings: the `--smc-*` flags over Table 6.2 (or the base's), an
@@ -323,12 +340,19 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     if s.sliding_mode != SlidingModeSettings::table_6_2() {
         // The cars' corners take the quarter-car presets scaled to each corner
         // (`SlidingModeParams::corner`), not these settings: refuse rather than ignore them.
+        let flag = if a.smc.any() { "--smc-*" } else { "--controller-params sliding_mode" };
         return Err(Error::invalid(
-            "--smc-*",
+            flag,
             s.plant.name(),
             "applies only to --plant quarter-car|seat; a car's sliding mode uses each corner's scaled preset",
         ));
     }
+    s.controllers.check_plant(s.plant).map_err(|e| match e {
+        Error::InvalidParameter { field, value, expected } => {
+            Error::InvalidParameter { field: format!("--controller-params {field}"), value, expected }
+        }
+        other => other,
+    })?;
     let own_speed = road_speed(&s.road).is_some();
     let Some(vehicle) = s.vehicle.as_mut() else { return Ok(()) };
     if let Some(p) = &a.vehicle_params {
@@ -337,9 +361,7 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     }
     if !own_speed {
         if let Some(speed) = a.speed {
-            if !(speed.is_finite() && speed > 0.0) {
-                return Err(Error::invalid("--speed", speed, "must be finite and > 0 (m/s)"));
-            }
+            mrdamp_road::ensure_speed("--speed", speed)?;
             vehicle.speed = Some(speed);
         } else if let Some(from_base) = base.and_then(|b| b.vehicle.as_ref()).and_then(|v| v.speed) {
             vehicle.speed = Some(from_base);

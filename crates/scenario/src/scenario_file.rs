@@ -25,6 +25,7 @@ pub fn scenario_to_toml(scenario: &Scenario) -> Result<String, Error> {
 /// [`Error::Data`] from `name` with the line and the field (`sim.dt`, `road.seed`) of a
 /// malformed or out-of-range value.
 pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
+    let text = mrdamp_core::strip_bom(text);
     let scenario = if text.trim_start().starts_with('{') {
         from_json(name, text)?
     } else {
@@ -110,6 +111,8 @@ fn check(s: &Scenario) -> Result<(), Error> {
         d.model().damper().map_err(within("mr_damper"))?;
     }
     s.sliding_mode.validate().map_err(within("sliding_mode"))?;
+    s.controllers.validate().map_err(within("controllers"))?;
+    s.controllers.check_plant(s.plant).map_err(within("controllers"))?;
     if let Some(v) = &s.vehicle {
         v.params.validate().map_err(within("vehicle.params"))?;
         v.forward_speed(&s.road)?;

@@ -48,7 +48,8 @@ impl CarSetup {
     /// A speed given for a road that has its own, or none for one that has not.
     pub fn forward_speed(&self, road: &RoadSpec) -> Result<f64, Error> {
         match (road_speed(road), self.speed) {
-            (Some(s), None) | (None, Some(s)) => Ok(s),
+            (Some(s), None) => Ok(s),
+            (None, Some(s)) => mrdamp_road::ensure_speed("vehicle.speed", s).map(|()| s),
             (Some(own), Some(s)) => Err(Error::invalid(
                 "vehicle.speed",
                 s,
@@ -161,6 +162,7 @@ pub fn modal_skyhook<const N: usize, const D: usize>(car: &Car<N, D>) -> Result<
 pub(crate) fn run_car<M: Damper + Copy>(scenario: &Scenario, mr: M) -> Result<ScenarioResult, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
     setup.params.validate()?;
+    scenario.controllers.check_plant(scenario.plant).map_err(crate::controller_settings::within_controllers)?;
     let delay = wheelbase_delay(setup.params.wheelbase(), setup.forward_speed(&scenario.road)?)?;
     let (left, right) = left_right_tracks(&scenario.road, scenario.sim.dt)?;
     match scenario.plant {
@@ -194,12 +196,12 @@ fn run_on<const N: usize, const D: usize, R: WheelRoad<N>, M: Damper + Copy>(
             run_loop(sim, car, [mr; N], road, PerCorner::new([NoController; N]), constant())?
         }
         Suspension::Controlled(kind, damper) => {
-            let controller = AnyDamperController::build(damper, network)?;
+            let controller = AnyDamperController::build_from(damper, &scenario.controllers, network)?;
             let controllers = std::array::from_fn(|_| controller.clone());
             run_loop(sim, car, [mr; N], road, per_corner(kind, &car)?, controllers)?
         }
         Suspension::ModalSkyhook(damper) => {
-            let controller = AnyDamperController::build(damper, network)?;
+            let controller = AnyDamperController::build_from(damper, &scenario.controllers, network)?;
             let controllers = std::array::from_fn(|_| controller.clone());
             run_loop(sim, car, [mr; N], road, modal_skyhook(&car)?, controllers)?
         }

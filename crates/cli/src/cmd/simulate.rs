@@ -22,8 +22,9 @@ pub struct Args {
     /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`).
     #[arg(long, required_unless_present = "scenario")]
     pub road: Option<String>,
-    /// Vehicle speed (m/s) for bump (default 0.856), random and iso8608 (default 20); for the
-    /// half and full car on other roads, the forward speed that delays the rear wheels (default 20).
+    /// Vehicle speed (m/s), within (0, 100], for bump (default 0.856), random and iso8608
+    /// (default 20); for the half and full car on other roads, the forward speed that delays
+    /// the rear wheels (default 20).
     #[arg(long)]
     pub speed: Option<f64>,
     /// Seed of the random, band-limited and iso8608 roads [default: 1].
@@ -44,7 +45,7 @@ pub struct Args {
     /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
     #[arg(long)]
     pub duration: Option<f64>,
-    /// Controller sample interval (s) [default: 0.001].
+    /// Controller sample interval (s), within [1e-6, 0.1] [default: 0.001].
     #[arg(long)]
     pub dt: Option<f64>,
     /// RK4 sub-steps per sample [default: 10].
@@ -75,6 +76,11 @@ pub struct Args {
     /// fixtures/vehicles/sedan.json) instead of the shipped sedan.
     #[arg(long)]
     pub vehicle_params: Option<PathBuf>,
+    /// Controller settings from a JSON file: any of the scenario's `controllers` fields
+    /// (passive, skyhook, groundhook, hybrid, hsf, sfm, cs, inverse_rnn; each object partial)
+    /// and `sliding_mode`, over the presets (or the --scenario file's); --smc-* override it.
+    #[arg(long, value_name = "FILE")]
+    pub controller_params: Option<PathBuf>,
     /// Take every setting from a scenario file (TOML in the form of the JSON's `scenario`
     /// object, as written by --save-scenario; or that JSON); the flags given override it.
     #[arg(long)]
@@ -106,6 +112,7 @@ impl Args {
             damper_params: self.damper_params.clone(),
             smc: self.smc.settings(),
             vehicle_params: self.vehicle_params.clone(),
+            controller_params: self.controller_params.clone(),
         }
     }
 }

@@ -65,6 +65,7 @@ def simulate(
     damper_params: _Path | None = None,
     network: _Path | None = None,
     vehicle_params: _Path | None = None,
+    controller_params: _Path | None = None,
     smc_lambda: float | None = None,
     smc_mu: float | None = None,
     smc_phi: float | None = None,
@@ -92,6 +93,7 @@ def simulate(
     beneath it (default passive). damper_params: the MR damper's parameter file instead of
     Table 4.1. network: the inverse network file of ``+inverse-rnn`` (default the shipped
     ``inverse-rnn``). vehicle_params: a car's parameter file instead of the shipped sedan.
+    controller_params: a JSON file of controller settings (``mrdamp simulate --controller-params``).
     smc_*: the sliding mode's settings (Table 6.2 by default). scenario: a base scenario (a
     TOML/JSON file's path as ``mrdamp simulate --scenario``, or the ``scenario`` dict of a
     result) that the other keywords given override. signals: also return the time series.

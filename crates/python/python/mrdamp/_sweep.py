@@ -23,6 +23,7 @@ SIMULATE_SETTINGS = (
     "damper_params",
     "network",
     "vehicle_params",
+    "controller_params",
     "smc_lambda",
     "smc_mu",
     "smc_phi",

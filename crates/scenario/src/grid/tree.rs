@@ -9,6 +9,7 @@ use mrdamp_road::{RoadSpec, SampledProfile};
 use mrdamp_sim::SimConfig;
 
 use super::{ExpandOptions, SweepGrid};
+use crate::value_tree::{merge, to_object};
 use crate::{NetworkSource, PlantKind, Scenario, Suspension};
 
 /// The seed of a generated road when none is given (`mrdamp simulate --seed`'s default).
@@ -64,6 +65,7 @@ pub(super) fn scenario_at(
 pub(super) fn check(scenario: &Scenario) -> Result<(), Error> {
     scenario.sim.validate().map_err(|e| prefixed(e, "sim"))?;
     scenario.sliding_mode.validate().map_err(|e| prefixed(e, "sliding_mode"))?;
+    scenario.controllers.validate().map_err(|e| prefixed(e, "controllers"))?;
     let car = matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar);
     if car && scenario.sliding_mode != crate::SlidingModeSettings::table_6_2() {
         return Err(Error::invalid(
@@ -263,25 +265,6 @@ fn typed<T: serde::de::DeserializeOwned>(name: &str, value: Option<&Value>) -> R
             e.into_inner().to_string(),
         )
     })
-}
-
-fn to_object<T: serde::Serialize>(value: &T) -> Map<String, Value> {
-    match serde_json::to_value(value) {
-        Ok(Value::Object(m)) => m,
-        _ => Map::new(),
-    }
-}
-
-/// Lays `over` onto `under`: tables merge key by key, anything else replaces.
-fn merge(under: &mut Map<String, Value>, over: Map<String, Value>) {
-    for (key, value) in over {
-        match (under.get_mut(&key), value) {
-            (Some(Value::Object(u)), Value::Object(o)) => merge(u, o),
-            (_, value) => {
-                under.insert(key, value);
-            }
-        }
-    }
 }
 
 /// An error of the run at `point`, named by the grid key that caused it: the axis whose

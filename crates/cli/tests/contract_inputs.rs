@@ -129,6 +129,40 @@ const CASES: &[(&[&str], &[&str])] = &[
         ],
         &["--damper-params", "p.json"],
     ),
+    // nonsense sizes: a vehicle speed and a sample interval name their flag and range
+    (
+        &["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "passive", "--speed", "1e300"],
+        &["--speed", "1e300", "(0, 100] (m/s)"],
+    ),
+    (
+        &["simulate", "--plant", "quarter-car", "--road", "random", "--suspension", "passive", "--speed", "1e300"],
+        &["--speed", "1e300", "(0, 100]"],
+    ),
+    (
+        &["simulate", "--plant", "quarter-car", "--road", "iso8608:C", "--suspension", "passive", "--speed", "1e300"],
+        &["--speed", "1e300", "(0, 100]"],
+    ),
+    (
+        &["simulate", "--plant", "half-car", "--road", "band-limited", "--suspension", "passive", "--speed", "1e300"],
+        &["--speed", "1e300", "(0, 100]"],
+    ),
+    (
+        &["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "passive", "--dt", "1e-300"],
+        &["--dt", "1e-300", "[1e-6, 0.1]"],
+    ),
+    (
+        &["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "1", "--voltage", "1", "--dt", "1e-300"],
+        &["--dt", "1e-300", "[1e-6, 0.1]"],
+    ),
+    (
+        &["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "skyhook+cs", "--controller-params", "gains.json"],
+        &["--controller-params gains.json", "skyhook.c_sky = -1", ">= 0"],
+    ),
+    // readers: one policy (physical ranges, extra columns, time order), file, line and column named
+    (&["evaluate", "--params", "p.json", "--data", "volts.csv"], &["volts.csv", "line 5", "`voltage`", "-50 V", "[-1, 12] V"]),
+    (&["evaluate", "--params", "p.json", "--data", "far.csv"], &["far.csv", "line 7", "`x`", "1e300 m", "[-1, 1] m"]),
+    (&["identify", "--model", "bingham", "--data", "extra.csv", "--out", "i.json"], &["extra.csv", "line 9", "an extra column"]),
+    (&["train", "--model", "direct-fnn", "--data", "order.csv", "--out", "n.json"], &["order.csv", "line 12", "does not increase"]),
     // damper
     (
         &["damper", "--model", "maxwell", "--amplitude", "0.01", "--frequency", "1", "--voltage", "1"],
@@ -308,6 +342,28 @@ fn fixtures(dir: &std::path::Path) {
     std::fs::copy(params, dir.join("p.json")).unwrap();
     write(dir, "existing-file", "x");
     write(dir, "n.json", "{}");
+    write(dir, "gains.json", r#"{"skyhook": {"c_sky": -1}}"#);
+    // The record with one bad value or row each (line numbers from 1, the header line 1).
+    let rec = std::fs::read_to_string(dir.join("rec.csv")).unwrap();
+    let header: Vec<&str> = rec.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let edited = |line: usize, edit: &dyn Fn(&mut Vec<String>)| -> String {
+        rec.lines()
+            .enumerate()
+            .map(|(i, l)| {
+                let mut f: Vec<String> = l.split(',').map(String::from).collect();
+                if i + 1 == line {
+                    edit(&mut f);
+                }
+                f.join(",") + "\n"
+            })
+            .collect()
+    };
+    write(dir, "volts.csv", &edited(5, &|f| f[column("voltage")] = "-50".into()));
+    write(dir, "far.csv", &edited(7, &|f| f[column("x")] = "1e300".into()));
+    write(dir, "extra.csv", &edited(9, &|f| f.push("7".into())));
+    let t12 = rec.lines().nth(10).unwrap().split(',').next().unwrap().to_string();
+    write(dir, "order.csv", &edited(12, &|f| f[0] = t12.clone()));
 }
 
 #[test]

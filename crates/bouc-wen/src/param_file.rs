@@ -69,9 +69,8 @@ impl ParametricModel {
     /// `parameters` lacks a field or holds a non-number; [`Error::InvalidParameter`] when a
     /// parameter has the wrong sign.
     pub fn from_json_str(text: &str, source: &str) -> Result<Self, Error> {
-        let value: serde_json::Value =
-            serde_json::from_str(mrdamp_core::strip_bom(text))
-                .map_err(|e| Error::data(source, format!("not valid JSON: {e}")))?;
+        let value: serde_json::Value = serde_json::from_str(mrdamp_core::strip_bom(text))
+            .map_err(|e| Error::data(source, format!("not valid JSON: {e}")))?;
         let Some(obj) = value.as_object() else {
             return Err(Error::data(source, "must be a JSON object with keys `model` and `parameters`"));
         };

@@ -8,7 +8,8 @@ mod common;
 
 use common::*;
 
-const QC: &[&str] = &["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1", "--format", "json"];
+const QC: &[&str] =
+    &["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1", "--format", "json"];
 
 fn json(out: &std::process::Output) -> serde_json::Value {
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
@@ -56,7 +57,8 @@ fn a_file_sets_the_gains_the_run_uses_and_the_scenario_keeps_them() {
     // The passive damping reaches the passive run.
     write(dir, "soft.json", r#"{ "passive": { "quarter_car": 490 } }"#);
     let stiff = json(&run_in(dir, &[QC, &["--suspension", "passive"]].concat()));
-    let soft = json(&run_in(dir, &[QC, &["--suspension", "passive", "--controller-params", "soft.json"]].concat()));
+    let soft =
+        json(&run_in(dir, &[QC, &["--suspension", "passive", "--controller-params", "soft.json"]].concat()));
     let sws = |v: &serde_json::Value| v["metrics"]["sws"]["ptp"].as_f64().unwrap();
     assert!(sws(&soft) > sws(&stiff), "{} vs {}", sws(&soft), sws(&stiff));
 }
@@ -91,7 +93,11 @@ fn bad_files_exit_2_naming_file_field_value_and_range() {
     let tmp = tempdir();
     let dir = tmp.path();
     for (name, text, needles) in [
-        ("neg.json", r#"{"skyhook": {"c_sky": -1}}"#, &["--controller-params neg.json", "skyhook.c_sky = -1", ">= 0"][..]),
+        (
+            "neg.json",
+            r#"{"skyhook": {"c_sky": -1}}"#,
+            &["--controller-params neg.json", "skyhook.c_sky = -1", ">= 0"][..],
+        ),
         ("alpha.json", r#"{"hybrid": {"alpha": 1.5}}"#, &["alpha.json", "hybrid.alpha = 1.5", "[0, 1]"]),
         ("k.json", r#"{"sfm": {"k": 0.1}}"#, &["k.json", "sfm.k = 0.1"]),
         ("v.json", r#"{"cs": {"v_max": 0}}"#, &["v.json", "cs.v_max = 0", "> 0"]),
@@ -105,7 +111,8 @@ fn bad_files_exit_2_naming_file_field_value_and_range() {
         let out = run_in(dir, &[QC, &["--suspension", "skyhook+cs", "--controller-params", name]].concat());
         assert_usage(&out, needles);
     }
-    let out = run_in(dir, &[QC, &["--suspension", "skyhook+cs", "--controller-params", "missing.json"]].concat());
+    let out =
+        run_in(dir, &[QC, &["--suspension", "skyhook+cs", "--controller-params", "missing.json"]].concat());
     assert_usage(&out, &["--controller-params missing.json", "cannot be read"]);
     // A car's corners scale their own system gains: a changed skyhook is refused, not ignored;
     // the damper controller's settings apply to every corner.
@@ -113,7 +120,11 @@ fn bad_files_exit_2_naming_file_field_value_and_range() {
     write(dir, "cs.json", r#"{"cs": {"g": 0.002}}"#);
     let car = |file: &str| {
         let args = ["simulate", "--plant", "half-car", "--road", "bump", "--duration", "0.2"];
-        run_in(dir, &[&args[..], &["--suspension", "skyhook+cs", "--format", "json", "--controller-params", file]].concat())
+        run_in(
+            dir,
+            &[&args[..], &["--suspension", "skyhook+cs", "--format", "json", "--controller-params", file]]
+                .concat(),
+        )
     };
     assert_usage(&car("sky.json"), &["--controller-params skyhook", "half-car", "scaled preset"]);
     assert_eq!(json(&car("cs.json"))["scenario"]["controllers"]["cs"]["g"], 0.002);

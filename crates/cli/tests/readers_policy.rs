@@ -36,7 +36,8 @@ fn si_record(n: usize) -> String {
 
 /// The first `n` rows of the shipped Dyke record.
 fn dyke(n: usize) -> String {
-    let text = std::fs::read_to_string(repo().join("fixtures/data/dyke-1996/ranran_50_converted.csv")).unwrap();
+    let text =
+        std::fs::read_to_string(repo().join("fixtures/data/dyke-1996/ranran_50_converted.csv")).unwrap();
     text.lines().take(n + 1).map(|l| format!("{l}\n")).collect()
 }
 
@@ -68,7 +69,9 @@ fn readers() -> Vec<Reader> {
         Reader {
             name: "dyke.csv",
             valid: dyke(3000),
-            args: Box::new(|f| strings(&["chebyshev", "fit", "--set", "dyke", "--data", f, "--out", "c.json"])),
+            args: Box::new(|f| {
+                strings(&["chebyshev", "fit", "--set", "dyke", "--data", f, "--out", "c.json"])
+            }),
         },
         Reader {
             name: "road.csv",
@@ -95,10 +98,7 @@ fn run(dir: &Path, r: &Reader, text: &str) -> std::process::Output {
 
 /// `text` with its data line `line` (from 1, the header is line 1) replaced by `f(line)`.
 fn with_line(text: &str, line: usize, f: impl Fn(&str) -> String) -> String {
-    text.lines()
-        .enumerate()
-        .map(|(i, l)| if i + 1 == line { f(l) } else { l.to_string() } + "\n")
-        .collect()
+    text.lines().enumerate().map(|(i, l)| if i + 1 == line { f(l) } else { l.to_string() } + "\n").collect()
 }
 
 #[test]
@@ -160,7 +160,10 @@ fn values_beyond_the_physical_ranges_are_refused_naming_file_line_and_column() {
         let f: Vec<&str> = l.split(',').collect();
         format!("{},{},-50,{}", f[0], f[1], f[3])
     });
-    assert_usage(&run(dir, rec, &volts), &["rec.csv", "line 4", "column 3 (`voltage`)", "-50 V", "[-1, 12] V"]);
+    assert_usage(
+        &run(dir, rec, &volts),
+        &["rec.csv", "line 4", "column 3 (`voltage`)", "-50 V", "[-1, 12] V"],
+    );
     let far = with_line(&rec.valid, 6, |l| {
         let f: Vec<&str> = l.split(',').collect();
         format!("{},1e300,{},{}", f[0], f[2], f[3])
@@ -184,6 +187,10 @@ fn control_characters_in_a_header_are_escaped() {
         let text = r.valid.replacen('\n', "\u{1b}[2J\n", 1).replacen(',', "\u{7},", 1);
         let out = run(tmp.path(), &r, &text);
         assert_eq!(out.status.code(), Some(2), "{}: {}", r.name, String::from_utf8_lossy(&out.stderr));
-        assert!(!out.stderr.iter().any(|b| *b == 0x1b || *b == 0x07), "{}: raw control character echoed", r.name);
+        assert!(
+            !out.stderr.iter().any(|b| *b == 0x1b || *b == 0x07),
+            "{}: raw control character echoed",
+            r.name
+        );
     }
 }

@@ -21,7 +21,12 @@ fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
         files.push(PathBuf::from(path));
     }
     files.extend(
-        a.damper_params.iter().chain(&a.vehicle_params).chain(&a.controller_params).chain(&a.network).cloned(),
+        a.damper_params
+            .iter()
+            .chain(&a.vehicle_params)
+            .chain(&a.controller_params)
+            .chain(&a.network)
+            .cloned(),
     );
     files
 }

@@ -48,8 +48,12 @@ impl PhysicalRange {
         if (self.lo..=self.hi).contains(&v) {
             Ok(())
         } else {
-            let shown = if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") };
-            Err(format!("{shown} {} is outside the physical range [{}, {}] {}", self.unit, self.lo, self.hi, self.unit))
+            let shown =
+                if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") };
+            Err(format!(
+                "{shown} {} is outside the physical range [{}, {}] {}",
+                self.unit, self.lo, self.hi, self.unit
+            ))
         }
     }
 }
@@ -91,7 +95,10 @@ impl<'a> CsvText<'a> {
             .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
             .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
         let Some((header_line, header_text)) = lines.next() else {
-            return Err(Error::data(source, format!("empty file: expected a header row such as `{example}`")));
+            return Err(Error::data(
+                source,
+                format!("empty file: expected a header row such as `{example}`"),
+            ));
         };
         Ok(Self { source, header: fields(header_text), header_line, header_text, lines: Box::new(lines) })
     }

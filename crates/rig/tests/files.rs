@@ -65,7 +65,10 @@ fn malformed_csv_errors_name_file_line_and_column() {
     let e = err(&format!("{header}0,0,0,1,20\n0.001,0,abc,1,20\n"));
     assert_eq!(e, "rec.csv: line 3: column 3 (`v`): `abc` is not a number");
     let e = err(&format!("{header}0,0,0,1\n"));
-    assert_eq!(e, "rec.csv: line 2: 4 fields, expected 5 (a missing column; the header is `t,x,v,force,temperature`)");
+    assert_eq!(
+        e,
+        "rec.csv: line 2: 4 fields, expected 5 (a missing column; the header is `t,x,v,force,temperature`)"
+    );
     let e = err(&format!("{header}0,0,0,1,20,7\n"));
     assert!(e.starts_with("rec.csv: line 2: 6 fields"), "{e}");
     let e = err("t,x,force\n0,0,0\n");

@@ -21,10 +21,15 @@ fn displacement_column(csv: &CsvText<'_>) -> Result<usize> {
         )));
     }
     if !first.eq_ignore_ascii_case("t") {
-        return Err(csv.at_header(format!("the first column must be `t` (time, s), found `{}`", mrdamp_core::shown(first))));
+        return Err(csv.at_header(format!(
+            "the first column must be `t` (time, s), found `{}`",
+            mrdamp_core::shown(first)
+        )));
     }
     if csv.header.len() < 2 {
-        return Err(csv.at_header(format!("needs at least 2 columns (t, displacement), found {}", csv.header.len())));
+        return Err(
+            csv.at_header(format!("needs at least 2 columns (t, displacement), found {}", csv.header.len()))
+        );
     }
     Ok((1..csv.header.len())
         .find(|&i| DISPLACEMENT_NAMES.iter().any(|n| csv.header[i].eq_ignore_ascii_case(n)))
@@ -46,7 +51,9 @@ fn parse(text: &str, source: &str) -> Result<(Vec<f64>, Vec<f64>)> {
         {
             return Err(csv.at(
                 row.line,
-                format!("t = {ti} s is not greater than the previous t = {prev} s (times must strictly increase)"),
+                format!(
+                    "t = {ti} s is not greater than the previous t = {prev} s (times must strictly increase)"
+                ),
             ));
         }
         t.push(ti);

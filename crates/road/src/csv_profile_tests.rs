@@ -58,7 +58,11 @@ fn every_malformed_input_names_its_line() {
         ("nan", b"t,x\n0,0\n1,NaN\n", "line 3: column 2 (`x`): NaN is not finite"),
         ("short-row", b"t,y,x\n0,0,0\n1,1\n", "line 3: 2 fields, expected 3 (a missing column"),
         ("extra-column", b"t,x\n0,0\n1,1,5\n", "line 3: 3 fields, expected 2 (an extra column"),
-        ("huge", b"t,x\n0,0\n1,1e300\n", "line 3: column 2 (`x`): 1e300 m is outside the physical range [-1, 1] m"),
+        (
+            "huge",
+            b"t,x\n0,0\n1,1e300\n",
+            "line 3: column 2 (`x`): 1e300 m is outside the physical range [-1, 1] m",
+        ),
         ("not-increasing", b"t,x\n0,0\n1,0.1\n1,0.2\n", "line 4: t = 1 s is not greater than the previous"),
         ("one-row", b"t,x\n0,0\n", "needs at least 2 data rows, found 1"),
         ("bad-utf8", b"t,x\n0,0\n1,\xff\n", "cannot read"),

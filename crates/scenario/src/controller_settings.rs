@@ -169,7 +169,8 @@ pub fn apply_controller_params(
     sliding_mode: &mut SlidingModeSettings,
 ) -> Result<(), Error> {
     let bad = |message: String| Error::data(name, message);
-    let value: Value = serde_json::from_str(mrdamp_core::strip_bom(text)).map_err(|e| bad(format!("not valid JSON: {e}")))?;
+    let value: Value = serde_json::from_str(mrdamp_core::strip_bom(text))
+        .map_err(|e| bad(format!("not valid JSON: {e}")))?;
     let Value::Object(mut given) = value else {
         return Err(bad("must be a JSON object of the scenario's `controllers` fields".into()));
     };
@@ -201,11 +202,10 @@ fn laid_over<T: Serialize + serde::de::DeserializeOwned>(
     };
     let mut tree: Map<String, Value> = to_object(&start);
     merge_known(&mut tree, over, prefix)?;
-    serde_path_to_error::deserialize(Value::Object(tree))
-        .map_err(|e| {
-            let path = e.path().to_string();
-            format!("{prefix}{path}: {}", e.into_inner())
-        })
+    serde_path_to_error::deserialize(Value::Object(tree)).map_err(|e| {
+        let path = e.path().to_string();
+        format!("{prefix}{path}: {}", e.into_inner())
+    })
 }
 
 /// Reads and applies a `--controller-params` file ([`apply_controller_params`]).
@@ -276,7 +276,10 @@ mod tests {
 
     #[test]
     fn cars_refuse_the_gains_they_do_not_use() {
-        let c = ControllerSettings { cs: ContinuousStateParams { g: 0.01, ..ContinuousStateParams::section_6_3_2() }, ..Default::default() };
+        let c = ControllerSettings {
+            cs: ContinuousStateParams { g: 0.01, ..ContinuousStateParams::section_6_3_2() },
+            ..Default::default()
+        };
         c.check_plant(PlantKind::FullCar).unwrap();
         let sky = ControllerSettings { skyhook: SkyhookParams { c_sky: 1.0, clipped: true }, ..c };
         sky.check_plant(PlantKind::QuarterCar).unwrap();

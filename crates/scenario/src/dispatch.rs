@@ -7,8 +7,8 @@ use mrdamp_core::{
 use mrdamp_damper_control::{ContinuousState, Heaviside, InverseRnnController, Signum};
 use mrdamp_system_control::{Groundhook, Hybrid, Skyhook, SlidingMode, SlidingModeSettings};
 
-use crate::{ControllerSettings, NetworkSource};
 use crate::suspension::{DamperKind, Suspension, SystemKind};
+use crate::{ControllerSettings, NetworkSource};
 
 /// Which plant a controller serves (the sliding mode's presets differ).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -31,9 +31,7 @@ pub use comfort::RunComfort;
 pub use controller_settings::{
     ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
 };
-pub use dispatch::{
-    AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with,
-};
+pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with};
 pub use faulted::{FAULT_SEED, run_plant_faulted};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;

@@ -162,7 +162,10 @@ pub fn modal_skyhook<const N: usize, const D: usize>(car: &Car<N, D>) -> Result<
 pub(crate) fn run_car<M: Damper + Copy>(scenario: &Scenario, mr: M) -> Result<ScenarioResult, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
     setup.params.validate()?;
-    scenario.controllers.check_plant(scenario.plant).map_err(crate::controller_settings::within_controllers)?;
+    scenario
+        .controllers
+        .check_plant(scenario.plant)
+        .map_err(crate::controller_settings::within_controllers)?;
     let delay = wheelbase_delay(setup.params.wheelbase(), setup.forward_speed(&scenario.road)?)?;
     let (left, right) = left_right_tracks(&scenario.road, scenario.sim.dt)?;
     match scenario.plant {

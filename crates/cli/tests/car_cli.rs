@@ -120,5 +120,5 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--speed",
         "0",
     ]);
-    assert_usage(&band, &["--speed = 0", "> 0"]);
+    assert_usage(&band, &["--speed = 0", "(0, 100] (m/s)"]);
 }

@@ -142,7 +142,7 @@ fn bad_road_input_names_the_flag_and_range() {
         &mrdamp(&["road", "--profile", "iso8608:Z"]),
         &["--profile", "must be one of A, B, C, D, E, F, G, H"],
     );
-    assert_usage(&mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]), &["--speed = 0", "> 0 (m/s)"]);
+    assert_usage(&mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]), &["--speed = 0", "(0, 100] (m/s)"]);
     assert_usage(
         &mrdamp(&["road", "--profile", "iso8608:C,n_min=0.0001"]),
         &["n_min = 0.0001", "[0.001, 10)"],
@@ -167,6 +167,6 @@ fn bad_road_input_names_the_flag_and_range() {
         ])
     };
     assert_usage(&sim("iso8608:Q", "20"), &["--road = iso8608:Q", "A, B, C"]);
-    assert_usage(&sim("iso8608:C", "-1"), &["--speed = -1", "> 0 (m/s)"]);
+    assert_usage(&sim("iso8608:C", "-1"), &["--speed = -1", "(0, 100] (m/s)"]);
     assert_usage(&sim("iso8608:gd=1e-4,w=7", "20"), &["w = 7", "[0.5, 4]"]);
 }

@@ -12,11 +12,14 @@ use std::path::Path;
 
 use common::*;
 
+/// The arguments of a command reading the file named.
+type Command = Box<dyn Fn(&str) -> Vec<String>>;
+
 /// A reader under test: the file it reads, a valid text, and the command reading it.
 struct Reader {
     name: &'static str,
     valid: String,
-    args: Box<dyn Fn(&str) -> Vec<String>>,
+    args: Command,
 }
 
 fn strings(args: &[&str]) -> Vec<String> {

@@ -142,7 +142,10 @@ fn bad_road_input_names_the_flag_and_range() {
         &mrdamp(&["road", "--profile", "iso8608:Z"]),
         &["--profile", "must be one of A, B, C, D, E, F, G, H"],
     );
-    assert_usage(&mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]), &["--speed = 0", "(0, 100] (m/s)"]);
+    assert_usage(
+        &mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]),
+        &["--speed = 0", "(0, 100] (m/s)"],
+    );
     assert_usage(
         &mrdamp(&["road", "--profile", "iso8608:C,n_min=0.0001"]),
         &["n_min = 0.0001", "[0.001, 10)"],

@@ -10,8 +10,8 @@ use mrdamp_sim::fault::{
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, Sink, simulate_into};
 
 use crate::{
-    NetworkSource, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension, Target,
-    controllers_with, seat_base, summary_of,
+    ControllerSettings, NetworkSource, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension,
+    Target, controllers_from, seat_base, summary_of,
 };
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
@@ -37,6 +37,7 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
     faults: &[Fault],
     monitor: &MonitorSettings,
 ) -> Result<(Record, FaultReport), Error> {
+    let gains = ControllerSettings::default();
     let mut record = Record::default();
     let report = run_plant_faulted_into(
         plant,
@@ -44,7 +45,7 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
         suspension,
         mr,
         target,
-        smc,
+        (smc, &gains),
         network,
         sim,
         faults,
@@ -54,8 +55,9 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
     Ok((record, report))
 }
 
-/// [`run_plant_faulted`] with every sample pushed into `sink` as the run goes; returns the
-/// fault report.
+/// [`run_plant_faulted`] with every other controller's settings `gains` (a scenario's
+/// `controllers`) and every sample pushed into `sink` as the run goes; returns the fault
+/// report.
 ///
 /// # Errors
 /// As [`run_plant_faulted`], and the sink's own.
@@ -66,7 +68,7 @@ pub fn run_plant_faulted_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Si
     suspension: Suspension,
     mr: D,
     target: Target,
-    smc: &SlidingModeSettings,
+    (smc, gains): (&SlidingModeSettings, &ControllerSettings),
     network: Option<&NetworkSource>,
     sim: &SimConfig,
     faults: &[Fault],
@@ -80,7 +82,7 @@ pub fn run_plant_faulted_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Si
             "apply only to a suspension with an MR damper (not passive: it has no sensors)",
         ));
     }
-    let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
     let mut lp = ClosedLoop {
         plant,
         damper: mr,
@@ -114,7 +116,7 @@ pub(crate) fn run_faulted<D: Damper + Copy>(
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    let smc = &scenario.sliding_mode;
+    let (smc, gains) = (&scenario.sliding_mode, &scenario.controllers);
     let monitor = MonitorSettings::default();
     let faults = &scenario.faults;
     let reported = |names: &[&str]| -> Vec<String> {
@@ -130,7 +132,7 @@ pub(crate) fn run_faulted<D: Damper + Copy>(
             scenario.suspension,
             mr,
             Target::Seat,
-            smc,
+            (smc, gains),
             net,
             sim,
             faults,
@@ -147,7 +149,7 @@ pub(crate) fn run_faulted<D: Damper + Copy>(
             scenario.suspension,
             mr,
             Target::Vehicle,
-            smc,
+            (smc, gains),
             net,
             sim,
             faults,

@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 mod comfort;
+mod controller_settings;
 mod dispatch;
 mod faulted;
 mod grid;
@@ -12,6 +13,7 @@ mod scenario_file;
 pub mod shipped;
 mod summary;
 mod suspension;
+mod value_tree;
 mod vehicle;
 
 use std::collections::BTreeMap;
@@ -28,7 +30,10 @@ use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
-pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
+pub use controller_settings::{
+    ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
+};
+pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with};
 pub use faulted::{FAULT_SEED, run_plant_faulted, run_plant_faulted_into};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
@@ -117,6 +122,10 @@ pub struct Scenario {
     /// The sliding mode's settings (Table 6.2 by default; absent in older scenario files).
     #[serde(default)]
     pub sliding_mode: SlidingModeSettings,
+    /// Every other controller's gains and settings, and the passive suspension's dampers
+    /// (each field's preset by default; absent in older scenario files).
+    #[serde(default)]
+    pub controllers: ControllerSettings,
     /// For the half and full car: the vehicle's parameters and speed (absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<CarSetup>,
@@ -151,6 +160,7 @@ impl Scenario {
             mr_damper: uses_mr.then(|| MrDamper::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1())),
             network: None,
             sliding_mode: SlidingModeSettings::table_6_2(),
+            controllers: ControllerSettings::default(),
             vehicle: is_car.then(|| CarSetup::new(&road)),
             road,
             faults: Vec::new(),
@@ -274,12 +284,31 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
     network: Option<&NetworkSource>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
+    let gains = ControllerSettings::default();
+    run_plant_from(plant, road, suspension, passive, mr, target, smc, &gains, network, sim)
+}
+
+/// [`run_plant_with`] with every other controller's settings from `gains` (a scenario's
+/// `controllers`).
+#[allow(clippy::too_many_arguments)]
+pub fn run_plant_from<P: Plant + Copy, R: Road, D: Damper>(
+    plant: P,
+    road: R,
+    suspension: Suspension,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+    smc: &SlidingModeSettings,
+    gains: &ControllerSettings,
+    network: Option<&NetworkSource>,
+    sim: &SimConfig,
+) -> Result<Record, Error> {
     let mut record = Record::default();
-    run_plant_into(plant, road, suspension, passive, mr, target, smc, network, sim, &mut record)?;
+    run_plant_into(plant, road, suspension, passive, mr, target, smc, gains, network, sim, &mut record)?;
     Ok(record)
 }
 
-/// [`run_plant_with`] with every sample pushed into `sink` as the run goes.
+/// [`run_plant_from`] with every sample pushed into `sink` as the run goes.
 ///
 /// # Errors
 /// As [`run_plant_with`], and the sink's own.
@@ -292,6 +321,7 @@ pub fn run_plant_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
     mr: D,
     target: Target,
     smc: &SlidingModeSettings,
+    gains: &ControllerSettings,
     network: Option<&NetworkSource>,
     sim: &SimConfig,
     sink: &mut K,
@@ -307,7 +337,7 @@ pub fn run_plant_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
         };
         return simulate_into(&mut lp, sim, sink);
     }
-    let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
     simulate_into(
         &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
         sim,
@@ -412,10 +442,11 @@ pub(crate) fn seat_base<D: Damper + Copy>(
         quarter,
         road,
         scenario.base.unwrap_or(Suspension::Passive),
-        LinearViscous::table_6_1(),
+        scenario.controllers.passive_damper(false),
         mr,
         Target::Vehicle,
         &scenario.sliding_mode,
+        &scenario.controllers,
         scenario.network.as_ref(),
         sim,
         &mut below,
@@ -442,7 +473,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    let smc = &scenario.sliding_mode;
+    let (smc, gains) = (&scenario.sliding_mode, &scenario.controllers);
     let reported = |names: &[&str]| {
         let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
         if scenario.suspension.uses_mr_damper() {
@@ -459,10 +490,11 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
                 seat,
                 base,
                 scenario.suspension,
-                LinearViscous::seat_section_7_2(),
+                gains.passive_damper(true),
                 mr,
                 Target::Seat,
                 smc,
+                gains,
                 net,
                 sim,
                 &mut sum,
@@ -476,10 +508,11 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
                 quarter,
                 road,
                 scenario.suspension,
-                LinearViscous::table_6_1(),
+                gains.passive_damper(false),
                 mr,
                 Target::Vehicle,
                 smc,
+                gains,
                 net,
                 sim,
                 &mut sum,

@@ -10,7 +10,7 @@ mod record;
 mod sink;
 mod vehicle;
 
-pub use config::SimConfig;
+pub use config::{DT_RANGE, SimConfig};
 pub use engine::{ClosedLoop, LoopSample, RunningLoop, simulate, simulate_into};
 pub use prescribed::Sine;
 pub use record::Record;

@@ -10,8 +10,8 @@ use mrdamp_sim::fault::{
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, Sink, simulate_into};
 
 use crate::{
-    ControllerSettings, NetworkSource, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension,
-    Target, controllers_from, seat_base, summary_of,
+    ControllerSettings, NetworkSource, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings,
+    Suspension, Target, controllers_from, seat_base, summary_of,
 };
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).

@@ -1,12 +1,9 @@
-#![allow(clippy::unwrap_used)]
 //! `mrdamp simulate --controller-params FILE.json`: the controllers' gains and the passive
 //! damping are listed in the scenario JSON, a file sets any of them (the run follows, the
 //! saved scenario reruns to the same bytes), and bad files exit 2 naming file, field, value
 //! and range.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 const QC: &[&str] =
     &["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "1", "--format", "json"];

@@ -1,4 +1,3 @@
-#![allow(clippy::unwrap_used)]
 //! Every CSV reader follows one policy (`mrdamp_records::table`): a BOM accepted by all, a
 //! bad row anywhere reported with its line, an extra column refused, time out of order
 //! refused, values beyond the physical ranges (−50 V, x = 1e300) refused naming the file,
@@ -6,11 +5,9 @@
 //! --data`, `train --data`), the Dyke record (`chebyshev fit --set dyke --data`), a road
 //! profile (`simulate --road csv:`), a signal column (`comfort --data`).
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 
 /// The arguments of a command reading the file named.
 type Command = Box<dyn Fn(&str) -> Vec<String>>;

@@ -16,14 +16,28 @@ pub struct SensorRanges {
 }
 
 impl SensorRanges {
-    /// Full scales for the quarter car of Table 6.1 with the RD-1005-3 damper, and the seat:
-    /// displacements ±0.2 m, velocities ±3 m/s (body) and ±5 m/s (wheel), a ±5 g (±49 m/s²)
-    /// accelerometer, the stroke ±0.1 m and its velocity ±3 m/s, the load cell ±5 kN (twice the
-    /// RD-1005-3's ≈ 2.2 kN peak force, Lord data sheet). Each is at least twice the largest
-    /// fault-free value on the thesis bump and random road (checked by a test), so the range
-    /// check never fires on a healthy run of these plants.
+    /// Full scales for the quarter car of Table 6.1 with the Table 4.1 damper, and the seat,
+    /// each the range the quantity can physically reach on that plant, not a margin over the
+    /// runs seen:
+    /// - displacements ±0.2 m, velocities ±3 m/s (body) and ±5 m/s (wheel), a ±5 g
+    ///   (±49 m/s²) accelerometer (the standard automotive body-accelerometer range);
+    /// - the stroke ±0.15 m: the suspension's travel to top-out, the spring's static
+    ///   deflection `m_b·g/k_s` = 240 · 9.81 / 16 000 = 0.147 m (Table 6.1: a seated coil
+    ///   spring reaches its free length there), rounded up; the quarter car has no bump stop, so
+    ///   compression is given the same travel. (The RD-1005-3's own ±52 mm stroke, §5.2, is not
+    ///   the limit: the thesis's simulations take the vehicle's working space, which HILS "could
+    ///   not achieve", §6.1);
+    /// - the stroke velocity ±3 m/s;
+    /// - the load cell ±15 kN: the force the Table 4.1 damper exerts at the stroke-velocity
+    ///   full scale (3 m/s) at the vehicle's `V_max` (2 V), 13.5 kN, rounded up. The modelled
+    ///   damper exceeds the RD-1005-3's rated 3 kN (§4.2) at these speeds, and the sensor must
+    ///   read what the damper in the loop exerts.
+    ///
+    /// `mrdamp-scenario`'s test `monitor_ranges` checks that the fault-free runs of every
+    /// controlled suspension on the thesis bump and the random road of the fault study raise
+    /// no alarm, and that the load cell covers the damper's force at that velocity and voltage.
     pub const fn quarter_car() -> Self {
-        Self { full_scale: [0.2, 3.0, 49.0, 0.2, 5.0, 0.1, 3.0, 5000.0] }
+        Self { full_scale: [0.2, 3.0, 49.0, 0.2, 5.0, 0.15, 3.0, 15_000.0] }
     }
 
     /// The full scale of `sensor` (SI).

@@ -216,7 +216,8 @@ mod tests {
         check("force:dropout@0.01-0.02", &|_, v| v == clean[9]);
         check("force:stuck@0.01-0.02", &|_, v| v == clean[10]);
         check("force:stuck=12@0.01-0.02", &|_, v| v == 12.0);
-        check("force:bias=2%@0.01-0.02", &|k, v| (v - clean[k] - 100.0).abs() < 1e-9);
+        let two_percent = 0.02 * SensorRanges::quarter_car().of(f);
+        check("force:bias=2%@0.01-0.02", &|k, v| (v - clean[k] - two_percent).abs() < 1e-9);
         check("force:delay=0.003@0.01-0.02", &|k, v| v == clean[k - 3]);
         check("force:quantise=0.5@0.01-0.02", &|k, v| v == (clean[k] / 0.5).round() * 0.5);
         check("force:noise=0.1@0.01-0.02", &|k, v| v != clean[k] && (v - clean[k]).abs() < 1.0);

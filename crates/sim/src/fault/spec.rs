@@ -308,6 +308,19 @@ fn kind(name: &str, value: Option<&str>, target: FaultTarget, whole: &str) -> Re
     }
 }
 
+impl Fault {
+    /// A list of faults in one text, `;`-separated (`sws:stuck@0.5; power:loss@0.3`), each
+    /// parsed by [`Fault`]'s `FromStr`; blanks around entries and empty entries are ignored, so
+    /// the empty text is no fault. This is the form of a single text field (an FMU's `faults`
+    /// parameter); the command line takes one `--fault` per fault.
+    ///
+    /// # Errors
+    /// The first entry that does not parse, named as `fault = ENTRY`.
+    pub fn parse_list(text: &str) -> Result<Vec<Self>, Error> {
+        text.split(';').map(str::trim).filter(|f| !f.is_empty()).map(str::parse).collect()
+    }
+}
+
 impl FromStr for Fault {
     type Err = Error;
     /// Parses `TARGET:KIND[=VALUE]@START[-END]`; errors name the field `fault`, the text and
@@ -433,6 +446,15 @@ mod tests {
             assert!(e.starts_with(&format!("fault = {text}")), "{e}");
             assert!(e.contains(says), "{text}: {e}");
         }
+    }
+
+    #[test]
+    fn lists_split_at_semicolons_and_name_the_bad_entry() {
+        let faults = Fault::parse_list(" sws:stuck@0.5 ; power:loss@0.3;").unwrap();
+        assert_eq!(faults, vec!["sws:stuck@0.5".parse().unwrap(), "power:loss@0.3".parse().unwrap()]);
+        assert!(Fault::parse_list("").unwrap().is_empty() && Fault::parse_list(" ; ").unwrap().is_empty());
+        let e = Fault::parse_list("sws:stuck@0.5;wheel:nan@1").unwrap_err().to_string();
+        assert!(e.starts_with("fault = wheel:nan@1") && e.contains("unknown target"), "{e}");
     }
 
     #[test]

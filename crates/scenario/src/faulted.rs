@@ -1,30 +1,69 @@
-//! A scenario with faults: the plant's own loop runs through the faulty sensor stage, its
-//! damper controller under the fail-safe supervisor, and the run reports each fault's
-//! detection and fallback times.
+//! A run with faults: the plant's own loop runs through the faulty sensor stage, its damper
+//! controller under the fail-safe supervisor ([`FaultStage`], also what the FMUs build), and
+//! the run reports each fault's detection and fallback times.
 
-use mrdamp_bouc_wen::LinearViscous;
-use mrdamp_core::{Damper, Error, IdealSensors, Plant, PlantOutputs, Road};
-use mrdamp_plants::{QuarterCar, Seat, SeatParams};
+use mrdamp_core::{Damper, Error, IdealSensors, Plant, Road};
 use mrdamp_sim::fault::{
     FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard,
 };
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 
-use crate::{
-    NetworkSource, PlantKind, Scenario, ScenarioResult, SlidingModeSettings, Suspension, Target, body_motion,
-    controllers_with, finish, run_plant_with,
-};
+use crate::{AnyDamperController, AnySystem, NetworkSource, SlidingModeSettings, Suspension, Target, controllers_with};
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
 pub const FAULT_SEED: u64 = 1;
 
-/// Runs a plant on a road with a controlled suspension whose sensors carry `faults`: the
-/// sensors are [`FaultySensors`], the system controller a [`SystemGuard`], the damper
-/// controller a [`FailSafe`] (monitor settings `monitor`) inside a [`PowerCut`]. Returns the
-/// record and each fault's detection and fallback times.
+/// The damper controller under the fail-safe supervisor and the power cut.
+pub type Supervised = PowerCut<FailSafe<AnyDamperController>>;
+
+/// The fault stage around a suspension's controllers: the sensors the controllers see
+/// ([`FaultySensors`] over the truth), the system controller kept finite ([`SystemGuard`]) and
+/// the damper controller under the fail-safe supervisor inside the power cut ([`Supervised`]).
+/// The three fill the `sensors`, `system` and `controller` of a [`ClosedLoop`]; `mrdamp
+/// simulate --fault` and the FMUs' `faults` parameter build this one stage.
+#[derive(Clone, Debug)]
+pub struct FaultStage {
+    /// The faulty sensor stage.
+    pub sensors: FaultySensors,
+    /// The guarded system controller.
+    pub system: SystemGuard<AnySystem>,
+    /// The supervised damper controller.
+    pub controller: Supervised,
+}
+
+impl FaultStage {
+    /// `system` and `controller` behind `faults`: the monitor settings `monitor` (its full
+    /// scales also resolve `N%` values), delays in whole samples of `dt` (s), noise seeded by
+    /// [`FAULT_SEED`].
+    ///
+    /// # Errors
+    /// `dt` not finite and > 0.
+    pub fn new(
+        system: AnySystem,
+        controller: AnyDamperController,
+        faults: &[Fault],
+        monitor: &MonitorSettings,
+        dt: f64,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            sensors: FaultySensors::new(IdealSensors, faults, &monitor.ranges, dt, FAULT_SEED)?,
+            system: SystemGuard(system),
+            controller: PowerCut::new(FailSafe::new(controller, *monitor), faults),
+        })
+    }
+
+    /// What `faults` did so far, from the supervised controller of a stage built with them.
+    pub fn report(controller: &Supervised, faults: &[Fault]) -> FaultReport {
+        FaultReport::new(faults, Some(controller.inner().log()), controller.losses())
+    }
+}
+
+/// Runs a plant on a road with a controlled suspension whose sensors carry `faults`, through
+/// the [`FaultStage`] (monitor settings `monitor`). Returns the record and each fault's
+/// detection and fallback times.
 ///
 /// # Errors
-/// The passive suspension (it has no sensors), or as [`run_plant_with`].
+/// The passive suspension (it has no sensors), or as [`crate::run_plant_with`].
 #[allow(clippy::too_many_arguments)]
 pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
     plant: P,
@@ -46,91 +85,21 @@ pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
         ));
     }
     let (system, controller) = controllers_with(suspension, target, smc, network)?;
+    let stage = FaultStage::new(system, controller, faults, monitor, sim.dt)?;
     let mut lp = ClosedLoop {
         plant,
         damper: mr,
         road,
-        sensors: FaultySensors::new(IdealSensors, faults, &monitor.ranges, sim.dt, FAULT_SEED)?,
-        system: SystemGuard(system),
-        controller: PowerCut::new(FailSafe::new(controller, *monitor), faults),
+        sensors: stage.sensors,
+        system: stage.system,
+        controller: stage.controller,
     };
     let record = simulate(&mut lp, sim)?;
-    let report = FaultReport::new(faults, Some(lp.controller.inner().log()), lp.controller.losses());
-    Ok((record, report))
-}
-
-/// [`crate::run`] for a scenario with faults (quarter car, or the seat: the faults are in the
-/// seat's own loop, the quarter car beneath it runs fault-free).
-pub(crate) fn run_faulted<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
-    if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
-        return Err(Error::invalid(
-            "fault",
-            faults_text(&scenario.faults),
-            "apply to the quarter car and the seat only (not yet per corner of a car)",
-        ));
-    }
-    let sim = &scenario.sim;
-    let road = scenario.road.build(sim.dt)?;
-    let quarter = QuarterCar::new(scenario.quarter_car)?;
-    let net = scenario.network.as_ref();
-    if let Some(source) = net.filter(|_| scenario.uses_network()) {
-        source.load_at(sim.dt)?;
-    }
-    let smc = &scenario.sliding_mode;
-    let monitor = MonitorSettings::default();
-    let faults = &scenario.faults;
-    let (record, names, report, vehicle_record) = if scenario.plant == PlantKind::Seat {
-        let base = scenario.base.unwrap_or(Suspension::Passive);
-        let body = run_plant_with(
-            quarter,
-            road,
-            base,
-            LinearViscous::table_6_1(),
-            mr,
-            Target::Vehicle,
-            smc,
-            net,
-            sim,
-        )?;
-        let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-        let (r, report) = run_plant_faulted(
-            seat,
-            body_motion(&body)?,
-            scenario.suspension,
-            mr,
-            Target::Seat,
-            smc,
-            net,
-            sim,
-            faults,
-            &monitor,
-        )?;
-        (r, seat.output_names(), report, Some(body))
-    } else {
-        let (r, report) = run_plant_faulted(
-            quarter,
-            road,
-            scenario.suspension,
-            mr,
-            Target::Vehicle,
-            smc,
-            net,
-            sim,
-            faults,
-            &monitor,
-        )?;
-        (r, quarter.output_names(), report, None)
-    };
-    let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
-    names.extend(["voltage", "desired_force", "fail_safe"].map(String::from));
-    let mut result = finish(scenario, record, names);
-    result.vehicle_record = vehicle_record;
-    result.faults = Some(report);
-    Ok(result)
+    Ok((record, FaultStage::report(&lp.controller, faults)))
 }
 
 /// The faults as `--fault` texts, space-separated.
-fn faults_text(faults: &[Fault]) -> String {
+pub(crate) fn faults_text(faults: &[Fault]) -> String {
     faults.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ")
 }
 
@@ -139,7 +108,7 @@ mod tests {
     use mrdamp_road::RoadSpec;
 
     use super::*;
-    use crate::run;
+    use crate::{PlantKind, Scenario, run};
 
     fn scenario(suspension: &str, road: RoadSpec, duration: f64) -> Scenario {
         let sim = SimConfig { duration, ..SimConfig::default() };

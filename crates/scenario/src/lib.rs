@@ -21,13 +21,13 @@ use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutp
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{BaseMotion, RoadSpec};
 use mrdamp_signal::Metrics;
-use mrdamp_sim::fault::{Fault, FaultReport};
+use mrdamp_sim::fault::{Fault, FaultReport, MonitorSettings};
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_with};
-pub use faulted::{FAULT_SEED, run_plant_faulted};
+pub use faulted::{FAULT_SEED, FaultStage, Supervised, run_plant_faulted};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
@@ -296,10 +296,15 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 }
 
 fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResult, Error> {
-    if !scenario.faults.is_empty() {
-        return faulted::run_faulted(scenario, mr);
-    }
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
+        if !scenario.faults.is_empty() {
+            return Err(Error::invalid(
+                "fault",
+                faulted::faults_text(&scenario.faults),
+                "apply to the quarter car and the seat only (not yet per corner of a car: \
+                 the half- and full-car engine has no sensor stage)",
+            ));
+        }
         return vehicle::run_car(scenario, mr);
     }
     if let s @ Suspension::ModalSkyhook(_) = scenario.suspension {
@@ -312,51 +317,56 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D) -> Result<ScenarioResu
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    // The quarter car runs with the scenario's suspension, or under a seat with the base's.
-    let vehicle_suspension = match scenario.plant {
-        PlantKind::Seat => scenario.base.unwrap_or(Suspension::Passive),
-        _ => scenario.suspension,
-    };
-    let smc = &scenario.sliding_mode;
-    let body = run_plant_with(
-        quarter,
-        road,
-        vehicle_suspension,
-        LinearViscous::table_6_1(),
-        mr,
-        Target::Vehicle,
-        smc,
-        net,
-        sim,
-    )?;
-    let mut vehicle_record = None;
-    let (record, names) = match scenario.plant {
+    let (record, names, report, vehicle_record) = match scenario.plant {
         PlantKind::Seat => {
+            // The quarter car beneath the seat runs fault-free with the base's suspension.
+            let base = scenario.base.unwrap_or(Suspension::Passive);
+            let smc = &scenario.sliding_mode;
+            let passive = LinearViscous::table_6_1();
+            let body = run_plant_with(quarter, road, base, passive, mr, Target::Vehicle, smc, net, sim)?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-            let base = body_motion(&body)?;
-            let r = run_plant_with(
-                seat,
-                base,
-                scenario.suspension,
-                LinearViscous::seat_section_7_2(),
-                mr,
-                Target::Seat,
-                smc,
-                net,
-                sim,
-            )?;
-            vehicle_record = Some(body);
-            (r, seat.output_names())
+            let passive = LinearViscous::seat_section_7_2();
+            let (r, report) = own_loop(scenario, seat, body_motion(&body)?, passive, mr, Target::Seat)?;
+            (r, seat.output_names(), report, Some(body))
         }
-        _ => (body, quarter.output_names()),
+        _ => {
+            let passive = LinearViscous::table_6_1();
+            let (r, report) = own_loop(scenario, quarter, road, passive, mr, Target::Vehicle)?;
+            (r, quarter.output_names(), report, None)
+        }
     };
     let mut names: Vec<&str> = names.to_vec();
     if scenario.suspension.uses_mr_damper() {
         names.extend(["voltage", "desired_force"]);
     }
+    if report.is_some() {
+        names.push("fail_safe");
+    }
     let mut result = finish(scenario, record, names.iter().map(|s| (*s).to_string()).collect());
     result.vehicle_record = vehicle_record;
+    result.faults = report;
     Ok(result)
+}
+
+/// The plant's own loop with the scenario's suspension: plain, or through the fault stage
+/// ([`run_plant_faulted`]) when the scenario has faults — the one difference between the two.
+fn own_loop<P: Plant + Copy, R: Road, D: Damper>(
+    scenario: &Scenario,
+    plant: P,
+    road: R,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+) -> Result<(Record, Option<FaultReport>), Error> {
+    let (suspension, smc, net, sim) =
+        (scenario.suspension, &scenario.sliding_mode, scenario.network.as_ref(), &scenario.sim);
+    if scenario.faults.is_empty() {
+        return run_plant_with(plant, road, suspension, passive, mr, target, smc, net, sim).map(|r| (r, None));
+    }
+    let monitor = MonitorSettings::default();
+    let (record, report) =
+        run_plant_faulted(plant, road, suspension, mr, target, smc, net, sim, &scenario.faults, &monitor)?;
+    Ok((record, Some(report)))
 }
 
 /// The result of a run: the metrics of the signals `names` of `record`.

@@ -8,7 +8,9 @@ use mrdamp_sim::fault::{
 };
 use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 
-use crate::{AnyDamperController, AnySystem, NetworkSource, SlidingModeSettings, Suspension, Target, controllers_with};
+use crate::{
+    AnyDamperController, AnySystem, NetworkSource, SlidingModeSettings, Suspension, Target, controllers_with,
+};
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
 pub const FAULT_SEED: u64 = 1;

@@ -361,7 +361,8 @@ fn own_loop<P: Plant + Copy, R: Road, D: Damper>(
     let (suspension, smc, net, sim) =
         (scenario.suspension, &scenario.sliding_mode, scenario.network.as_ref(), &scenario.sim);
     if scenario.faults.is_empty() {
-        return run_plant_with(plant, road, suspension, passive, mr, target, smc, net, sim).map(|r| (r, None));
+        return run_plant_with(plant, road, suspension, passive, mr, target, smc, net, sim)
+            .map(|r| (r, None));
     }
     let monitor = MonitorSettings::default();
     let (record, report) =

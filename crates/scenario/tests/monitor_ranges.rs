@@ -1,3 +1,4 @@
+#![allow(clippy::panic)] // the test helper `peaks` fails the test on a missing column
 //! The sensor monitor's full scales (`SensorRanges::quarter_car`) against healthy runs: every
 //! controlled quarter-car suspension, fault-free, on the thesis bump and on the random road of
 //! the fault study (`mrdamp_experiments::fault_study`: bump 5 s, random road seed 1 at 20 m/s
@@ -77,7 +78,12 @@ fn fault_free_runs_of_every_suspension_on_bump_and_random_road_raise_no_alarm() 
     assert!(alarms.is_empty(), "false alarms on fault-free runs:\n{}", alarms.join("\n"));
     // The peaks read in the runs are below every full scale (what the range check tests).
     for (s, (peak, run)) in Sensor::ALL.iter().zip(&worst) {
-        assert!(*peak < ranges.of(*s), "{}: {peak} ({run}) beyond the full scale {}", s.name(), ranges.of(*s));
+        assert!(
+            *peak < ranges.of(*s),
+            "{}: {peak} ({run}) beyond the full scale {}",
+            s.name(),
+            ranges.of(*s)
+        );
     }
 }
 
@@ -99,6 +105,9 @@ fn the_load_cell_reads_the_damper_force_at_the_stroke_velocity_full_scale() {
     let settings = DriveSettings { t0: 0.0, dt: 1e-3, substeps: 100, divergence_limit: 1e7 };
     let driven = drive(&d, &motion, &vec![v_max; n], settings, d.rest_state(x0, v_max)).unwrap();
     let force = driven.force.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
-    println!("damper force at {speed} m/s and {v_max} V: {force:.0} N; load cell {} N", ranges.of(Sensor::Force));
+    println!(
+        "damper force at {speed} m/s and {v_max} V: {force:.0} N; load cell {} N",
+        ranges.of(Sensor::Force)
+    );
     assert!(force > 0.8 * ranges.of(Sensor::Force) && force < ranges.of(Sensor::Force), "{force} N");
 }

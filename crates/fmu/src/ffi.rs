@@ -47,6 +47,9 @@ struct Handle {
     log: Option<LogMessageCallback>,
     environment: *mut c_void,
     logging_on: std::cell::Cell<bool>,
+    /// The texts last returned by fmi3GetString, kept until the next call of it (FMI 3.0:
+    /// the importer copies them before calling the FMU again).
+    returned: std::cell::RefCell<Vec<CString>>,
 }
 
 impl Handle {
@@ -172,6 +175,7 @@ pub extern "C" fn fmi3InstantiateCoSimulation(
             log: log_message,
             environment: instance_environment,
             logging_on: std::cell::Cell::new(logging_on),
+            returned: std::cell::RefCell::new(Vec::new()),
         });
         let ptr = Box::into_raw(handle) as *mut c_void;
         LIVE.lock().ok()?.push(ptr as usize);
@@ -309,52 +313,74 @@ fn set_as<T: Copy>(
     })
 }
 
-/// `fmi3GetFloat64`.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi3GetFloat64(i: *mut c_void, vr: *const u32, nvr: usize, v: *mut f64, nv: usize) -> i32 {
-    get_as(i, "fmi3GetFloat64", vr, nvr, v, nv, Access::Float64, |x| x)
+/// Exports the getter and the setter of one FMI type: `$get`/`$set` move values of C type
+/// `$t` through [`get_as`]/[`set_as`] with the access `$access`, converting with `$from`
+/// (the table's `f64` to `$t`) and `$to` (back).
+macro_rules! typed_access {
+    ($($get:ident, $set:ident, $t:ty, $access:expr, $from:expr, $to:expr, $what:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($get), "` (", $what, ").")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $get(i: *mut c_void, vr: *const u32, nvr: usize, v: *mut $t, nv: usize) -> i32 {
+            get_as(i, stringify!($get), vr, nvr, v, nv, $access, $from)
+        }
+
+        #[doc = concat!("`", stringify!($set), "` (", $what, ").")]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $set(i: *mut c_void, vr: *const u32, nvr: usize, v: *const $t, nv: usize) -> i32 {
+            set_as(i, stringify!($set), vr, nvr, v, nv, $access, $to)
+        }
+    )*};
 }
 
-/// `fmi3SetFloat64`.
+typed_access! {
+    fmi3GetFloat64, fmi3SetFloat64, f64, Access::Float64, |x| x, |x| x, "Float64 variables";
+    fmi3GetInt64, fmi3SetInt64, i64, Access::Int64, |x| x as i64, |x| x as f64, "Int64 and Enumeration variables";
+    fmi3GetBoolean, fmi3SetBoolean, bool, Access::Boolean, |x| x != 0.0, |x| f64::from(u8::from(x)), "Boolean variables";
+}
+
+/// `fmi3GetString`: the texts, valid until the next fmi3GetString on the instance.
 #[unsafe(no_mangle)]
-pub extern "C" fn fmi3SetFloat64(
+pub extern "C" fn fmi3GetString(
     i: *mut c_void,
     vr: *const u32,
     nvr: usize,
-    v: *const f64,
+    v: *mut *const c_char,
     nv: usize,
 ) -> i32 {
-    set_as(i, "fmi3SetFloat64", vr, nvr, v, nv, Access::Float64, |x| x)
+    call(i, "fmi3GetString", |h| {
+        let vrs = slice(vr, nvr)?;
+        let out = slice_mut(v, nv)?;
+        if vrs.len() != out.len() {
+            return Err(format!("nValues = {nv}: must equal nValueReferences = {nvr} (scalars)"));
+        }
+        let texts = h.instance.get_texts(vrs)?;
+        let mut returned = h.returned.try_borrow_mut().map_err(|_| "fmi3GetString: the instance is busy")?;
+        *returned =
+            texts.into_iter().map(|t| CString::new(t.replace('\0', " ")).unwrap_or_default()).collect();
+        for (o, t) in out.iter_mut().zip(returned.iter()) {
+            *o = t.as_ptr();
+        }
+        Ok(())
+    })
 }
 
-/// `fmi3GetInt64` (Int64 and Enumeration variables).
+/// `fmi3SetString` (a null string is refused).
 #[unsafe(no_mangle)]
-pub extern "C" fn fmi3GetInt64(i: *mut c_void, vr: *const u32, nvr: usize, v: *mut i64, nv: usize) -> i32 {
-    get_as(i, "fmi3GetInt64", vr, nvr, v, nv, Access::Int64, |x| x as i64)
-}
-
-/// `fmi3SetInt64` (Int64 and Enumeration variables).
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi3SetInt64(i: *mut c_void, vr: *const u32, nvr: usize, v: *const i64, nv: usize) -> i32 {
-    set_as(i, "fmi3SetInt64", vr, nvr, v, nv, Access::Int64, |x| x as f64)
-}
-
-/// `fmi3GetBoolean`.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi3GetBoolean(i: *mut c_void, vr: *const u32, nvr: usize, v: *mut bool, nv: usize) -> i32 {
-    get_as(i, "fmi3GetBoolean", vr, nvr, v, nv, Access::Boolean, |x| x != 0.0)
-}
-
-/// `fmi3SetBoolean`.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi3SetBoolean(
+pub extern "C" fn fmi3SetString(
     i: *mut c_void,
     vr: *const u32,
     nvr: usize,
-    v: *const bool,
+    v: *const *const c_char,
     nv: usize,
 ) -> i32 {
-    set_as(i, "fmi3SetBoolean", vr, nvr, v, nv, Access::Boolean, |x| f64::from(u8::from(x)))
+    call(i, "fmi3SetString", |h| {
+        let vrs = slice(vr, nvr)?;
+        let texts = slice(v, nv)?
+            .iter()
+            .map(|&p| string(p).ok_or_else(|| "a null string".to_string()))
+            .collect::<CallResult<Vec<String>>>()?;
+        h.instance.set_texts(vrs, &texts)
+    })
 }
 
 /// `fmi3InstantiateModelExchange`: not offered (null).
@@ -424,7 +450,6 @@ unsupported! {
     fmi3GetInt32(vr: Vrs, nvr: usize, v: PtrMut, nv: usize);
     fmi3GetUInt32(vr: Vrs, nvr: usize, v: PtrMut, nv: usize);
     fmi3GetUInt64(vr: Vrs, nvr: usize, v: PtrMut, nv: usize);
-    fmi3GetString(vr: Vrs, nvr: usize, v: PtrMut, nv: usize);
     fmi3GetBinary(vr: Vrs, nvr: usize, sizes: PtrMut, v: PtrMut, nv: usize);
     fmi3GetClock(vr: Vrs, nvr: usize, v: PtrMut);
     fmi3SetFloat32(vr: Vrs, nvr: usize, v: Ptr, nv: usize);
@@ -435,7 +460,6 @@ unsupported! {
     fmi3SetInt32(vr: Vrs, nvr: usize, v: Ptr, nv: usize);
     fmi3SetUInt32(vr: Vrs, nvr: usize, v: Ptr, nv: usize);
     fmi3SetUInt64(vr: Vrs, nvr: usize, v: Ptr, nv: usize);
-    fmi3SetString(vr: Vrs, nvr: usize, v: Ptr, nv: usize);
     fmi3SetBinary(vr: Vrs, nvr: usize, sizes: Ptr, v: Ptr, nv: usize);
     fmi3SetClock(vr: Vrs, nvr: usize, v: Ptr);
     fmi3GetNumberOfVariableDependencies(vr: u32, n: PtrMut);

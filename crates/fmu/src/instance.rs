@@ -33,6 +33,8 @@ pub enum Access {
     Int64,
     /// fmi3Get/SetBoolean.
     Boolean,
+    /// fmi3Get/SetString.
+    String,
 }
 
 /// An error to report to the importer: the message is logged, the status returned.
@@ -63,6 +65,9 @@ impl Instance {
     ) -> Self {
         let info = kind.info();
         let io = Rc::new(Io::new(&info.start_values(), callback, environment));
+        for (i, text) in info.start_texts().iter().enumerate() {
+            io.set_text(i, text);
+        }
         Self {
             name,
             kind,
@@ -103,6 +108,7 @@ impl Instance {
             (Kind::Float64, Access::Float64)
                 | (Kind::Int64 | Kind::Enumeration(_), Access::Int64)
                 | (Kind::Boolean, Access::Boolean)
+                | (Kind::String, Access::String)
         );
         if !ok {
             return Err(format!("valueReference = {vr} ({}): is {:?}, not {access:?}", v.name, v.kind));
@@ -149,39 +155,70 @@ impl Instance {
                 vrs.len()
             ));
         }
-        let mode = self.mode();
         for (&vr, &value) in vrs.iter().zip(values) {
-            let i = self.check_vr(vr, access)?;
-            let v = &self.info.variables[i];
-            let allowed = match (v.causality, v.variability) {
-                (Causality::Input, _) if self.in_step() => v.intermediate_update,
-                (Causality::Input, _) => {
-                    matches!(mode, Mode::Instantiated | Mode::Initialization | Mode::Step)
-                }
-                _ if self.in_step() => false,
-                (Causality::Parameter, Variability::Tunable) => {
-                    matches!(mode, Mode::Instantiated | Mode::Initialization | Mode::Step)
-                }
-                (Causality::Parameter | Causality::StructuralParameter, _) => {
-                    matches!(mode, Mode::Instantiated | Mode::Initialization)
-                }
-                _ => false,
-            };
-            if !allowed {
-                return Err(format!(
-                    "{} (valueReference {vr}): a {:?} {:?} variable cannot be set in {mode:?} mode{}",
-                    v.name,
-                    v.variability,
-                    v.causality,
-                    if self.in_step() { " inside an intermediate update" } else { "" }
-                ));
-            }
+            let i = self.settable(vr, access)?;
             if !value.is_finite() {
-                return Err(format!("{} = {value}: must be finite", v.name));
+                return Err(format!("{} = {value}: must be finite", self.info.variables[i].name));
             }
             self.io.set(i, value);
         }
         Ok(())
+    }
+
+    /// fmi3GetString: the texts of `vrs`.
+    pub fn get_texts(&self, vrs: &[u32]) -> CallResult<Vec<String>> {
+        if self.in_step() {
+            return Err("fmi3GetString: not allowed inside an intermediate update".into());
+        }
+        vrs.iter().map(|&vr| self.check_vr(vr, Access::String).map(|i| self.io.text(i))).collect()
+    }
+
+    /// fmi3SetString: sets `vrs` to `texts`, where the mode allows it (the text is read when
+    /// the model is built, at the end of initialisation, and refused there if invalid).
+    pub fn set_texts(&self, vrs: &[u32], texts: &[String]) -> CallResult {
+        if vrs.len() != texts.len() {
+            return Err(format!(
+                "nValues = {}: must equal nValueReferences = {} (scalars)",
+                texts.len(),
+                vrs.len()
+            ));
+        }
+        for (&vr, text) in vrs.iter().zip(texts) {
+            let i = self.settable(vr, Access::String)?;
+            self.io.set_text(i, text);
+        }
+        Ok(())
+    }
+
+    /// The index of `vr` when the mode allows the importer to set it with `access`.
+    fn settable(&self, vr: u32, access: Access) -> CallResult<usize> {
+        let mode = self.mode();
+        let i = self.check_vr(vr, access)?;
+        let v = &self.info.variables[i];
+        let allowed = match (v.causality, v.variability) {
+            (Causality::Input, _) if self.in_step() => v.intermediate_update,
+            (Causality::Input, _) => {
+                matches!(mode, Mode::Instantiated | Mode::Initialization | Mode::Step)
+            }
+            _ if self.in_step() => false,
+            (Causality::Parameter, Variability::Tunable) => {
+                matches!(mode, Mode::Instantiated | Mode::Initialization | Mode::Step)
+            }
+            (Causality::Parameter | Causality::StructuralParameter, _) => {
+                matches!(mode, Mode::Instantiated | Mode::Initialization)
+            }
+            _ => false,
+        };
+        if !allowed {
+            return Err(format!(
+                "{} (valueReference {vr}): a {:?} {:?} variable cannot be set in {mode:?} mode{}",
+                v.name,
+                v.variability,
+                v.causality,
+                if self.in_step() { " inside an intermediate update" } else { "" }
+            ));
+        }
+        Ok(i)
     }
 
     /// fmi3EnterInitializationMode.
@@ -254,6 +291,9 @@ impl Instance {
         *self.model.try_borrow_mut().map_err(|_| "fmi3Reset: the instance is busy".to_string())? = None;
         for (i, v) in self.info.start_values().into_iter().enumerate() {
             self.io.output(i, v);
+        }
+        for (i, text) in self.info.start_texts().iter().enumerate() {
+            self.io.set_text(i, text);
         }
         self.time.set(0.0);
         self.mode.set(Mode::Instantiated);
@@ -339,6 +379,36 @@ mod tests {
         let (k, _) = instance(ModelKind::Controller);
         k.enter_initialization(0.0).unwrap();
         assert!(k.exit_initialization().unwrap_err().contains("resourcePath"));
+    }
+
+    #[test]
+    fn the_faults_parameter_is_a_fixed_string_parsed_at_initialisation() {
+        let (i, info) = instance(ModelKind::QuarterCar);
+        let (faults, choice) = (vr(&info, "faults"), [vr(&info, "system"), vr(&info, "damper_controller")]);
+        assert_eq!(i.get_texts(&[faults]).unwrap(), vec![String::new()]);
+        assert!(i.set(&[faults], Access::Float64, &[1.0]).is_err(), "a String as Float64");
+        i.set(&choice, Access::Int64, &[2.0, 1.0]).unwrap(); // skyhook+cs
+        i.set_texts(&[faults], &["sws:stuck@0.5; wheel:nan@1".into()]).unwrap();
+        i.enter_initialization(0.0).unwrap();
+        let e = i.exit_initialization().unwrap_err();
+        assert!(e.contains("faults = wheel:nan@1") && e.contains("unknown target"), "{e}");
+        assert_eq!(i.mode(), Mode::Failed);
+        // A list that parses: the power is cut from 2.5 ms, flagged by `fail_safe`.
+        let (j, _) = instance(ModelKind::QuarterCar);
+        j.set(&choice, Access::Int64, &[2.0, 1.0]).unwrap();
+        j.set_texts(&[faults], &["power:loss@0.0025".into()]).unwrap();
+        j.enter_initialization(0.0).unwrap();
+        j.exit_initialization().unwrap();
+        assert!(j.set_texts(&[faults], &[String::new()]).is_err(), "fixed, in Step mode");
+        let mut flag = [0.0];
+        for k in 0..3 {
+            j.get(&[vr(&info, "fail_safe")], Access::Boolean, &mut flag).unwrap();
+            assert_eq!(flag[0], 0.0, "before the loss, at sample {k}");
+            j.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        j.get(&[vr(&info, "fail_safe")], Access::Boolean, &mut flag).unwrap();
+        assert_eq!(flag[0], 1.0);
+        assert_eq!(j.get_texts(&[faults]).unwrap(), vec!["power:loss@0.0025".to_string()]);
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! update, through which it sets inputs at the instants inside a communication step where
 //! the RK4 sub-steps evaluate them.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::ffi::c_void;
 
 /// `fmi3IntermediateUpdateCallback` (FMI 3.0, fmi3FunctionTypes.h).
@@ -22,6 +22,8 @@ pub type IntermediateUpdateCallback = unsafe extern "C" fn(
 #[derive(Debug)]
 pub struct Io {
     values: Vec<Cell<f64>>,
+    /// The text of each `String` variable by value reference (empty for the others).
+    texts: RefCell<Vec<String>>,
     generation: Cell<u64>,
     updated: Cell<bool>,
     in_step: Cell<bool>,
@@ -38,6 +40,7 @@ impl Io {
     ) -> Self {
         Self {
             values: start.iter().map(|&v| Cell::new(v)).collect(),
+            texts: RefCell::new(vec![String::new(); start.len()]),
             generation: Cell::new(0),
             updated: Cell::new(false),
             in_step: Cell::new(false),
@@ -66,6 +69,19 @@ impl Io {
             if self.in_step.get() {
                 self.updated.set(true);
             }
+        }
+    }
+
+    /// The text of `String` variable `vr` (empty for an unknown reference).
+    pub fn text(&self, vr: usize) -> String {
+        self.texts.borrow().get(vr).cloned().unwrap_or_default()
+    }
+
+    /// Sets the text of `String` variable `vr` (ignored for an unknown reference).
+    pub fn set_text(&self, vr: usize, text: &str) {
+        if let Some(t) = self.texts.borrow_mut().get_mut(vr) {
+            text.clone_into(t);
+            self.generation.set(self.generation.get().wrapping_add(1));
         }
     }
 

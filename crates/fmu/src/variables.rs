@@ -44,6 +44,8 @@ pub enum Kind {
     Boolean,
     /// `Enumeration` of the named type (`fmi3GetInt64`/`fmi3SetInt64`).
     Enumeration(&'static str),
+    /// `String` (`fmi3GetString`/`fmi3SetString`); its start is [`Variable::text`].
+    String,
 }
 
 /// One row of the table. Its value reference is its index in [`ModelInfo::variables`].
@@ -65,6 +67,8 @@ pub struct Variable {
     pub start: Option<f64>,
     /// An input the importer may set inside an intermediate update (at an RK4 stage).
     pub intermediate_update: bool,
+    /// The start text of a [`Kind::String`] variable.
+    pub text: Option<String>,
 }
 
 impl Variable {
@@ -84,6 +88,16 @@ impl Variable {
             unit,
             start: None,
             intermediate_update: false,
+            text: None,
+        }
+    }
+
+    /// A `String` parameter, fixed (set before initialisation only), starting at `start`.
+    pub fn string(name: &str, description: &str, start: &str) -> Self {
+        Self {
+            kind: Kind::String,
+            text: Some(start.to_string()),
+            ..Self::float(name, "", Causality::Parameter, description).variability(Variability::Fixed)
         }
     }
 
@@ -181,6 +195,11 @@ impl ModelInfo {
         self.variables.iter().map(|v| v.start.unwrap_or(0.0)).collect()
     }
 
+    /// The start texts by value reference (empty where none).
+    pub fn start_texts(&self) -> Vec<String> {
+        self.variables.iter().map(|v| v.text.clone().unwrap_or_default()).collect()
+    }
+
     /// The instantiation token: `{mrdamp-NAME-VERSION-HASH}`, the hash of the variable table's
     /// XML (so it changes whenever the table does).
     pub fn token(&self) -> String {
@@ -260,6 +279,7 @@ impl ModelInfo {
                 Kind::Int64 => ("Int64", String::new()),
                 Kind::Boolean => ("Boolean", String::new()),
                 Kind::Enumeration(t) => ("Enumeration", format!(" declaredType=\"{t}\"")),
+                Kind::String => ("String", String::new()),
             };
             let causality = match v.causality {
                 Causality::Independent => "independent",
@@ -298,9 +318,16 @@ impl ModelInfo {
                     Kind::Int64 | Kind::Enumeration(_) => {
                         let _ = write!(s, " start=\"{}\"", x as i64);
                     }
+                    Kind::String => {}
                 }
             }
-            s.push_str("/>\n");
+            match &v.text {
+                // FMI 3.0: a String's start is a child element.
+                Some(text) => {
+                    let _ = writeln!(s, ">\n      <Start value=\"{}\"/>\n    </{element}>", escape(text));
+                }
+                None => s.push_str("/>\n"),
+            }
         }
         s.push_str("  </ModelVariables>\n  <ModelStructure>\n");
         let outputs: Vec<usize> =

@@ -9,7 +9,12 @@
   with the inputs only at the communication points is also measured and printed, as what an
   importer without the intermediate update gets;
 - the controller FMU, stepped along the quarter-car FMU's own sensor signals, commands the
-  voltage the closed loop commanded.
+  voltage the closed loop commanded;
+- with faults (the `faults` parameter, `;`-separated, the grammar of `mrdamp simulate
+  --fault`): the quarter-car FMU matches `mrdamp simulate --fault` on the same steps within the
+  same bound, fail-safe flag included, the controller FMU commands what that faulty loop
+  commanded, and a fault text that does not parse fails initialisation with an FMI error
+  naming it.
 
 Paths: `CARGO_TARGET_DIR` (default `<repo>/target`) holds `fmu/*.fmu` and `debug/mrdamp`.
 """
@@ -159,9 +164,11 @@ def bump(t):
     return BUMP_A * (1.0 - math.cos(BUMP_W * (t - BUMP_T0)))
 
 
-def quarter_car(system, damper, stage_inputs):
+def quarter_car(system, damper, stage_inputs, faults=""):
     start = {"system": SYSTEMS.index(system) + 1, "damper_controller": DAMPERS.index(damper) + 1}
-    outputs = QC_SIGNALS + ["x_b", "xdot_b", "x_w", "xdot_w"]
+    if faults:
+        start["faults"] = faults
+    outputs = QC_SIGNALS + ["fail_safe", "x_b", "xdot_b", "x_w", "xdot_w"]
     return simulate("mrdamp-quarter-car", {"xr": bump}, BUMP_TIME, start, outputs,
                     stage_inputs={"xr": bump} if stage_inputs else None)
 
@@ -186,14 +193,74 @@ def test_quarter_car_fmu_matches_mrdamp_simulate_on_the_thesis_bump(suspension, 
     assert worst <= TOLERANCE
 
 
-@pytest.mark.parametrize("suspension", ["skyhook+cs", "groundhook+hsf", "hybrid+sfm", "skyhook+inverse-rnn"])
-def test_controller_fmu_commands_what_the_closed_loop_commanded(suspension):
-    """The controller FMU stepped along the quarter car's true signals (ideal sensors, as in
-    the loop) gives the loop's voltage at every sample (controllers without a reference model;
-    the sliding mode integrates one between samples, which sees the sensors only at the samples
-    here)."""
+# Two faults of `mrdamp simulate --fault`, on the bump (0.5 to 1.43 s): the coil's supply lost
+# from 0.7 to 0.8 s, and the stroke sensor stuck from 1.2 s (found frozen 20 samples later,
+# passive latched from then).
+FAULTS = "power:loss@0.7-0.8;sws:stuck@1.2"
+
+
+def fault_flags(faults):
+    return [arg for fault in faults.split(";") for arg in ("--fault", fault)]
+
+
+def test_quarter_car_fmu_with_faults_matches_mrdamp_simulate_fault(tmp_path):
+    suspension = "smc+cs"
+    out = tmp_path / "simulate.csv"
+    run_cli("simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", suspension, "--duration",
+            str(BUMP_TIME), "--dt", str(DT), *fault_flags(FAULTS), "--out", str(out))
+    cli = read_csv(out.read_text())
     system, damper = suspension.split("+")
-    loop = quarter_car(system, damper, stage_inputs=True)
+    fmu = quarter_car(system, damper, stage_inputs=True, faults=FAULTS)
+    assert np.allclose(fmu["time"], cli["t"], rtol=0, atol=1e-12)
+    worst = 0.0
+    for name in QC_SIGNALS:
+        e = relative_rms(fmu[name], cli[name])
+        print(f"quarter car {suspension} --fault {FAULTS}: {name} relative RMS {e:.3e}")
+        worst = max(worst, e)
+    assert worst <= TOLERANCE
+    flags = np.asarray(fmu["fail_safe"], float)
+    assert np.array_equal(flags, cli["fail_safe"])
+    # The faults reached the FMU: passive in the power-loss window and from the stuck sensor's
+    # detection on, controlled before and in between.
+    t, volts = fmu["time"], fmu["voltage"]
+    assert not flags[t < 0.7 - 1e-9].any() and volts[(t > 0.5) & (t < 0.7)].max() > 0.0
+    assert flags[(t >= 0.7 - 1e-9) & (t < 0.8 - 1e-9)].all()
+    assert not flags[(t >= 0.8) & (t < 1.2)].any() and volts[(t >= 0.8) & (t < 1.2)].max() > 0.0
+    assert flags[t >= 1.3].all() and not volts[t >= 1.3].any()
+
+
+def test_a_fault_text_that_does_not_parse_fails_initialisation_naming_it():
+    path = fmu_path("mrdamp-quarter-car")
+    md = read_model_description(path)
+    unzipdir = extract(path)
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    messages = []
+
+    def logger(env, status, category, message):
+        messages.append(message.decode())
+
+    fmu = instantiate_fmu(unzipdir, md, logger=logger)
+    try:
+        fmu.setString([vrs["faults"]], ["sws:stuck@1.2; wheel:nan@1"])
+        assert fmu.getString([vrs["faults"]]) == ["sws:stuck@1.2; wheel:nan@1"]
+        fmu.enterInitializationMode(startTime=0.0)
+        with pytest.raises(Exception):
+            fmu.exitInitializationMode()
+    finally:
+        fmu.freeInstance()
+    print(f"bad faults: {messages}")
+    assert any("faults = wheel:nan@1" in m and "unknown target" in m for m in messages), messages
+
+
+@pytest.mark.parametrize("suspension,faults", [("skyhook+cs", ""), ("groundhook+hsf", ""), ("hybrid+sfm", ""),
+                                               ("skyhook+inverse-rnn", ""), ("skyhook+cs", FAULTS)])
+def test_controller_fmu_commands_what_the_closed_loop_commanded(suspension, faults):
+    """The controller FMU stepped along the quarter car's true signals (ideal sensors, as in
+    the loop, or the same faults) gives the loop's voltage and fail-safe flag at every sample
+    (controllers without a reference model; the sliding mode integrates one between samples,
+    which sees the sensors only at the samples here)."""
+    system, damper = suspension.split("+")
+    loop = quarter_car(system, damper, stage_inputs=True, faults=faults)
     path = fmu_path("mrdamp-controller")
     md = read_model_description(path)
     unzipdir = extract(path)
@@ -205,15 +272,17 @@ def test_controller_fmu_commands_what_the_closed_loop_commanded(suspension):
         return [loop["x_b"][k], loop["xdot_b"][k], loop["body_acceleration"][k], loop["x_w"][k], loop["xdot_w"][k],
                 loop["sws"][k], loop["xdot_b"][k] - loop["xdot_w"][k], loop["damper_force"][k]]
 
-    voltage = []
+    voltage, flags = [], []
     try:
         fmu.setInt64([vrs["system"], vrs["damper_controller"]], [SYSTEMS.index(system) + 1, DAMPERS.index(damper) + 1])
+        fmu.setString([vrs["faults"]], [faults])
         fmu.enterInitializationMode(startTime=0.0)
         fmu.setFloat64([vrs[n] for n in inputs], sensed(0))
         fmu.exitInitializationMode()
         for k in range(len(loop["time"])):
             fmu.setFloat64([vrs[n] for n in inputs], sensed(k))
             voltage.append(fmu.getFloat64([vrs["voltage"]])[0])
+            flags.append(fmu.getBoolean([vrs["fail_safe"]])[0])
             fmu.doStep(currentCommunicationPoint=k * DT, communicationStepSize=DT)
         fmu.terminate()
     finally:
@@ -221,5 +290,7 @@ def test_controller_fmu_commands_what_the_closed_loop_commanded(suspension):
     voltage = np.array(voltage)
     assert np.all((voltage >= 0.0) & (voltage <= 10.0))
     e = relative_rms(voltage, loop["voltage"])
-    print(f"controller {suspension}: relative RMS of the voltage against the loop's {e:.3e}")
+    print(f"controller {suspension} faults '{faults}': relative RMS of the voltage against the loop's {e:.3e}")
     assert e <= TOLERANCE
+    assert np.array_equal(np.asarray(flags, float), np.asarray(loop["fail_safe"], float))
+    assert any(flags) == bool(faults)

@@ -7,15 +7,24 @@
 //! sensor inputs and reading `voltage` previews the command without advancing anything;
 //! `fmi3DoStep` from `t` commits the command at `t` (a recurrent network's history, a sensor
 //! sample) and integrates the system controller's reference model to `t + step`.
+//!
+//! The `faults` parameter puts the sensor inputs through the fault stage of `mrdamp simulate
+//! --fault` (faulty sensors, the fail-safe supervisor, the power cut): what a controller on an
+//! ECU would see and do with those faults.
 
 use std::path::Path;
 use std::rc::Rc;
 
-use mrdamp_core::{DamperController, DamperKinematics, Error, Observation, StateVector, SystemController};
-use mrdamp_scenario::{AnyDamperController, AnySystem, DamperKind, SystemKind};
+use mrdamp_core::{
+    DamperController, DamperKinematics, Error, Observation, Sensors, StateVector, SystemController,
+    VoltageCommand,
+};
+use mrdamp_scenario::{AnySystem, DamperKind, SystemKind};
 use mrdamp_sim::SimConfig;
+use mrdamp_sim::fault::{FaultySensors, SystemGuard};
 use mrdamp_sim::integrate::{Node, rk4};
 
+use super::setup::{Commander, Setup, faults_variable, setup};
 use super::{FmuModel, choice, vr_of};
 use crate::io::Io;
 use crate::variables::{Causality, Kind, ModelInfo, Variability, Variable};
@@ -35,8 +44,9 @@ const INPUTS: [(&str, &str, &str); 8] = [
 /// The controllers of the FMU and the system controller's continuous state.
 #[derive(Clone, Debug)]
 pub struct ControllerFmu {
-    system: AnySystem,
-    controller: AnyDamperController,
+    sensors: FaultySensors,
+    system: SystemGuard<AnySystem>,
+    controller: Commander,
     state: [f64; 2],
     substeps: usize,
     first_input: usize,
@@ -63,10 +73,10 @@ impl ControllerFmu {
         }
     }
 
-    fn write(&self, io: &Io, desired: f64, voltage: f64, fail_safe: bool) {
-        io.output(self.first_output, voltage);
+    fn write(&self, io: &Io, desired: f64, command: VoltageCommand) {
+        io.output(self.first_output, command.voltage);
         io.output(self.first_output + 1, desired);
-        io.output(self.first_output + 2, f64::from(u8::from(fail_safe)));
+        io.output(self.first_output + 2, f64::from(u8::from(command.fail_safe)));
     }
 
     /// The system controller's state (for the sliding mode, its reference model).
@@ -104,6 +114,7 @@ impl FmuModel for ControllerFmu {
             .variability(Variability::Fixed)
             .start(defaults.substeps as f64),
         );
+        variables.push(faults_variable());
         variables.push(Variable::float(
             "voltage",
             "V",
@@ -116,7 +127,8 @@ impl FmuModel for ControllerFmu {
                 "fail_safe",
                 "",
                 Causality::Output,
-                "true when a sensor value was bad and 0 V was used",
+                "true when the damper controller commanded passive (0 V): its own fail-safe on a bad \
+                 value, or with faults the supervisor's (latched from the sample of detection) or a power loss",
             )
             .kind(Kind::Boolean)
             .variability(Variability::Discrete),
@@ -137,43 +149,39 @@ impl FmuModel for ControllerFmu {
 
     fn initialize(io: &Rc<Io>, resources: Option<&Path>) -> Result<Self, Error> {
         let info = Self::info();
-        let dt = io.get(vr_of(&info, "dt"));
-        mrdamp_core::ensure_positive("dt", dt, "s")?;
-        let substeps = io.get(vr_of(&info, "substeps"));
-        if !(1.0..=10_000.0).contains(&substeps) {
-            return Err(Error::invalid("substeps", substeps, "must be within [1, 10000]"));
-        }
-        let suspension = choice::suspension(io, vr_of(&info, "system"), vr_of(&info, "damper_controller"))?;
-        let (system, controller) = choice::build(suspension, resources, dt)?;
+        let Setup { cfg, sensors, system, controller } = setup(io, &info, resources)?;
         let mut m = Self {
+            sensors,
             system,
             controller,
             state: [0.0; 2],
-            substeps: substeps as usize,
+            substeps: cfg.substeps,
             first_input: vr_of(&info, INPUTS[0].0),
             first_output: vr_of(&info, "voltage"),
             shown: None,
             steps: 0,
             time: 0.0,
         };
-        m.state = m.system.initial_state(&m.observation(io, 0.0));
+        // The reference model starts from what the first sample will sense (the stage itself
+        // is sampled at the first step, as the engine samples it once per sample).
+        m.state = m.system.initial_state(&m.sensors.clone().sample(&m.observation(io, 0.0)));
         m.update_outputs(io);
         Ok(m)
     }
 
     fn do_step(&mut self, io: &Io, time: f64, step: f64) -> Result<(), Error> {
         mrdamp_core::ensure_positive("communicationStepSize", step, "s")?;
-        let obs = self.observation(io, time);
+        let obs = self.sensors.sample(&self.observation(io, time));
         let desired = self.system.desired_force(&self.state, &obs);
         let command = self.controller.command(desired, &obs);
-        self.write(io, desired, command.voltage, command.fail_safe);
+        self.write(io, desired, command);
         if <AnySystem as SystemController>::State::LEN > 0 {
             let h = step / self.substeps as f64;
             for j in 0..self.substeps {
                 let t = time + j as f64 * h;
                 let at = |theta: f64| {
                     io.intermediate(t + theta);
-                    self.observation(io, t + theta)
+                    self.sensors.between_samples(&self.observation(io, t + theta))
                 };
                 let (start, middle, end) = (at(0.0), at(0.5 * h), at(h));
                 self.state = rk4(&self.state, h, |node, y| {
@@ -197,13 +205,14 @@ impl FmuModel for ControllerFmu {
         if self.shown == Some(key) {
             return;
         }
-        // A preview: the command the inputs now set would give, from copies of the controllers.
-        let obs = self.observation(io, self.time);
+        // A preview: the command the inputs now set would give, from copies of the sensor
+        // stage and the controllers.
+        let obs = self.sensors.clone().sample(&self.observation(io, self.time));
         let mut system = self.system.clone();
         let mut controller = self.controller.clone();
         let desired = system.desired_force(&self.state, &obs);
         let command = controller.command(desired, &obs);
-        self.write(io, desired, command.voltage, command.fail_safe);
+        self.write(io, desired, command);
         self.shown = Some(key);
     }
 }

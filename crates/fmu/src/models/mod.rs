@@ -4,6 +4,7 @@ mod choice;
 pub mod controller;
 pub mod damper;
 pub mod quarter_car;
+mod setup;
 
 use std::path::Path;
 use std::rc::Rc;

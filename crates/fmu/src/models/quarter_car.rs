@@ -2,17 +2,20 @@
 //! quarter car of eqs 6.1–6.3 with the Table 4.1 MR damper and the chosen controllers), the
 //! road `xr` an input. It runs the engine of `mrdamp-sim` sample by sample
 //! ([`mrdamp_sim::ClosedLoop::start`], `sample`, `advance`), so its samples are those of
-//! `mrdamp simulate` when the importer gives the road at every RK4 stage.
+//! `mrdamp simulate` when the importer gives the road at every RK4 stage. The `faults`
+//! parameter puts the loop through the fault stage of `mrdamp simulate --fault`.
 
 use std::path::Path;
 use std::rc::Rc;
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_core::{Error, Excitation, IdealSensors, PlantDynamics, PlantOutputs, Road, StateVector};
+use mrdamp_core::{Error, Excitation, PlantDynamics, PlantOutputs, Road, StateVector};
 use mrdamp_plants::{QuarterCar, QuarterCarParams};
-use mrdamp_scenario::{AnyDamperController, AnySystem, DamperKind, SystemKind};
+use mrdamp_scenario::{AnySystem, DamperKind, SystemKind};
+use mrdamp_sim::fault::{FaultySensors, SystemGuard};
 use mrdamp_sim::{ClosedLoop, LoopSample, RunningLoop, SimConfig};
 
+use super::setup::{Commander, Setup, faults_variable, setup};
 use super::{FmuModel, choice, vr_of};
 use crate::io::Io;
 use crate::variables::{Causality, Kind, ModelInfo, Variability, Variable};
@@ -36,13 +39,14 @@ impl Road for InputRoad {
     }
 }
 
-type Loop = ClosedLoop<QuarterCar, ModifiedBoucWen, InputRoad, AnySystem, AnyDamperController, IdealSensors>;
+type Loop =
+    ClosedLoop<QuarterCar, ModifiedBoucWen, InputRoad, SystemGuard<AnySystem>, Commander, FaultySensors>;
 
 /// The closed loop of the FMU, between samples.
 #[derive(Debug)]
 pub struct QuarterCarFmu {
     lp: Loop,
-    run: RunningLoop<QuarterCar, ModifiedBoucWen, AnySystem>,
+    run: RunningLoop<QuarterCar, ModifiedBoucWen, SystemGuard<AnySystem>>,
     sample: LoopSample,
     k: u64,
     cfg: SimConfig,
@@ -98,6 +102,7 @@ impl FmuModel for QuarterCarFmu {
                 .variability(Variability::Fixed)
                 .start(defaults.substeps as f64),
         );
+        variables.push(faults_variable());
         let units = ["m", "m/s2", "N", "m", "N"];
         let quarter = plant().ok();
         let names = quarter.as_ref().map_or(&[][..], |q| q.output_names());
@@ -126,7 +131,8 @@ impl FmuModel for QuarterCarFmu {
                 "fail_safe",
                 "",
                 Causality::Output,
-                "true when the damper controller fell back to 0 V",
+                "true when the damper controller commanded passive (0 V): its own fail-safe, or with \
+                 faults the supervisor's (latched from the sample of detection) or a power loss",
             )
             .kind(Kind::Boolean)
             .variability(Variability::Discrete),
@@ -145,7 +151,8 @@ impl FmuModel for QuarterCarFmu {
             identifier: "mrdamp_quarter_car",
             description:
                 "Quarter car (thesis eqs 6.1-6.3, Table 6.1) with the Table 4.1 MR damper, a system \
-                          and a damper controller chosen by structural parameters, ideal sensors; road xr \
+                          and a damper controller chosen by structural parameters, ideal sensors or the \
+                          faults of the faults parameter; road xr \
                           an input, given at every RK4 stage through the intermediate update when the \
                           importer provides it (else held over the step)"
                     .to_string(),
@@ -157,21 +164,13 @@ impl FmuModel for QuarterCarFmu {
 
     fn initialize(io: &Rc<Io>, resources: Option<&Path>) -> Result<Self, Error> {
         let info = Self::info();
-        let dt = io.get(vr_of(&info, "dt"));
-        let substeps = io.get(vr_of(&info, "substeps"));
-        if !(1.0..=10_000.0).contains(&substeps) {
-            return Err(Error::invalid("substeps", substeps, "must be within [1, 10000]"));
-        }
-        let cfg = SimConfig { dt, substeps: substeps as usize, duration: dt, ..SimConfig::default() };
-        cfg.validate()?;
-        let suspension = choice::suspension(io, vr_of(&info, "system"), vr_of(&info, "damper_controller"))?;
-        let (system, controller) = choice::build(suspension, resources, dt)?;
+        let Setup { cfg, sensors, system, controller } = setup(io, &info, resources)?;
         let road = InputRoad { io: Rc::clone(io), vr: vr_of(&info, "xr") };
         let mut lp = ClosedLoop {
             plant: plant()?,
             damper: ModifiedBoucWen::table_4_1(),
             road,
-            sensors: IdealSensors,
+            sensors,
             system,
             controller,
         };

@@ -66,9 +66,12 @@ fn bad_faults_exit_2_naming_the_flag_the_text_and_the_choices() {
 
 #[test]
 fn faults_on_a_plant_or_suspension_without_sensors_exit_2() {
-    for (plant, suspension, needle) in
-        [("quarter-car", "passive", "not passive"), ("half-car", "skyhook+cs", "not yet per corner")]
-    {
+    for (plant, suspension, needle) in [
+        ("quarter-car", "passive", "not passive"),
+        ("half-car", "skyhook+cs", "not yet per corner"),
+        ("full-car", "smc+cs", "not yet per corner"),
+        ("full-car", "modal-skyhook+cs", "no sensor stage"),
+    ] {
         let out = Command::new(BIN)
             .args(["simulate", "--plant", plant, "--road", "bump", "--duration", "0.5"])
             .args(["--suspension", suspension, "--fault", "sws:nan@0.1"])
@@ -77,5 +80,7 @@ fn faults_on_a_plant_or_suspension_without_sensors_exit_2() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{plant}: {err}");
         assert!(err.contains("--fault") && err.contains(needle), "{plant}: {err}");
+        assert_eq!(err.lines().count(), 1, "{plant}: {err}");
+        assert!(out.stdout.is_empty(), "{plant}: no half-written output");
     }
 }

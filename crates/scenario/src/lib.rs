@@ -25,7 +25,7 @@ use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutp
 use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
 use mrdamp_road::{AnyRoad, BaseMotion, RoadSpec};
 use mrdamp_signal::Metrics;
-use mrdamp_sim::fault::{Fault, FaultReport};
+use mrdamp_sim::fault::{Fault, FaultReport, MonitorSettings};
 use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
 use serde::{Deserialize, Serialize};
 
@@ -34,7 +34,7 @@ pub use controller_settings::{
     ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
 };
 pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with};
-pub use faulted::{FAULT_SEED, run_plant_faulted, run_plant_faulted_into};
+pub use faulted::{FAULT_SEED, FaultStage, Supervised, run_plant_faulted, run_plant_faulted_into};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
@@ -457,10 +457,15 @@ pub(crate) fn seat_base<D: Damper + Copy>(
 }
 
 fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
-    if !scenario.faults.is_empty() {
-        return faulted::run_faulted(scenario, mr, sinks);
-    }
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
+        if !scenario.faults.is_empty() {
+            return Err(Error::invalid(
+                "fault",
+                faulted::faults_text(&scenario.faults),
+                "apply to the quarter car and the seat only (not yet per corner of a car: \
+                 the half- and full-car engine has no sensor stage)",
+            ));
+        }
         return vehicle::run_car(scenario, mr, sinks);
     }
     if let s @ Suspension::ModalSkyhook(_) = scenario.suspension {
@@ -473,11 +478,14 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
     if let Some(source) = net.filter(|_| scenario.uses_network()) {
         source.load_at(sim.dt)?;
     }
-    let (smc, gains) = (&scenario.sliding_mode, &scenario.controllers);
+    let gains = &scenario.controllers;
     let reported = |names: &[&str]| {
         let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();
         if scenario.suspension.uses_mr_damper() {
             names.extend(["voltage", "desired_force"].map(String::from));
+        }
+        if !scenario.faults.is_empty() {
+            names.push("fail_safe".into());
         }
         names
     };
@@ -486,40 +494,54 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
             let (base, body) = seat_base(scenario, (quarter, road), mr, &mut *sinks.vehicle)?;
             let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
             let mut sum = sinks.summarise(reported(seat.output_names()), &["seat_acceleration"]);
-            run_plant_into(
-                seat,
-                base,
-                scenario.suspension,
-                gains.passive_damper(true),
-                mr,
-                Target::Seat,
-                smc,
-                gains,
-                net,
-                sim,
-                &mut sum,
-            )?;
-            Ok(summary_of(scenario, sum, Some(body), None))
+            let passive = gains.passive_damper(true);
+            let report = own_loop(scenario, seat, base, passive, mr, Target::Seat, &mut sum)?;
+            Ok(summary_of(scenario, sum, Some(body), report))
         }
         _ => {
             let comfort = &["body_acceleration", "seat_acceleration"];
             let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
-            run_plant_into(
-                quarter,
-                road,
-                scenario.suspension,
-                gains.passive_damper(false),
-                mr,
-                Target::Vehicle,
-                smc,
-                gains,
-                net,
-                sim,
-                &mut sum,
-            )?;
-            Ok(summary_of(scenario, sum, None, None))
+            let passive = gains.passive_damper(false);
+            let report = own_loop(scenario, quarter, road, passive, mr, Target::Vehicle, &mut sum)?;
+            Ok(summary_of(scenario, sum, None, report))
         }
     }
+}
+
+/// The plant's own loop with the scenario's suspension, every sample into `sink`: plain, or
+/// through the fault stage ([`run_plant_faulted_into`]) when the scenario has faults — the one
+/// difference between the two (the quarter car beneath a seat always runs fault-free).
+fn own_loop<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
+    scenario: &Scenario,
+    plant: P,
+    road: R,
+    passive: LinearViscous,
+    mr: D,
+    target: Target,
+    sink: &mut K,
+) -> Result<Option<FaultReport>, Error> {
+    let (suspension, smc, gains) = (scenario.suspension, &scenario.sliding_mode, &scenario.controllers);
+    let (net, sim) = (scenario.network.as_ref(), &scenario.sim);
+    if scenario.faults.is_empty() {
+        return run_plant_into(plant, road, suspension, passive, mr, target, smc, gains, net, sim, sink)
+            .map(|()| None);
+    }
+    let monitor = MonitorSettings::default();
+    let faults = &scenario.faults;
+    run_plant_faulted_into(
+        plant,
+        road,
+        suspension,
+        mr,
+        target,
+        (smc, gains),
+        net,
+        sim,
+        faults,
+        &monitor,
+        sink,
+    )
+    .map(Some)
 }
 
 /// The summary of a finished run: the metrics and comfort `sum` kept (the body's comfort from

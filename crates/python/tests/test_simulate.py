@@ -44,6 +44,17 @@ def test_scenario_and_metrics_equal_the_cli_json(kwargs, cli_json):
     assert json.dumps(got["scenario"], sort_keys=True) == json.dumps(expected["scenario"], sort_keys=True)
 
 
+def test_controller_params_reach_the_run_as_in_the_cli(cli_json, tmp_path):
+    gains = tmp_path / "gains.json"
+    gains.write_text('{ "skyhook": { "c_sky": 5000 }, "cs": { "g": 0.002 } }')
+    kwargs = dict(plant="quarter-car", road="bump", suspension="skyhook+cs", duration=1.0, controller_params=gains)
+    got = mrdamp.simulate(**kwargs, signals=False)
+    assert got == cli_json("simulate", *flags(kwargs))
+    assert got["scenario"]["controllers"]["skyhook"]["c_sky"] == 5000.0
+    preset = mrdamp.simulate(**{k: v for k, v in kwargs.items() if k != "controller_params"}, signals=False)
+    assert got["metrics"] != preset["metrics"]
+
+
 def test_signals_equal_the_cli_csv(cli, tmp_path):
     kwargs = dict(plant="quarter-car", road="random", suspension="skyhook+cs", duration=1.0)
     out = tmp_path / "run.csv"

@@ -284,31 +284,14 @@ pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
     network: Option<&NetworkSource>,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
-    let gains = ControllerSettings::default();
-    run_plant_from(plant, road, suspension, passive, mr, target, smc, &gains, network, sim)
-}
-
-/// [`run_plant_with`] with every other controller's settings from `gains` (a scenario's
-/// `controllers`).
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant_from<P: Plant + Copy, R: Road, D: Damper>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    passive: LinearViscous,
-    mr: D,
-    target: Target,
-    smc: &SlidingModeSettings,
-    gains: &ControllerSettings,
-    network: Option<&NetworkSource>,
-    sim: &SimConfig,
-) -> Result<Record, Error> {
     let mut record = Record::default();
-    run_plant_into(plant, road, suspension, passive, mr, target, smc, gains, network, sim, &mut record)?;
+    let gains = ControllerSettings::default();
+    run_plant_into(plant, road, suspension, passive, mr, target, smc, &gains, network, sim, &mut record)?;
     Ok(record)
 }
 
-/// [`run_plant_from`] with every sample pushed into `sink` as the run goes.
+/// [`run_plant_with`] with every other controller's settings from `gains` (a scenario's
+/// `controllers`) and every sample pushed into `sink` as the run goes.
 ///
 /// # Errors
 /// As [`run_plant_with`], and the sink's own.

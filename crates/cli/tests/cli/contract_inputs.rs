@@ -8,401 +8,133 @@ use crate::common::*;
 
 const SIM: &[&str] = &["simulate", "--plant", "quarter-car", "--road", "bump", "--duration", "0.1"];
 
-/// (arguments, what the error line must name).
-const CASES: &[(&[&str], &[&str])] = &[
+/// (arguments, split at spaces; what the error line must name).
+const CASES: &[(&str, &[&str])] = &[
     // simulate
-    (&["simulate", "--plant", "car", "--road", "bump", "--suspension", "passive"], &["--plant", "car"]),
+    ("simulate --plant car --road bump --suspension passive", &["--plant", "car"]),
+    ("simulate --plant quarter-car --road gravel --suspension passive", &["--road", "gravel"]),
+    ("simulate --plant quarter-car --road bump --suspension magic", &["--suspension", "magic"]),
+    ("simulate --plant quarter-car --road bump --suspension passive --duration -1", &["--duration"]),
+    ("simulate --plant quarter-car --road bump --suspension passive --duration nan", &["--duration"]),
+    ("simulate --plant quarter-car --road bump --suspension passive --dt 0", &["dt"]),
+    ("simulate --plant quarter-car --road bump --suspension passive --substeps 0", &["substeps"]),
+    ("simulate --plant quarter-car --road band-limited --suspension passive --speed 3", &["--speed"]),
+    ("simulate --plant quarter-car --road bump --suspension passive --base passive", &["--base"]),
+    ("simulate --plant quarter-car --road csv:missing.csv --suspension passive", &["missing.csv"]),
     (
-        &["simulate", "--plant", "quarter-car", "--road", "gravel", "--suspension", "passive"],
-        &["--road", "gravel"],
-    ),
-    (
-        &["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "magic"],
-        &["--suspension", "magic"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--duration",
-            "-1",
-        ],
-        &["--duration"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--duration",
-            "nan",
-        ],
-        &["--duration"],
-    ),
-    (
-        &["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "passive", "--dt", "0"],
-        &["dt"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--substeps",
-            "0",
-        ],
-        &["substeps"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "band-limited",
-            "--suspension",
-            "passive",
-            "--speed",
-            "3",
-        ],
-        &["--speed"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--base",
-            "passive",
-        ],
-        &["--base"],
-    ),
-    (
-        &["simulate", "--plant", "quarter-car", "--road", "csv:missing.csv", "--suspension", "passive"],
-        &["missing.csv"],
-    ),
-    (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--network",
-            "n.json",
-        ],
+        "simulate --plant quarter-car --road bump --suspension passive --network n.json",
         &["--network", "n.json"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--damper-params",
-            "p.json",
-        ],
+        "simulate --plant quarter-car --road bump --suspension passive --damper-params p.json",
         &["--damper-params", "p.json"],
     ),
     // nonsense sizes: a vehicle speed and a sample interval name their flag and range
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--speed",
-            "1e300",
-        ],
+        "simulate --plant quarter-car --road bump --suspension passive --speed 1e300",
         &["--speed", "1e300", "(0, 100] (m/s)"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "random",
-            "--suspension",
-            "passive",
-            "--speed",
-            "1e300",
-        ],
+        "simulate --plant quarter-car --road random --suspension passive --speed 1e300",
         &["--speed", "1e300", "(0, 100]"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "iso8608:C",
-            "--suspension",
-            "passive",
-            "--speed",
-            "1e300",
-        ],
+        "simulate --plant quarter-car --road iso8608:C --suspension passive --speed 1e300",
         &["--speed", "1e300", "(0, 100]"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "half-car",
-            "--road",
-            "band-limited",
-            "--suspension",
-            "passive",
-            "--speed",
-            "1e300",
-        ],
+        "simulate --plant half-car --road band-limited --suspension passive --speed 1e300",
         &["--speed", "1e300", "(0, 100]"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "passive",
-            "--dt",
-            "1e-300",
-        ],
+        "simulate --plant quarter-car --road bump --suspension passive --dt 1e-300",
         &["--dt", "1e-300", "[1e-6, 0.1]"],
     ),
     (
-        &[
-            "damper",
-            "--model",
-            "bingham",
-            "--amplitude",
-            "0.01",
-            "--frequency",
-            "1",
-            "--voltage",
-            "1",
-            "--dt",
-            "1e-300",
-        ],
+        "damper --model bingham --amplitude 0.01 --frequency 1 --voltage 1 --dt 1e-300",
         &["--dt", "1e-300", "[1e-6, 0.1]"],
     ),
     (
-        &[
-            "simulate",
-            "--plant",
-            "quarter-car",
-            "--road",
-            "bump",
-            "--suspension",
-            "skyhook+cs",
-            "--controller-params",
-            "gains.json",
-        ],
+        "simulate --plant quarter-car --road bump --suspension skyhook+cs --controller-params gains.json",
         &["--controller-params gains.json", "skyhook.c_sky = -1", ">= 0"],
     ),
     // readers: one policy (physical ranges, extra columns, time order), file, line and column named
     (
-        &["evaluate", "--params", "p.json", "--data", "volts.csv"],
+        "evaluate --params p.json --data volts.csv",
         &["volts.csv", "line 5", "`voltage`", "-50 V", "[-1, 12] V"],
     ),
+    ("evaluate --params p.json --data far.csv", &["far.csv", "line 7", "`x`", "1e300 m", "[-1, 1] m"]),
+    ("identify --model bingham --data extra.csv --out i.json", &["extra.csv", "line 9", "an extra column"]),
     (
-        &["evaluate", "--params", "p.json", "--data", "far.csv"],
-        &["far.csv", "line 7", "`x`", "1e300 m", "[-1, 1] m"],
-    ),
-    (
-        &["identify", "--model", "bingham", "--data", "extra.csv", "--out", "i.json"],
-        &["extra.csv", "line 9", "an extra column"],
-    ),
-    (
-        &["train", "--model", "direct-fnn", "--data", "order.csv", "--out", "n.json"],
+        "train --model direct-fnn --data order.csv --out n.json",
         &["order.csv", "line 12", "does not increase"],
     ),
     // damper
+    ("damper --model maxwell --amplitude 0.01 --frequency 1 --voltage 1", &["--model", "maxwell"]),
+    ("damper --model bingham --amplitude -0.01 --frequency 1 --voltage 1", &["amplitude"]),
+    ("damper --model bingham --amplitude 0.01 --frequency 0 --voltage 1", &["frequency"]),
     (
-        &["damper", "--model", "maxwell", "--amplitude", "0.01", "--frequency", "1", "--voltage", "1"],
-        &["--model", "maxwell"],
-    ),
-    (
-        &["damper", "--model", "bingham", "--amplitude", "-0.01", "--frequency", "1", "--voltage", "1"],
-        &["amplitude"],
-    ),
-    (
-        &["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "0", "--voltage", "1"],
-        &["frequency"],
-    ),
-    (
-        &["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "1e300", "--voltage", "1"],
+        "damper --model bingham --amplitude 0.01 --frequency 1e300 --voltage 1",
         &["--frequency", "1e300", "samples per period"],
     ),
+    ("damper --model bingham --amplitude 0.01 --frequency 1000 --voltage 1", &["--frequency", "1000"]),
+    ("damper --model bingham --amplitude 0.01 --frequency 1 --voltage 50", &["voltage", "50"]),
+    ("damper --model bingham --amplitude 0.01 --frequency 1 --voltage 1 --format xml", &["--format", "xml"]),
     (
-        &["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "1000", "--voltage", "1"],
-        &["--frequency", "1000"],
-    ),
-    (
-        &["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "1", "--voltage", "50"],
-        &["voltage", "50"],
-    ),
-    (
-        &[
-            "damper",
-            "--model",
-            "bingham",
-            "--amplitude",
-            "0.01",
-            "--frequency",
-            "1",
-            "--voltage",
-            "1",
-            "--format",
-            "xml",
-        ],
-        &["--format", "xml"],
-    ),
-    (
-        &["damper", "--params", "missing.json", "--amplitude", "0.01", "--frequency", "1", "--voltage", "1"],
+        "damper --params missing.json --amplitude 0.01 --frequency 1 --voltage 1",
         &["--params", "missing.json"],
     ),
     // identify / evaluate
+    ("identify --model bingham --data missing.csv --out p.json", &["--data", "missing.csv"]),
     (
-        &["identify", "--model", "bingham", "--data", "missing.csv", "--out", "p.json"],
-        &["--data", "missing.csv"],
-    ),
-    (
-        &[
-            "identify",
-            "--model",
-            "bingham",
-            "--data",
-            "rec.csv",
-            "--out",
-            "p.json",
-            "--population",
-            "1000000000",
-        ],
+        "identify --model bingham --data rec.csv --out p.json --population 1000000000",
         &["--population", "10000"],
     ),
     (
-        &[
-            "identify",
-            "--model",
-            "bingham",
-            "--data",
-            "rec.csv",
-            "--out",
-            "p.json",
-            "--generations",
-            "18446744073709551615",
-        ],
+        "identify --model bingham --data rec.csv --out p.json --generations 18446744073709551615",
         &["--generations", "100000"],
     ),
-    (
-        &["identify", "--model", "bingham", "--data", "rec.csv", "--out", "p.json", "--decimate", "0"],
-        &["--decimate"],
-    ),
-    (
-        &["identify", "--model", "bingham", "--data", "rec.csv", "--out", "p.json", "--columns", "t,x"],
-        &["--columns"],
-    ),
-    (
-        &[
-            "identify",
-            "--model",
-            "bingham",
-            "--data",
-            "rec.csv",
-            "--out",
-            "p.json",
-            "--columns",
-            "t,x,volts,force",
-        ],
-        &["volts"],
-    ),
-    (&["evaluate", "--params", "missing.json", "--data", "rec.csv"], &["--params"]),
-    (&["evaluate", "--params", "p.json", "--data", "rec.csv", "--columns", "a,b,c"], &["--columns"]),
+    ("identify --model bingham --data rec.csv --out p.json --decimate 0", &["--decimate"]),
+    ("identify --model bingham --data rec.csv --out p.json --columns t,x", &["--columns"]),
+    ("identify --model bingham --data rec.csv --out p.json --columns t,x,volts,force", &["volts"]),
+    ("evaluate --params missing.json --data rec.csv", &["--params"]),
+    ("evaluate --params p.json --data rec.csv --columns a,b,c", &["--columns"]),
     // train / validate
-    (
-        &["train", "--model", "direct-fnn", "--data", "missing.csv", "--out", "n.json"],
-        &["--data", "missing.csv"],
-    ),
-    (
-        &["train", "--model", "direct-fnn", "--data", "rec.csv", "--out", "n.json", "--iterations", "0"],
-        &["--iterations"],
-    ),
-    (
-        &["train", "--model", "direct-fnn", "--data", "rec.csv", "--out", "n.json", "--columns", ",,,"],
-        &["--columns"],
-    ),
-    (&["validate", "--network", "missing.json", "--set", "1"], &["--network", "missing.json"]),
-    (&["validate", "--network", "truncated.json", "--set", "1"], &["truncated.json"]),
+    ("train --model direct-fnn --data missing.csv --out n.json", &["--data", "missing.csv"]),
+    ("train --model direct-fnn --data rec.csv --out n.json --iterations 0", &["--iterations"]),
+    ("train --model direct-fnn --data rec.csv --out n.json --columns ,,,", &["--columns"]),
+    ("validate --network missing.json --set 1", &["--network", "missing.json"]),
+    ("validate --network truncated.json --set 1", &["truncated.json"]),
     // rig
-    (&["rig", "--record", "validation-9", "--out", "r.csv"], &["--record", "validation-9"]),
-    (&["rig", "--record", "validation-1", "--temperature", "500", "--out", "r.csv"], &["temperature", "500"]),
+    ("rig --record validation-9 --out r.csv", &["--record", "validation-9"]),
+    ("rig --record validation-1 --temperature 500 --out r.csv", &["temperature", "500"]),
     // track
-    (&["track", "--controller", "pid"], &["--controller", "pid"]),
-    (&["track", "--controller", "cs", "--duration", "0"], &["duration"]),
+    ("track --controller pid", &["--controller", "pid"]),
+    ("track --controller cs --duration 0", &["duration"]),
+    ("track --controller cs --duration 1 --network n.json", &["--network", "n.json", "applies only"]),
+    ("track --controller inverse-rnn --duration 0.5 --network missing.json", &["--network", "missing.json"]),
     (
-        &["track", "--controller", "cs", "--duration", "1", "--network", "n.json"],
-        &["--network", "n.json", "applies only"],
-    ),
-    (
-        &["track", "--controller", "inverse-rnn", "--duration", "0.5", "--network", "missing.json"],
-        &["--network", "missing.json"],
-    ),
-    (
-        &["track", "--controller", "inverse-rnn", "--duration", "0.5", "--network", "direct.json"],
+        "track --controller inverse-rnn --duration 0.5 --network direct.json",
         &["--network", "direct.json", "direct"],
     ),
     (
-        &["track", "--controller", "inverse-rnn", "--duration", "0.5", "--network", "nan.json"],
+        "track --controller inverse-rnn --duration 0.5 --network nan.json",
         &["--network", "nan.json", "not a valid network file"],
     ),
-    (
-        &["track", "--controller", "inverse-rnn", "--duration", "0.5", "--network", "slow.json"],
-        &["--network", "slow.json", "dt"],
-    ),
+    ("track --controller inverse-rnn --duration 0.5 --network slow.json", &["--network", "slow.json", "dt"]),
     // chebyshev
-    (&["chebyshev", "fit", "--set", "7", "--out", "c.json"], &["--set", "7"]),
-    (&["chebyshev", "fit", "--set", "1", "--terms", "0x5", "--out", "c.json"], &["--terms"]),
-    (&["chebyshev", "fit", "--set", "2", "--set2-amplitude", "1", "--out", "c.json"], &["--set2-amplitude"]),
+    ("chebyshev fit --set 7 --out c.json", &["--set", "7"]),
+    ("chebyshev fit --set 1 --terms 0x5 --out c.json", &["--terms"]),
+    ("chebyshev fit --set 2 --set2-amplitude 1 --out c.json", &["--set2-amplitude"]),
+    ("chebyshev fit --set dyke --data missing.csv --out c.json", &["--data", "missing.csv"]),
+    ("chebyshev validate --fit missing.json --set 1", &["--fit", "missing.json"]),
     (
-        &["chebyshev", "fit", "--set", "dyke", "--data", "missing.csv", "--out", "c.json"],
-        &["--data", "missing.csv"],
-    ),
-    (&["chebyshev", "validate", "--fit", "missing.json", "--set", "1"], &["--fit", "missing.json"]),
-    (
-        &["identify", "--model", "bingham", "--data", "rec.csv", "--out", "i.json", "--warmup", "1e9"],
+        "identify --model bingham --data rec.csv --out i.json --warmup 1e9",
         &["--warmup", "1000000000", "half of the fitted part"],
     ),
     // reproduce, away from a checkout
-    (&["reproduce", "--out", "rep"], &["--repository", "fixtures/networks/inverse-rnn.json"]),
-    (&["reproduce", "--out", "existing-file"], &["--out", "not a directory"]),
+    ("reproduce --out rep", &["--repository", "fixtures/networks/inverse-rnn.json"]),
+    ("reproduce --out existing-file", &["--out", "not a directory"]),
 ];
 
 /// The files the cases read, made in `dir`: a short record, bad networks, a file.
@@ -454,12 +186,12 @@ fn bad_input_exits_2_naming_the_flag_and_writes_nothing() {
     fixtures(dir);
     let before = listing(dir);
     for (args, needles) in CASES {
-        let out = run_in(dir, args);
+        let out = run_in(dir, &args.split(' ').collect::<Vec<_>>());
         assert_usage(&out, needles);
         assert_eq!(listing(dir), before, "{args:?} wrote something");
     }
     assert_no_temporaries(dir);
-    assert!(CASES.len() >= 45, "{} cases", CASES.len());
+    assert!(CASES.len() >= 60, "{} cases", CASES.len());
 }
 
 /// `--network` is honoured: a bad network is refused on simulate (not silently replaced by

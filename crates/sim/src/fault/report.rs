@@ -20,10 +20,20 @@ pub struct FaultOutcome {
     pub check: Option<Check>,
     /// The first sample at or after the detection commanded passive (0 V, flagged) (s).
     pub fallback_at: Option<f64>,
-    /// `detected_at − start` (s).
+    /// `detected_at − start` (s), rounded to the nanosecond (the
+    /// floating-point noise of the subtraction removed).
     pub detection_latency: Option<f64>,
-    /// `fallback_at − detected_at` (s): 0 when the fallback came on the sample of detection.
+    /// `fallback_at − detected_at` (s), to the nanosecond: 0 when the fallback came on the
+    /// sample of detection.
     pub fallback_latency: Option<f64>,
+}
+
+/// `later − earlier` (s) rounded to the nanosecond. Both are times of a run (sample times
+/// `k·dt`, or a fault's start as the user wrote it), so their difference carries the
+/// floating-point noise of each (1.02 − 1 = 0.020000000000000018); the sample interval is at
+/// least 1 µs, so a nanosecond keeps every meaningful digit.
+fn time_difference(later: f64, earlier: f64) -> f64 {
+    ((later - earlier) * 1e9).round() / 1e9
 }
 
 /// What a run with faults reports.
@@ -76,8 +86,8 @@ impl FaultReport {
                 sensor,
                 check,
                 fallback_at,
-                detection_latency: detected_at.map(|d| d - f.start),
-                fallback_latency: fallback_at.zip(detected_at).map(|(b, d)| b - d),
+                detection_latency: detected_at.map(|d| time_difference(d, f.start)),
+                fallback_latency: fallback_at.zip(detected_at).map(|(b, d)| time_difference(b, d)),
             });
         }
         let mut unattributed = Vec::new();
@@ -93,5 +103,19 @@ impl FaultReport {
             }
         }
         Self { faults: out, fallback_at: fallback, unattributed }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::time_difference;
+
+    #[test]
+    fn a_latency_carries_no_subtraction_noise() {
+        assert_eq!(1.02 - 1.0, 0.020000000000000018);
+        assert_eq!(time_difference(1.02, 1.0), 0.02);
+        assert_eq!(time_difference(0.6, 0.6), 0.0);
+        // Sub-microsecond differences survive (the finest sample interval is 1 µs).
+        assert_eq!(time_difference(1.000_001, 1.0), 1e-6);
     }
 }

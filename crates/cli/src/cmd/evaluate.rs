@@ -26,7 +26,8 @@ pub struct Args {
     /// (default `t,x,v,force`, where the voltage may also be `voltage`; `t,D,Y,F` with --units dyke).
     #[arg(long)]
     pub columns: Option<String>,
-    /// Keep every N-th sample after a centred N-point mean.
+    /// Keep every N-th sample after a centred N-point mean, N within [1, 100]; at least 100
+    /// samples must remain.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
     /// Seconds at the start excluded from the score.

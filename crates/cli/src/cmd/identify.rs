@@ -47,7 +47,8 @@ pub struct Args {
         )
     )]
     pub format: OutputFormat,
-    /// Keep every N-th sample after a centred N-point mean (e.g. 3 for the ≈ 3 kHz Dyke data).
+    /// Keep every N-th sample after a centred N-point mean (e.g. 3 for the ≈ 3 kHz Dyke data),
+    /// N within [1, 100]; at least 100 samples must remain.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
     /// Seconds at the start excluded from the residual (records that begin in motion).
@@ -90,6 +91,13 @@ const FLAGS: &[&str] = &["holdout", "warmup", "a-gauge", "population", "decimate
 /// The plot files `--plots` receives, in the order of `fit_plots`' fields.
 const PLOT_NAMES: [&str; 3] = ["force_time.svg", "force_displacement.svg", "force_velocity.svg"];
 
+/// Largest `--decimate` factor: beyond it the N-point mean filters away the damper's
+/// dynamics at any sampling rate a damper test uses (100 at 3 kHz leaves 30 Hz sampling).
+const MAX_DECIMATE: usize = 100;
+
+/// Fewest samples a decimated record may keep (a 0.1 s record at 1 kHz).
+const MIN_DECIMATED_SAMPLES: usize = 100;
+
 /// Reads `--data` in the given layout, with the columns of `--columns` (shared with `evaluate`).
 pub fn load_record(
     path: &Path,
@@ -98,8 +106,8 @@ pub fn load_record(
     decimate: usize,
     motion: Motion,
 ) -> Result<DamperRecord, CliError> {
-    if decimate == 0 {
-        return Err(CliError::usage("--decimate", 0, "must be >= 1"));
+    if !(1..=MAX_DECIMATE).contains(&decimate) {
+        return Err(CliError::usage("--decimate", decimate, format!("must be within [1, {MAX_DECIMATE}]")));
     }
     let map = match columns {
         None => ColumnMap::of(units),
@@ -113,6 +121,17 @@ pub fn load_record(
     let rec = parse_csv(&text, &path.display().to_string(), &map)
         .map_err(|e| CliError::from_core(e, FLAGS))?
         .decimate(decimate);
+    if decimate > 1 && rec.len() < MIN_DECIMATED_SAMPLES {
+        return Err(CliError::usage(
+            "--decimate",
+            decimate,
+            format!(
+                "leaves {} samples of {} (at least {MIN_DECIMATED_SAMPLES} must remain): use a smaller factor",
+                rec.len(),
+                path.display()
+            ),
+        ));
+    }
     Ok(match motion {
         Motion::Hermite => rec,
         Motion::Linear => DamperRecord::from_ramps(rec.dt, rec.t0, rec.x, rec.voltage, rec.force)

@@ -69,6 +69,12 @@ const CASES: &[(&str, &[&str])] = &[
         "train --model direct-fnn --data order.csv --out n.json",
         &["order.csv", "line 12", "does not increase"],
     ),
+    // decimation: a documented range, and enough samples left
+    (
+        "identify --model bingham --data rec.csv --out i.json --decimate 101",
+        &["--decimate", "101", "[1, 100]"],
+    ),
+    ("evaluate --params p.json --data rec.csv --decimate 50", &["--decimate", "50", "leaves 40 samples"]),
     // damper
     ("damper --model maxwell --amplitude 0.01 --frequency 1 --voltage 1", &["--model", "maxwell"]),
     ("damper --model bingham --amplitude -0.01 --frequency 1 --voltage 1", &["amplitude"]),

@@ -4,12 +4,11 @@ use std::collections::BTreeMap;
 
 use mrdamp_bouc_wen::{BinghamParams, BoucWenParams, MODEL_NAMES, ModifiedBoucWenParams, ParametricModel};
 use mrdamp_core::{Damper, Error, ensure_non_negative, ensure_positive};
-use mrdamp_records::DamperRecord;
-use mrdamp_signal::Metrics;
-use mrdamp_sim::SimConfig;
+use mrdamp_signal::{Metrics, RunningMetrics};
 pub use mrdamp_sim::Sine;
 use mrdamp_sim::integrate::stable_substeps;
-use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, drive};
+use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, drive_streamed};
+use mrdamp_sim::{SimConfig, Sink};
 use serde::{Deserialize, Serialize};
 
 /// The preset of a model by name: Table 4.1 for the modified Bouc-Wen model, derived from
@@ -36,48 +35,64 @@ pub struct DamperTest {
     pub sim: SimConfig,
 }
 
-/// Its outcome: the test, the force metrics, and the record (`x`, `xdot`, `force`, `voltage`).
+/// Its outcome: the test and the metrics (the time series went to the run's sink).
 #[derive(Clone, Debug, Serialize)]
 pub struct DamperTestResult {
     /// The resolved test.
     pub scenario: DamperTest,
     /// Metrics of `x`, `xdot` and `force`.
     pub metrics: BTreeMap<String, Metrics>,
-    /// The time series.
-    #[serde(skip)]
-    pub record: DamperRecord,
 }
+
+/// The columns a test pushes into its sink, after `t` (s): displacement (m), velocity (m/s),
+/// voltage (V), force (N) — the names of `mrdamp_records::Channel`.
+pub const COLUMNS: [&str; 4] = ["x", "xdot", "voltage", "force"];
 
 /// The most sub-steps one sample is cut into.
 const MAX_SUBSTEPS: usize = 10_000;
 
-/// Drives the damper along the sine ([`mrdamp_sim::prescribed::drive`]) from rest at
-/// `x(0)` with the coil unpowered, the voltage applied from `t = 0`; sub-steps by the
-/// stability rule at twice the peak speed, at least `test.sim.substeps`.
-fn run_with<D: Damper>(damper: D, test: &DamperTest) -> Result<DamperRecord, Error> {
+/// Runs the test: drives the damper along the sine ([`mrdamp_sim::prescribed::drive_streamed`])
+/// from rest at `x(0)` with the coil unpowered, the voltage applied from `t = 0`, sub-stepped
+/// by the stability rule at twice the peak speed (at least `test.sim.substeps`). Each sample
+/// goes to `rows` as it is computed (`t` and [`COLUMNS`]) and into the running metrics, so
+/// the memory does not grow with the duration. Amplitude ≥ 0 m, frequency > 0 Hz, voltage
+/// within [0, 10] V.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] for a parameter out of range, [`Error::Diverged`] when the
+/// model diverges, and the first error of `rows`.
+pub fn run(test: &DamperTest, rows: &mut dyn Sink) -> Result<DamperTestResult, Error> {
+    ensure_non_negative("amplitude", test.motion.amplitude, "m")?;
+    ensure_positive("frequency", test.motion.frequency, "Hz")?;
+    mrdamp_core::ensure_range("voltage", test.voltage, 0.0, 10.0, "V")?;
     test.sim.validate()?;
+    let damper = test.damper.damper()?;
     let dt = test.sim.dt;
     let n = test.sim.samples() + 1;
     let motion = Analytic { trajectory: test.motion, t0: 0.0, dt };
     let rate = damper.max_rate(2.0 * test.motion.peak_velocity() + 0.1);
     let substeps = stable_substeps(dt, rate, test.sim.substeps, MAX_SUBSTEPS);
     let settings = DriveSettings { t0: 0.0, dt, substeps, divergence_limit: test.sim.divergence_limit };
-    let voltage = vec![test.voltage; n];
+    let names: Vec<String> = std::iter::once("t").chain(COLUMNS).map(String::from).collect();
+    rows.begin(dt, &names, n)?;
+    let mut running = [RunningMetrics::default(); 3];
     let s0 = damper.rest_state(motion.sample(0).x, 0.0);
-    let force = drive(&damper, &motion, &voltage, settings, s0)?.force;
-    let (x, xdot) = (0..n).map(|k| motion.sample(k)).map(|q| (q.x, q.xdot)).unzip();
-    DamperRecord::new(dt, 0.0, x, Some(xdot), voltage, force)
-}
-
-/// Runs the test. Amplitude ≥ 0 m, frequency > 0 Hz, voltage within [0, 10] V.
-pub fn run(test: &DamperTest) -> Result<DamperTestResult, Error> {
-    ensure_non_negative("amplitude", test.motion.amplitude, "m")?;
-    ensure_positive("frequency", test.motion.frequency, "Hz")?;
-    mrdamp_core::ensure_range("voltage", test.voltage, 0.0, 10.0, "V")?;
-    let record = run_with(test.damper.damper()?, test)?;
-    let mut metrics = BTreeMap::new();
-    for (name, c) in [("x", &record.x), ("xdot", &record.xdot), ("force", &record.force)] {
-        metrics.insert(name.to_string(), Metrics::of(c));
-    }
-    Ok(DamperTestResult { scenario: test.clone(), metrics, record })
+    drive_streamed(
+        &damper,
+        &motion,
+        n,
+        |_| test.voltage,
+        settings,
+        s0,
+        |k, force| {
+            let q = motion.sample(k);
+            for (m, v) in running.iter_mut().zip([q.x, q.xdot, force]) {
+                m.push(v);
+            }
+            rows.push(&[k as f64 * dt, q.x, q.xdot, test.voltage, force])
+        },
+    )?;
+    let metrics =
+        ["x", "xdot", "force"].iter().zip(&running).map(|(n, m)| (n.to_string(), m.metrics())).collect();
+    Ok(DamperTestResult { scenario: test.clone(), metrics })
 }

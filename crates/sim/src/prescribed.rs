@@ -256,27 +256,79 @@ fn drive_with<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
     s0: D::State,
     substeps_of: impl Fn(usize) -> usize,
 ) -> Result<Driven<D::State>, Error> {
-    let DriveSettings { t0, dt, divergence_limit, .. } = settings;
-    mrdamp_core::ensure_positive("dt", dt, "s")?;
     if voltage.is_empty() {
         return Err(Error::invalid("voltage.len", 0, "must be >= 1 (samples)"));
     }
-    let n = voltage.len();
+    let mut force = Vec::with_capacity(voltage.len());
+    let state = drive_loop(
+        d,
+        motion,
+        voltage.len(),
+        |k| voltage[k],
+        settings,
+        s0,
+        substeps_of,
+        |_, f| {
+            force.push(f);
+            Ok(())
+        },
+    )?;
+    Ok(Driven { force, state })
+}
+
+/// [`drive`] over `n` samples with the voltage `voltage_of(k)` (V) held over interval `k`,
+/// handing each sample's force (N) to `each(k, force)` as it is computed instead of keeping
+/// them: the memory does not grow with `n`. Returns the state at the last sample.
+///
+/// # Errors
+/// As [`drive`] (`n` = 0 is refused like an empty `voltage`), and the first error of `each`.
+pub fn drive_streamed<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
+    d: &D,
+    motion: &M,
+    n: usize,
+    voltage_of: impl Fn(usize) -> f64,
+    settings: DriveSettings,
+    s0: D::State,
+    each: impl FnMut(usize, f64) -> Result<(), Error>,
+) -> Result<D::State, Error> {
+    if settings.substeps == 0 {
+        return Err(Error::invalid("substeps", 0, "must be >= 1"));
+    }
+    if n == 0 {
+        return Err(Error::invalid("voltage.len", 0, "must be >= 1 (samples)"));
+    }
+    drive_loop(d, motion, n, voltage_of, settings, s0, |_| settings.substeps, each)
+}
+
+/// The one loop of [`drive`] and [`drive_streamed`]: `n ≥ 1` samples.
+#[allow(clippy::too_many_arguments)]
+fn drive_loop<D: Damper + ?Sized, M: PrescribedMotion + ?Sized>(
+    d: &D,
+    motion: &M,
+    n: usize,
+    voltage_of: impl Fn(usize) -> f64,
+    settings: DriveSettings,
+    s0: D::State,
+    substeps_of: impl Fn(usize) -> usize,
+    mut each: impl FnMut(usize, f64) -> Result<(), Error>,
+) -> Result<D::State, Error> {
+    let DriveSettings { t0, dt, divergence_limit, .. } = settings;
+    mrdamp_core::ensure_positive("dt", dt, "s")?;
     let mut s = s0;
-    let mut force = Vec::with_capacity(n);
-    for (k, &u) in voltage.iter().enumerate() {
+    for k in 0..n {
+        let u = voltage_of(k);
         let f = d.force(&s, motion.sample(k), u);
         if !f.is_finite() {
             return Err(Error::Diverged { time: t0 + k as f64 * dt, state: "force".into(), value: f });
         }
-        force.push(f);
+        each(k, f)?;
         if k + 1 == n {
             break;
         }
         s = advance(d, &s, u, dt, substeps_of(k), |theta| motion.between(k, theta));
         check_state(d, &s, t0 + (k + 1) as f64 * dt, divergence_limit)?;
     }
-    Ok(Driven { force, state: s })
+    Ok(s)
 }
 
 /// [`drive`] along a record's own samples ([`Sampled::along`]) and voltage.
@@ -440,6 +492,48 @@ mod tests {
         assert!(local.force.iter().zip(&peak.force).all(|(a, b)| (a - b).abs() < 1e-9));
         assert!(drive_record_scheduled(&Lag, &rec, &schedule[1..], 1e6, [0.0]).is_err());
         assert!(drive_record_scheduled(&Lag, &rec, &vec![0; n - 1], 1e6, [0.0]).is_err());
+    }
+
+    #[test]
+    fn streamed_forces_are_drives_and_a_sink_error_stops_the_run() {
+        let dt = 1e-3;
+        let n = 300;
+        let motion =
+            Analytic { trajectory: |t: f64| (0.01 * (20.0 * t).sin(), 0.2 * (20.0 * t).cos()), t0: 0.0, dt };
+        let settings = DriveSettings { t0: 0.0, dt, substeps: 3, divergence_limit: 1e6 };
+        let voltage: Vec<f64> = (0..n).map(|k| 1.0 + (k % 7) as f64 * 0.1).collect();
+        let whole = drive(&Lag, &motion, &voltage, settings, [0.0]).unwrap();
+        let mut streamed = Vec::new();
+        let state = drive_streamed(
+            &Lag,
+            &motion,
+            n,
+            |k| voltage[k],
+            settings,
+            [0.0],
+            |k, f| {
+                assert_eq!(k, streamed.len());
+                streamed.push(f);
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert_eq!((streamed, state), (whole.force, whole.state));
+        let mut seen = 0;
+        let stop = drive_streamed(
+            &Lag,
+            &motion,
+            n,
+            |_| 1.0,
+            settings,
+            [0.0],
+            |k, _| {
+                seen += 1;
+                if k == 9 { Err(Error::data("sink", "full")) } else { Ok(()) }
+            },
+        );
+        assert!(matches!(stop, Err(Error::Data { .. })) && seen == 10);
+        assert!(drive_streamed(&Lag, &motion, 0, |_| 1.0, settings, [0.0], |_, _| Ok(())).is_err());
     }
 
     #[test]

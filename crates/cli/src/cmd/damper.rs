@@ -5,9 +5,7 @@ use std::io::Write;
 use clap::ValueEnum;
 use mrdamp_bouc_wen::MODEL_NAMES;
 use mrdamp_experiments::damper_test::{self, DamperTest, Sine};
-use mrdamp_records::Channel::{Displacement, Force, Time, Velocity, Voltage};
-use mrdamp_records::to_csv;
-use mrdamp_sim::SimConfig;
+use mrdamp_sim::{CsvRows, Discard, SimConfig};
 
 use crate::error::CliError;
 use crate::output::print_json;
@@ -15,7 +13,7 @@ use crate::output::print_json;
 /// What `damper` prints: the time series or its metrics.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum DamperOutput {
-    /// CSV on stdout: `t,x,xdot,voltage,force` (the one record writer, `mrdamp_records::to_csv`).
+    /// CSV on stdout: `t,x,xdot,voltage,force`, written as the run goes.
     Csv,
     /// One JSON object `{"scenario", "metrics"}`.
     Json,
@@ -91,7 +89,18 @@ pub fn run(a: Args) -> Result<(), CliError> {
         a.dt,
         a.substeps
     );
-    let result = damper_test::run(&test).map_err(|e| CliError::diverged_on(e, FLAGS, &inputs, &advice))?;
+    let diverged = |e| CliError::diverged_on(e, FLAGS, &inputs, &advice);
+    // CSV rows go to stdout as the run computes them; the metrics are running sums, so the
+    // memory does not grow with the duration.
+    if a.format == DamperOutput::Csv {
+        let mut csv = CsvRows::every_column(std::io::BufWriter::new(std::io::stdout().lock()), 1)
+            .map_err(|e| CliError::from_core(e, FLAGS))?;
+        let run = damper_test::run(&test, &mut csv);
+        run.map_err(|e| csv.take_io_error().map_or_else(|| diverged(e), CliError::from))?;
+        csv.into_inner().flush()?;
+        return Ok(());
+    }
+    let result = damper_test::run(&test, &mut Discard).map_err(diverged)?;
     match a.format {
         DamperOutput::Json => {
             print_json(&serde_json::json!({ "scenario": result.scenario, "metrics": result.metrics }))
@@ -118,11 +127,6 @@ pub fn run(a: Args) -> Result<(), CliError> {
             outln!("{t}");
             Ok(())
         }
-        DamperOutput::Csv => {
-            let text = to_csv(&result.record, &[Time, Displacement, Velocity, Voltage, Force])
-                .map_err(|e| CliError::from_core(e, FLAGS))?;
-            std::io::stdout().lock().write_all(text.as_bytes())?;
-            Ok(())
-        }
+        DamperOutput::Csv => Ok(()), // streamed above
     }
 }

@@ -83,7 +83,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let existing = results::Existing::read(&a.out, &lines)?;
     let pending: Vec<usize> = (0..runs.len()).filter(|i| !existing.kept.contains_key(i)).collect();
     let mut progress = Progress::new(runs.len(), existing.kept.len(), a.progress);
-    let one = |i: usize| results::line(&lines[i], mrdamp_scenario::run(&runs[i].scenario));
+    // Each run streams into nothing but its metrics: a sweep's memory does not grow with the
+    // runs' duration.
+    let one = |i: usize| {
+        results::line(&lines[i], mrdamp_scenario::run_streaming(&runs[i].scenario, &mut mrdamp_sim::Discard))
+    };
 
     // Runs missing before the last kept one (lines deleted): run them, then rewrite the file
     // whole (staged and renamed, so an interruption leaves the old file).

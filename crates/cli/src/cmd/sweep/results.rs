@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use mrdamp_core::Error;
-use mrdamp_scenario::{GridRun, ScenarioResult};
+use mrdamp_scenario::{GridRun, RunSummary};
 use serde_json::Value;
 
 use crate::error::CliError;
@@ -25,7 +25,7 @@ impl Prefix {
 }
 
 /// Run `prefix`'s whole line (with its newline): its metrics, or its error.
-pub fn line(prefix: &Prefix, outcome: Result<ScenarioResult, Error>) -> String {
+pub fn line(prefix: &Prefix, outcome: Result<RunSummary, Error>) -> String {
     let rest = match outcome {
         Ok(result) => serde_json::to_string(&result.metrics).map(|m| format!("\"metrics\":{m}")),
         Err(e) => serde_json::to_string(&e.to_string()).map(|m| format!("\"error\":{m}")),

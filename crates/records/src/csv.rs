@@ -5,6 +5,7 @@ use std::path::Path;
 
 use mrdamp_core::Error;
 
+use crate::quality::{TimeGap, find_gaps};
 use crate::record::{DamperRecord, differentiate};
 use crate::table::{CsvText, PhysicalRange};
 use crate::units::{ColumnMap, ColumnSpec};
@@ -216,13 +217,28 @@ pub fn parse_csv_resampled(
     map: &ColumnMap,
     dt: f64,
 ) -> Result<DamperRecord, Error> {
+    parse_csv_resampled_with_gaps(text, source, map, dt).map(|(rec, _)| rec)
+}
+
+/// [`parse_csv_resampled`], with the gaps of the time stamps ([`find_gaps`]) that the
+/// interpolation covered, on the resampled grid (for [`crate::DataQuality::with_gaps`]).
+///
+/// # Errors
+/// As [`parse_csv_resampled`].
+pub fn parse_csv_resampled_with_gaps(
+    text: &str,
+    source: &str,
+    map: &ColumnMap,
+    dt: f64,
+) -> Result<(DamperRecord, Vec<TimeGap>), Error> {
     let Table { t, channels, has_velocity, .. } = parse_table(text, source, map, false)?;
     let mut rec =
         DamperRecord::resample(&t, &channels, dt).map_err(|e| Error::data(source, e.to_string()))?;
     if !has_velocity {
         rec.xdot = differentiate(&rec.x, dt);
     }
-    Ok(rec)
+    let gaps = find_gaps(&t, dt, rec.len());
+    Ok((rec, gaps))
 }
 
 fn read_text(path: &Path) -> Result<String, Error> {
@@ -243,4 +259,17 @@ pub fn read_csv(path: &Path, map: &ColumnMap) -> Result<DamperRecord, Error> {
 /// [`Error::Data`] naming the file when it cannot be read or is malformed.
 pub fn read_csv_resampled(path: &Path, map: &ColumnMap, dt: f64) -> Result<DamperRecord, Error> {
     parse_csv_resampled(&read_text(path)?, &path.display().to_string(), map, dt)
+}
+
+/// Reads a record file and resamples it, with the gaps of its time stamps; see
+/// [`parse_csv_resampled_with_gaps`].
+///
+/// # Errors
+/// [`Error::Data`] naming the file when it cannot be read or is malformed.
+pub fn read_csv_resampled_with_gaps(
+    path: &Path,
+    map: &ColumnMap,
+    dt: f64,
+) -> Result<(DamperRecord, Vec<TimeGap>), Error> {
+    parse_csv_resampled_with_gaps(&read_text(path)?, &path.display().to_string(), map, dt)
 }

@@ -10,8 +10,13 @@ pub mod table;
 mod units;
 
 pub use columns::{SampledColumn, parse_column, parse_columns, read_column, read_columns};
-pub use csv::{Channel, parse_csv, parse_csv_resampled, read_csv, read_csv_resampled, to_csv};
-pub use quality::{DataQuality, Offset, QualityConfig, SaturatedInterval, assess};
+pub use csv::{
+    Channel, parse_csv, parse_csv_resampled, parse_csv_resampled_with_gaps, read_csv, read_csv_resampled,
+    read_csv_resampled_with_gaps, to_csv,
+};
+pub use quality::{
+    DataQuality, GAP_FACTOR, Offset, QualityConfig, SaturatedInterval, TimeGap, assess, find_gaps,
+};
 pub use record::{DamperRecord, Motion, VelocitySource, differentiate};
 pub use table::{CsvText, PhysicalRange};
 pub use units::{ColumnMap, ColumnSpec, Units};

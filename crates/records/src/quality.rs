@@ -2,8 +2,11 @@
 //!
 //! Real damper records have defects: a load cell or displacement transducer that runs out of
 //! range holds its extreme value (saturation), a transducer that was not zeroed adds an
-//! offset. [`assess`] finds them; [`DataQuality::scored`] is the mask that fitting and error
-//! figures use to leave saturated samples out (unless the user keeps them).
+//! offset, and a logger that drops samples leaves a hole in the time stamps (a gap) that a
+//! resampling reader interpolates over. [`assess`] finds saturation and offsets,
+//! [`find_gaps`] the gaps ([`DataQuality::with_gaps`] adds them); [`DataQuality::scored`] is
+//! the mask that fitting and error figures use to leave saturated samples out (unless the
+//! user keeps them) and the interpolated samples inside gaps (always: they were not measured).
 
 use serde::{Deserialize, Serialize};
 
@@ -55,6 +58,59 @@ pub struct Offset {
     pub rms_about_mean: f64,
 }
 
+/// A spacing of the time stamps counts as a gap when it exceeds this multiple of the
+/// record's median spacing. A logger's jitter stays well within 2× (the median is immune to a
+/// few long spacings); a dropped block of samples is a spacing of many periods. 5× marks a
+/// hole of at least 4 missing samples and leaves jitter alone.
+pub const GAP_FACTOR: f64 = 5.0;
+
+/// A hole in a record's time stamps, over which a resampling reader interpolated.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TimeGap {
+    /// The time stamp before the hole (s).
+    pub start: f64,
+    /// The time stamp after the hole (s).
+    pub end: f64,
+    /// `end − start` (s).
+    pub duration: f64,
+    /// Samples of the resampled record strictly inside the hole (interpolated, not measured).
+    pub samples: usize,
+    /// Index of the first of them in the resampled record (not serialised).
+    #[serde(skip)]
+    pub first: usize,
+}
+
+/// The gaps of the time stamps `t` (s, strictly increasing): every spacing larger than
+/// [`GAP_FACTOR`] × the median spacing, with the samples of the grid `t[0] + k·dt`,
+/// `k < len`, that fall strictly inside it (a grid point within 10⁻⁹·dt of a time stamp
+/// counts as measured).
+pub fn find_gaps(t: &[f64], dt: f64, len: usize) -> Vec<TimeGap> {
+    if t.len() < 3 || dt.is_nan() || dt <= 0.0 {
+        return Vec::new(); // one spacing is its own median
+    }
+    let mut spacings: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    let median = {
+        let mid = spacings.len() / 2;
+        *spacings.select_nth_unstable_by(mid, f64::total_cmp).1
+    };
+    spacings.clear();
+    let t0 = t[0];
+    t.windows(2)
+        .filter(|w| w[1] - w[0] > GAP_FACTOR * median)
+        .map(|w| {
+            let first = ((w[0] - t0) / dt + 1e-9).floor() as usize + 1;
+            let end = (((w[1] - t0) / dt - 1e-9).ceil().max(0.0) as usize).min(len);
+            TimeGap {
+                start: w[0],
+                end: w[1],
+                duration: w[1] - w[0],
+                samples: end.saturating_sub(first),
+                first: first.min(len),
+            }
+        })
+        .collect()
+}
+
 /// The defects found in a record: the `data_quality` object of the JSON outputs.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct DataQuality {
@@ -68,22 +124,53 @@ pub struct DataQuality {
     pub samples: usize,
     /// Whether the saturated samples were left out of fitting and error figures.
     pub saturated_excluded: bool,
+    /// Samples interpolated inside gaps of the time stamps (left out of fitting and error
+    /// figures whether or not saturated samples are kept).
+    #[serde(default)]
+    pub gap_samples: usize,
+    /// The gaps of the time stamps, in time order (empty for a uniformly sampled record).
+    #[serde(default)]
+    pub gaps: Vec<TimeGap>,
     /// Sample `k` is saturated (not serialised).
     #[serde(skip)]
     pub saturated_mask: Vec<bool>,
+    /// Sample `k` lies inside a gap (not serialised; empty when there are none).
+    #[serde(skip)]
+    pub gap_mask: Vec<bool>,
 }
 
 impl DataQuality {
     /// Which samples fitting and error figures score: all of them, or (when `exclude` and a
     /// channel saturated) all but the saturated ones. Records the choice in
     /// [`DataQuality::saturated_excluded`].
+    ///
+    /// Samples inside gaps ([`DataQuality::gap_samples`]) are never scored: they were
+    /// interpolated, not measured, so keeping saturated samples does not keep them.
     pub fn scored(&mut self, exclude: bool) -> Vec<bool> {
         self.saturated_excluded = exclude && self.saturated_samples > 0;
-        if self.saturated_excluded {
+        let mut scored = if self.saturated_excluded {
             self.saturated_mask.iter().map(|s| !s).collect()
         } else {
             vec![true; self.samples]
+        };
+        for (s, g) in scored.iter_mut().zip(&self.gap_mask) {
+            *s &= !g;
         }
+        scored
+    }
+
+    /// Adds the gaps of the time stamps (from [`find_gaps`], on the grid of this record).
+    #[must_use]
+    pub fn with_gaps(mut self, gaps: Vec<TimeGap>) -> Self {
+        let mut mask = vec![false; self.samples];
+        for g in &gaps {
+            let end = (g.first + g.samples).min(self.samples);
+            mask[g.first.min(end)..end].iter_mut().for_each(|m| *m = true);
+        }
+        self.gap_samples = mask.iter().filter(|&&m| m).count();
+        self.gap_mask = if self.gap_samples > 0 { mask } else { Vec::new() };
+        self.gaps = gaps;
+        self
     }
 
     /// One line per defect, for stderr (empty when the record is clean).
@@ -105,6 +192,20 @@ impl DataQuality {
                 } else {
                     "they are kept (--keep-saturated)"
                 }
+            ));
+        }
+        for g in &self.gaps {
+            out.push(format!(
+                "warning: the time stamps jump from {:.4} s to {:.4} s ({:.4} s, over {GAP_FACTOR}× the median \
+                 spacing): a gap, interpolated over by {} samples",
+                g.start, g.end, g.duration, g.samples
+            ));
+        }
+        if !self.gaps.is_empty() {
+            out.push(format!(
+                "warning: {} of {} samples lie in gaps of the time stamps; they are left out of fitting and \
+                 error figures (--keep-saturated does not keep them: they were not measured)",
+                self.gap_samples, self.samples
             ));
         }
         for o in &self.offsets {
@@ -237,5 +338,29 @@ mod tests {
         assert_eq!(q.offsets.len(), 1);
         assert_eq!(q.offsets[0].channel, "x");
         assert!((q.offsets[0].mean - 0.02).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_hole_in_the_time_stamps_is_a_gap_with_its_interpolated_samples() {
+        // 1 ms stamps with jitter of ±0.3 ms, then 20 ms missing after t = 0.1 s.
+        let mut t: Vec<f64> =
+            (0..=100).map(|k| k as f64 * 1e-3 + if k % 2 == 1 { 3e-4 } else { 0.0 }).collect();
+        t.extend((0..100).map(|k| 0.120 + k as f64 * 1e-3));
+        let len = ((t[t.len() - 1] - t[0]) / 1e-3 + 1e-9).floor() as usize + 1;
+        let gaps = find_gaps(&t, 1e-3, len);
+        assert_eq!(gaps.len(), 1, "{gaps:?}");
+        let g = &gaps[0];
+        assert_eq!((g.start, g.end), (0.1, 0.12));
+        assert!((g.duration - 0.02).abs() < 1e-12);
+        // Grid points 0.101 … 0.119 s lie strictly inside.
+        assert_eq!((g.first, g.samples), (101, 19));
+        let mut q = assess(&sine_record(len), &QualityConfig::default()).with_gaps(gaps);
+        assert_eq!(q.gap_samples, 19);
+        let scored = q.scored(false);
+        assert!(!scored[101] && !scored[119] && scored[100] && scored[120]);
+        assert_eq!(scored.iter().filter(|s| !**s).count(), 19);
+        assert!(q.warnings().iter().any(|w| w.contains("0.1000 s to 0.1200 s")), "{:?}", q.warnings());
+        // Jitter alone is no gap.
+        assert!(find_gaps(&t[..100], 1e-3, 100).is_empty());
     }
 }

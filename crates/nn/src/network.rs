@@ -33,6 +33,11 @@ pub struct Provenance {
     /// What wrote the file, e.g. `cargo xtask train-networks`.
     #[serde(default)]
     pub generated_by: String,
+    /// The defects of a measured training record (`mrdamp train`): saturated runs, gaps and
+    /// offsets, and whether saturated samples were left out of the error. Absent for the
+    /// virtual rig's records (and in files written before it existed, which still load).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub data_quality: Option<mrdamp_records::DataQuality>,
 }
 
 /// One training stage's settings and outcome.

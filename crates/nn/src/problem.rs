@@ -43,6 +43,18 @@ pub(crate) struct NormData {
     pub y: Vec<f64>,
     /// Fed-back "true" output of series-parallel mode (`y` plus optional injected noise).
     pub y_fb: Vec<f64>,
+    /// Which targets enter the error: the residual predicting `y[k]` counts only when
+    /// `scored[k]` (e.g. not a saturated sample). `None` scores every sample. The network
+    /// still runs through unscored samples (closed loop included); only their residuals, and
+    /// so their Jacobian rows, are left out of the SSE, `JᵀJ` and `Jᵀe`.
+    pub scored: Option<Vec<bool>>,
+}
+
+impl NormData {
+    /// Whether the target `y[k]` is scored.
+    pub fn is_scored(&self, k: usize) -> bool {
+        self.scored.as_ref().is_none_or(|s| s[k])
+    }
 }
 
 /// Teacher-forced (series-parallel) or closed-loop (parallel).
@@ -76,12 +88,23 @@ struct Work {
 }
 
 impl Problem<'_> {
+    /// Scored residuals of the training segments.
     pub fn n_train(&self) -> usize {
-        self.train.iter().map(|s| s.len).sum()
+        self.scored_in(&self.train)
     }
 
+    /// Scored residuals of the validation segments.
     pub fn n_val(&self) -> usize {
-        self.val.iter().map(|s| s.len).sum()
+        self.scored_in(&self.val)
+    }
+
+    fn scored_in(&self, segs: &[Segment]) -> usize {
+        match &self.data.scored {
+            None => segs.iter().map(|s| s.len).sum(),
+            Some(m) => {
+                segs.iter().map(|s| m[s.start + 1..=s.start + s.len].iter().filter(|&&k| k).count()).sum()
+            }
+        }
     }
 
     fn work(&self, mlp: &Mlp) -> Work {
@@ -187,7 +210,7 @@ impl Problem<'_> {
         sse
     }
 
-    /// Runs every segment, calling `f(e, row)` for each residual `e = y − ŷ` with its
+    /// Runs every segment, calling `f(e, row)` for each scored residual `e = y − ŷ` with its
     /// Jacobian row `dŷ/dw` (empty unless `jac`).
     fn for_each_residual(
         &self,
@@ -209,7 +232,10 @@ impl Problem<'_> {
                 let k = seg.start + j;
                 let yhat = mlp.forward(&w.p, &mut w.scratch);
                 let e = d.y[k + 1] - yhat;
-                if jac {
+                let scored = d.is_scored(k + 1);
+                // A closed-loop prediction's derivative feeds the later rows through the
+                // taps, so it is needed even when its own residual is not scored.
+                if jac && (scored || parallel) {
                     mlp.backward(&mut w.scratch, &mut w.gw, &mut w.gp);
                     row.copy_from_slice(&w.gw);
                     if parallel {
@@ -229,7 +255,9 @@ impl Problem<'_> {
                         w.ring[w.head * nw..(w.head + 1) * nw].copy_from_slice(&row);
                     }
                 }
-                f(e, &row);
+                if scored {
+                    f(e, &row);
+                }
                 // Advance the delay lines to sample k + 1.
                 if j + 1 < seg.len {
                     let k1 = k + 1;
@@ -297,7 +325,7 @@ mod tests {
         let e0: Vec<f64> = (0..n).map(|k| (0.13 * k as f64).sin()).collect();
         let x: Vec<f64> = (0..n).map(|k| (0.07 * k as f64).cos()).collect();
         let y: Vec<f64> = (0..n).map(|k| (0.05 * k as f64).sin() * 0.8).collect();
-        let data = NormData { y_fb: y.clone(), e0, x, y };
+        let data = NormData { y_fb: y.clone(), e0, x, y, scored: None };
         let segs = vec![Segment { start: 0, len: 50 }, Segment { start: 60, len: 59 }];
         let _ = mode;
         (mlp, data, segs)
@@ -342,6 +370,62 @@ mod tests {
         }
     }
 
+    /// A clipped (unscored) target changes neither the SSE nor `JᵀJ`, `Jᵀe` when it is
+    /// masked, in both modes, while it does when it is scored; and `Jᵀe` stays the gradient
+    /// of the masked SSE (the closed-loop derivatives run through the unscored samples).
+    #[test]
+    fn unscored_targets_do_not_enter_the_error_or_the_jacobian() {
+        for mode in [Mode::SeriesParallel, Mode::Parallel] {
+            let (mlp, data, segs) = setup(mode);
+            let mut mask = vec![true; data.y.len()];
+            mask[20..35].iter_mut().for_each(|m| *m = false); // targets of segment 0
+            let clip = |d: &NormData| {
+                let mut c = d.clone();
+                c.y[20..35].iter_mut().for_each(|y| *y = 0.8);
+                c
+            };
+            let masked = NormData { scored: Some(mask), ..data.clone() };
+            let problem = |d| Problem {
+                n_exo: 2,
+                n_out: 3,
+                data: d,
+                train: segs.clone(),
+                val: vec![],
+                mode,
+                threads: 1,
+            };
+            let nw = mlp.len();
+            let normal = |p: &Problem<'_>| {
+                let mut jtj = Mat::<f64>::zeros(nw, nw);
+                let mut jte = vec![0.0; nw];
+                let sse = p.normal_equations(&mlp, jtj.as_mut(), &mut jte);
+                (sse, jtj, jte)
+            };
+            let (masked_clipped, clipped) = (clip(&masked), clip(&data));
+            let (a, b) = (problem(&masked), problem(&masked_clipped));
+            assert_eq!(a.n_train(), problem(&data).n_train() - 15);
+            let (sa, ja, ea) = normal(&a);
+            let (sb, jb, eb) = normal(&b);
+            assert_eq!((sa.to_bits(), &ea), (sb.to_bits(), &eb), "{mode:?}");
+            assert!(ja == jb, "{mode:?}");
+            let (s_full, _, _) = normal(&problem(&data));
+            let (s_clip, _, _) = normal(&problem(&clipped));
+            assert!(s_full != s_clip && sa < s_full, "{mode:?}: the clipped targets count when scored");
+            let h = 1e-6;
+            for i in (0..nw).step_by(5) {
+                let (mut p, mut m) = (mlp.clone(), mlp.clone());
+                p.weights[i] += h;
+                m.weights[i] -= h;
+                let g = (a.sse(&p, &segs) - a.sse(&m, &segs)) / (2.0 * h);
+                assert!(
+                    (g + 2.0 * ea[i]).abs() < 1e-6 * (1.0 + g.abs()),
+                    "{mode:?} w[{i}]: {g} vs {}",
+                    -2.0 * ea[i]
+                );
+            }
+        }
+    }
+
     #[test]
     fn blocked_jtj_equals_dense() {
         let (mlp, _, _) = setup(Mode::Parallel);
@@ -352,6 +436,7 @@ mod tests {
             x: (0..n).map(|k| (0.02 * k as f64).cos()).collect(),
             y: (0..n).map(|k| (0.03 * k as f64).sin()).collect(),
             y_fb: (0..n).map(|k| (0.03 * k as f64).sin()).collect(),
+            scored: None,
         };
         let _ = data.e0.len();
         let segs = vec![Segment { start: 10, len: 700 }];

@@ -167,6 +167,30 @@ pub fn train_with_observer(
     cfg: &TrainConfig,
     observer: &mut dyn FnMut(&TrainProgress<'_>),
 ) -> Result<Narx, Error> {
+    train_scored(spec, record, None, data, cfg, observer)
+}
+
+/// [`train_with_observer`] with only the samples `k` where `scored[k]` in the error (all of
+/// them for `None`; `mrdamp train` leaves out saturated samples and gaps, see
+/// [`mrdamp_records::DataQuality::scored`]). In every stage, series-parallel and closed-loop,
+/// the residual predicting an unscored sample enters neither the Levenberg–Marquardt error
+/// nor its Jacobian, nor the early-stopping validation error, nor the training NRMSEs of the
+/// provenance; the network still runs through such samples (in closed loop on its own
+/// outputs). The mask is per sample, whatever the direction: a sample whose force is
+/// clipped is a bad target for a direct network and a bad input for an inverse one. The
+/// normalisation still uses every sample.
+///
+/// # Errors
+/// As [`train`], and when `scored` is not as long as the record or scores fewer samples than
+/// the record must have.
+pub fn train_scored(
+    spec: NarxSpec,
+    record: &DamperRecord,
+    scored: Option<&[bool]>,
+    data: &str,
+    cfg: &TrainConfig,
+    observer: &mut dyn FnMut(&TrainProgress<'_>),
+) -> Result<Narx, Error> {
     spec.validate()?;
     cfg.validate()?;
     record.validate()?;
@@ -181,6 +205,19 @@ pub fn train_with_observer(
     if record.len() < min_len {
         return Err(Error::invalid("record.len", record.len(), format!("must be >= {min_len} samples")));
     }
+    if let Some(m) = scored {
+        if m.len() != record.len() {
+            return Err(Error::invalid(
+                "scored.len",
+                m.len(),
+                format!("must equal record.len = {}", record.len()),
+            ));
+        }
+        let n = m.iter().filter(|&&s| s).count();
+        if n < min_len {
+            return Err(Error::invalid("scored samples", n, format!("must be >= {min_len} samples")));
+        }
+    }
     let (e0, x, y) = spec.direction.channels(record);
     let norm = Normalisation::fit(e0, x, y)?;
     let mut net = Narx::zeros(spec, norm)?;
@@ -192,6 +229,7 @@ pub fn train_with_observer(
         x: x.iter().map(|&v| norm.to_norm(1, v)).collect(),
         y_fb: yn.clone(),
         y: yn,
+        scored: scored.map(<[bool]>::to_vec),
     };
     let rnn = net.spec.feedback == Feedback::Parallel;
     if rnn && cfg.feedback_noise > 0.0 {
@@ -267,8 +305,8 @@ pub fn train_with_observer(
     let free = net.free_run(e0, x)?;
     let mut prov =
         Provenance { data: data.to_string(), seed: cfg.seed, iterations, stages, ..Provenance::default() };
-    prov.errors.insert("train_one_step_nrmse".into(), mrdamp_signal::nrmse(&one[1..], &y[1..])?);
-    prov.errors.insert("train_free_run_nrmse".into(), mrdamp_signal::nrmse(&free[1..], &y[1..])?);
+    prov.errors.insert("train_one_step_nrmse".into(), crate::prediction_nrmse_scored(&one, y, scored)?);
+    prov.errors.insert("train_free_run_nrmse".into(), crate::prediction_nrmse_scored(&free, y, scored)?);
     net.provenance = prov;
     Ok(net)
 }

@@ -176,6 +176,16 @@ pub struct Validation {
 /// # Errors
 /// When the record is invalid or its Δ differs from the network's.
 pub fn validate(net: &Narx, rec: &DamperRecord) -> Result<Validation> {
+    validate_scored(net, rec, None)
+}
+
+/// [`validate`] scoring only the samples `k` with `scored[k]` (all for `None`): the network
+/// runs through the whole record, and the NRMSEs and `samples` count the scored predictions
+/// (samples 1.. that are scored).
+///
+/// # Errors
+/// As [`validate`], and when `scored` is not as long as the record or scores fewer than 2.
+pub fn validate_scored(net: &Narx, rec: &DamperRecord, scored: Option<&[bool]>) -> Result<Validation> {
     rec.validate()?;
     if (rec.dt - net.spec.dt).abs() > 1e-9 * net.spec.dt {
         return Err(Error::invalid(
@@ -188,9 +198,9 @@ pub fn validate(net: &Narx, rec: &DamperRecord) -> Result<Validation> {
     let free = net.free_run(e0, x)?;
     let one = net.one_step(e0, x, y)?;
     Ok(Validation {
-        nrmse: mrdamp_nn::prediction_nrmse(&free, y)?,
-        one_step_nrmse: mrdamp_nn::prediction_nrmse(&one, y)?,
-        samples: rec.len() - 1,
+        nrmse: mrdamp_nn::prediction_nrmse_scored(&free, y, scored)?,
+        one_step_nrmse: mrdamp_nn::prediction_nrmse_scored(&one, y, scored)?,
+        samples: scored.map_or(rec.len() - 1, |s| s.iter().skip(1).filter(|&&s| s).count()),
         force_nrmse: None,
     })
 }

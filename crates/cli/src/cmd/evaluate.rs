@@ -4,9 +4,10 @@ use std::path::PathBuf;
 
 use mrdamp_bouc_wen::ParametricModel;
 
-use mrdamp_records::{Motion, Units};
+use mrdamp_records::Motion;
 
 use crate::cmd::identify::load_record;
+use crate::cmd::record_args::RecordArgs;
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json};
 
@@ -16,16 +17,9 @@ pub struct Args {
     /// A parameter file (`{"model", "parameters"}`, e.g. written by `mrdamp identify`).
     #[arg(long)]
     pub params: PathBuf,
-    /// The test record (CSV with a header row).
-    #[arg(long)]
-    pub data: PathBuf,
-    /// Column layout and units of `--data`.
-    #[arg(long, value_enum, default_value_t = Units::Si)]
-    pub units: Units,
-    /// Names of the time, displacement, voltage and force columns of `--data`, in that order
-    /// (default `t,x,v,force`, where the voltage may also be `voltage`; `t,D,Y,F` with --units dyke).
-    #[arg(long)]
-    pub columns: Option<String>,
+    /// The test record.
+    #[command(flatten)]
+    pub record: RecordArgs,
     /// Keep every N-th sample after a centred N-point mean.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
@@ -35,10 +29,6 @@ pub struct Args {
     /// Motion between samples.
     #[arg(long, value_enum, default_value_t = Motion::Hermite)]
     pub motion: Motion,
-    /// Score saturated samples too (runs of a channel's extreme value, see `data_quality` in
-    /// the output); by default they are left out of the NRMSE.
-    #[arg(long)]
-    pub keep_saturated: bool,
     /// Output format.
     #[arg(
         long,
@@ -59,8 +49,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         other => CliError::Usage(format!("--params {other}")),
     })?;
-    let rec = load_record(&a.data, a.units, a.columns.as_deref(), a.decimate, a.motion)?;
-    let score = mrdamp_identify::evaluate_scored(&model, &rec, a.warmup, a.keep_saturated)
+    let rec = load_record(&a.record, a.decimate, a.motion)?;
+    let score = mrdamp_identify::evaluate_scored(&model, &rec, a.warmup, a.record.keep_saturated)
         .map_err(|e| CliError::from_core(e, &["warmup"]))?;
     for warning in score.data_quality.warnings() {
         note!("{warning}");

@@ -1,14 +1,14 @@
 //! `mrdamp identify`: fit a parametric damper model to a test record.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use comfy_table::Table;
 use mrdamp_bouc_wen::{MODEL_NAMES, ParametricModel};
 use mrdamp_experiments::identification::{PublishedReplay, replay_on_split};
 use mrdamp_identify::{FitConfig, FitProgress, ModelKind, identify_with_observer};
-use mrdamp_records::{ColumnMap, DamperRecord, Motion, Units, parse_csv};
+use mrdamp_records::{DamperRecord, Motion, parse_csv};
 
-use super::train::parse_columns;
+use super::record_args::RecordArgs;
 use crate::error::CliError;
 use crate::output::{OutDir, OutFile, OutputFormat, Staging, print_json};
 
@@ -18,16 +18,9 @@ pub struct Args {
     /// The model to fit.
     #[arg(long, value_parser = MODEL_NAMES.to_vec())]
     pub model: String,
-    /// The test record (CSV with a header row).
-    #[arg(long)]
-    pub data: PathBuf,
-    /// Column layout and units of `--data`.
-    #[arg(long, value_enum, default_value_t = Units::Si)]
-    pub units: Units,
-    /// Names of the time, displacement, voltage and force columns of `--data`, in that order
-    /// (default `t,x,v,force`, where the voltage may also be `voltage`; `t,D,Y,F` with --units dyke).
-    #[arg(long)]
-    pub columns: Option<String>,
+    /// The test record.
+    #[command(flatten)]
+    pub record: RecordArgs,
     /// Fraction of the record, at its end, held out for validation, within [0, 1).
     #[arg(long, default_value_t = 0.2)]
     pub holdout: f64,
@@ -64,10 +57,6 @@ pub struct Args {
     /// Fit the exponent n too (default: held at 2).
     #[arg(long)]
     pub fit_n: bool,
-    /// Fit saturated samples too (runs of a channel's extreme value, see `data_quality` in the
-    /// output); by default they are left out of the fit and of the NRMSEs.
-    #[arg(long)]
-    pub keep_saturated: bool,
     /// Generations of the global search, within [1, 100000].
     #[arg(long, default_value_t = 100)]
     pub generations: usize,
@@ -90,24 +79,14 @@ const FLAGS: &[&str] = &["holdout", "warmup", "a-gauge", "population", "decimate
 /// The plot files `--plots` receives, in the order of `fit_plots`' fields.
 const PLOT_NAMES: [&str; 3] = ["force_time.svg", "force_displacement.svg", "force_velocity.svg"];
 
-/// Reads `--data` in the given layout, with the columns of `--columns` (shared with `evaluate`).
-pub fn load_record(
-    path: &Path,
-    units: Units,
-    columns: Option<&str>,
-    decimate: usize,
-    motion: Motion,
-) -> Result<DamperRecord, CliError> {
+/// Reads `--data` in the layout of `--units` and `--columns`, at its own uniform time base
+/// (shared with `evaluate`).
+pub fn load_record(record: &RecordArgs, decimate: usize, motion: Motion) -> Result<DamperRecord, CliError> {
     if decimate == 0 {
         return Err(CliError::usage("--decimate", 0, "must be >= 1"));
     }
-    let map = match columns {
-        None => ColumnMap::of(units),
-        Some(_) => {
-            let c = parse_columns(columns, units)?;
-            ColumnMap::with_names(units, [&c[0], &c[1], &c[2], &c[3]])
-        }
-    };
+    let map = record.column_map()?;
+    let path = &record.data;
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::usage("--data", path.display(), format!("cannot be read: {e}")))?;
     let rec = parse_csv(&text, &path.display().to_string(), &map)
@@ -147,7 +126,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             ParametricModel::load(p).map_err(|e| CliError::Usage(format!("--compare {}: {e}", p.display())))
         })
         .transpose()?;
-    let rec = load_record(&a.data, a.units, a.columns.as_deref(), a.decimate, a.motion)?;
+    let rec = load_record(&a.record, a.decimate, a.motion)?;
     let reference = match (&a.compare, reference) {
         (Some(path), Some(m)) => {
             let label = path.display().to_string();
@@ -163,7 +142,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     cfg.warmup = a.warmup;
     cfg.a_gauge = a.a_gauge;
     cfg.fit_n = a.fit_n;
-    cfg.keep_saturated = a.keep_saturated;
+    cfg.keep_saturated = a.record.keep_saturated;
     cfg.de.generations = a.generations;
     cfg.de.population = a.population;
     let mut progress = |p: &FitProgress<'_>| match p {
@@ -267,7 +246,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             outln!(
                 "{} fitted to {} ({} samples, dt = {} s)",
                 fit.model.name(),
-                a.data.display(),
+                a.record.data.display(),
                 rec.len(),
                 rec.dt
             );

@@ -11,6 +11,7 @@ pub mod damper;
 pub mod evaluate;
 pub mod identify;
 pub mod plot;
+pub mod record_args;
 pub mod reproduce;
 pub mod rig;
 pub mod road;

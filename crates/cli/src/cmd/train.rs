@@ -3,13 +3,12 @@
 use std::path::PathBuf;
 
 use mrdamp_experiments::networks::NetworksConfig;
-use mrdamp_experiments::networks::records::read_csv;
 use mrdamp_nn::{NarxSpec, NetworkKind};
-use mrdamp_records::{ColumnMap, Units};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use mrdamp_nn::TrainProgress;
 
+use super::record_args::RecordArgs;
 use crate::error::CliError;
 use crate::output::OutFile;
 
@@ -19,16 +18,9 @@ pub struct Args {
     /// Network kind.
     #[arg(long, value_enum)]
     pub model: NetworkKind,
-    /// Training record (CSV with a header row).
-    #[arg(long)]
-    pub data: PathBuf,
-    /// Names of the time, displacement, voltage and force columns, in that order
-    /// (default `t,x,v,force`, where the voltage may also be `voltage`; `t,D,Y,F` with --units dyke).
-    #[arg(long)]
-    pub columns: Option<String>,
-    /// Units of the CSV; the record is converted to SI and resampled to Δ = 1 ms.
-    #[arg(long, value_enum, default_value = "si")]
-    pub units: Units,
+    /// The training record; its `data_quality` goes into the network's provenance.
+    #[command(flatten)]
+    pub record: RecordArgs,
     /// Seed of the weight initialisation.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -43,33 +35,15 @@ pub struct Args {
 
 const FLAGS: &[&str] = &["model", "data", "columns", "units", "seed", "iterations", "out"];
 
-/// Parses `--columns`: four comma-separated non-empty names.
-pub fn parse_columns(s: Option<&str>, units: Units) -> Result<[String; 4], CliError> {
-    let Some(s) = s else {
-        return Ok(ColumnMap::of(units).required_names().map(String::from));
-    };
-    let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
-    match <[String; 4]>::try_from(parts) {
-        Ok(c) if c.iter().all(|p| !p.is_empty()) => Ok(c),
-        _ => {
-            Err(CliError::usage("--columns", s, "must be four comma-separated column names: time,x,v,force"))
-        }
-    }
-}
-
 /// Runs `mrdamp train`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let core = |e| CliError::from_core(e, FLAGS);
     let out = OutFile::check("--out", &a.out)?;
-    let units = a.units;
-    let cols = parse_columns(a.columns.as_deref(), units)?;
+    let cols = a.record.column_names()?;
     let kind = a.model;
     let spec = NarxSpec::thesis(kind);
-    if !a.data.is_file() {
-        return Err(CliError::usage("--data", a.data.display(), "must be a readable CSV file"));
-    }
-    let rec = read_csv(&a.data, [&cols[0], &cols[1], &cols[2], &cols[3]], units, spec.dt).map_err(core)?;
-    refuse_constant_columns(&a.data, &rec)?;
+    let (rec, quality, scored) = a.record.read_resampled(spec.dt, FLAGS)?;
+    refuse_constant_columns(&a.record.data, &rec)?;
     let base = NetworksConfig::standard(a.seed);
     let mut cfg = if kind.feedback() == mrdamp_nn::Feedback::Parallel { base.rnn } else { base.fnn };
     if let Some(n) = a.iterations {
@@ -79,20 +53,34 @@ pub fn run(a: Args) -> Result<(), CliError> {
         cfg.series_parallel_iterations = cfg.series_parallel_iterations.min(n);
         cfg.parallel_stages.iter_mut().for_each(|s| s.iterations = s.iterations.min(n));
     }
-    let data = format!("{} ({:?} units, columns {})", a.data.display(), a.units, cols.join(","));
+    let data =
+        format!("{} ({:?} units, columns {})", a.record.data.display(), a.record.units, cols.join(","));
     let mut bar = StageBar::default();
+    // A clean record trains exactly as without a mask (the same bytes as before).
+    let mask = scored.iter().any(|s| !s).then_some(&scored[..]);
     let mut net =
-        mrdamp_nn::train_with_observer(spec, &rec, &data, &cfg, &mut |p| bar.update(p)).map_err(core)?;
+        mrdamp_nn::train_scored(spec, &rec, mask, &data, &cfg, &mut |p| bar.update(p)).map_err(core)?;
     bar.finish();
     net.provenance.generated_by = format!("mrdamp train --model {}", kind.name());
+    let scored_samples = scored.iter().skip(1).filter(|s| **s).count();
+    let left_out = match (quality.saturated_excluded, quality.gap_samples > 0) {
+        (true, true) => " (saturated and gap samples left out)",
+        (true, false) => " (saturated samples left out)",
+        (false, true) => " (gap samples left out)",
+        (false, false) => "",
+    };
+    net.provenance.data_quality = Some(quality);
     let text = net.to_json().map_err(core)?;
     out.write(|w| w.write_all(text.as_bytes()))?;
     note!(
-        "{}: trained {} iterations; training-record NRMSE one-step {:.4}, free-run {:.4}",
+        "{}: trained {} iterations; training-record NRMSE one-step {:.4}, free-run {:.4} over {} of {} samples{}",
         a.out.display(),
         net.provenance.iterations,
         net.provenance.errors.get("train_one_step_nrmse").copied().unwrap_or(f64::NAN),
         net.provenance.errors.get("train_free_run_nrmse").copied().unwrap_or(f64::NAN),
+        scored_samples,
+        rec.len().saturating_sub(1),
+        left_out,
     );
     Ok(())
 }

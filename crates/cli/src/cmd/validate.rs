@@ -5,21 +5,21 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_experiments::networks::records::read_csv;
 use mrdamp_experiments::networks::{
-    NetworksConfig, ROOM_TEMPERATURE, Validation, damper_record, two_step, validate, validation_record,
+    NetworksConfig, ROOM_TEMPERATURE, Validation, damper_record, two_step, validate, validate_scored,
+    validation_record,
 };
 use mrdamp_nn::{Direction, Narx};
+use mrdamp_records::DataQuality;
 
-use mrdamp_records::Units;
-
-use super::train::parse_columns;
+use super::record_args::RecordArgs;
 use crate::error::CliError;
 use crate::output::{OutputFormat, print_json};
 
 /// The `--format json` help.
 const VALIDATE_JSON_HELP: &str = "`{\"nrmse\": f, \"one_step_nrmse\": f, \"samples\": n}` \
-     (+ `\"force_nrmse\"` for an inverse network on --set)";
+     (`samples`: the predictions scored; + `\"data_quality\"` on --data, `\"force_nrmse\"` for an \
+     inverse network on --set)";
 
 /// Arguments of `mrdamp validate`.
 #[derive(Debug, clap::Args)]
@@ -30,15 +30,9 @@ pub struct Args {
     /// Table 5.2 validation set (1, 2 or 3), recorded on the virtual rig.
     #[arg(long, required_unless_present = "data", conflicts_with = "data")]
     pub set: Option<u8>,
-    /// Any record (CSV with a header row) instead of a set.
-    #[arg(long)]
-    pub data: Option<PathBuf>,
-    /// Names of the time, displacement, voltage and force columns of --data.
-    #[arg(long, requires = "data")]
-    pub columns: Option<String>,
-    /// Units of --data.
-    #[arg(long, value_enum, default_value = "si")]
-    pub units: Units,
+    /// Any record instead of a set (`--data` and the flags of its columns).
+    #[command(flatten)]
+    pub record: Option<RecordArgs>,
     /// Rig surface temperature (°C) for --set, within [-40, 150].
     #[arg(long, default_value_t = ROOM_TEMPERATURE, allow_negative_numbers = true)]
     pub temperature: f64,
@@ -57,7 +51,21 @@ pub struct Args {
 
 const FLAGS: &[&str] = &["network", "set", "data", "columns", "units", "temperature", "seed", "format"];
 
+/// The JSON of `validate`: the errors, and the record's defects on `--data`.
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    #[serde(flatten)]
+    validation: &'a Validation,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    data_quality: Option<&'a DataQuality>,
+}
+
 /// Runs `mrdamp validate`.
+///
+/// On `--set` the record is the virtual rig's own simulation (no sensor defects by
+/// construction): it is not assessed and every sample is scored. On `--data` the record is
+/// assessed; saturated samples (unless `--keep-saturated`) and samples inside gaps of the time
+/// stamps are left out of the NRMSEs.
 pub fn run(a: Args) -> Result<(), CliError> {
     let core = |e| CliError::from_core(e, FLAGS);
     if !a.network.is_file() {
@@ -68,7 +76,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ));
     }
     let net = Narx::load(&a.network).map_err(core)?;
-    let result = if let Some(set) = a.set {
+    let (result, quality) = if let Some(set) = a.set {
         if !(1..=3).contains(&set) {
             return Err(CliError::usage("--set", set, "must be 1, 2 or 3 (Table 5.2)"));
         }
@@ -78,21 +86,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
         if net.spec.direction == Direction::Inverse {
             v.force_nrmse = Some(two_step(&cfg, &net, set, a.temperature).map_err(core)?.force_nrmse);
         }
-        v
-    } else if let Some(path) = &a.data {
-        let units = a.units;
-        let cols = parse_columns(a.columns.as_deref(), units)?;
-        if !path.is_file() {
-            return Err(CliError::usage("--data", path.display(), "must be a readable CSV file"));
-        }
-        let rec =
-            read_csv(path, [&cols[0], &cols[1], &cols[2], &cols[3]], units, net.spec.dt).map_err(core)?;
-        validate(&net, &rec).map_err(core)?
+        (v, None)
+    } else if let Some(record) = &a.record {
+        let (rec, quality, scored) = record.read_resampled(net.spec.dt, FLAGS)?;
+        (validate_scored(&net, &rec, Some(&scored)).map_err(core)?, Some(quality))
     } else {
         return Err(CliError::usage("--set", "none", "give --set 1|2|3 or --data FILE.csv"));
     };
     match a.format {
-        OutputFormat::Json => print_json(&result),
+        OutputFormat::Json => print_json(&Report { validation: &result, data_quality: quality.as_ref() }),
         OutputFormat::Table => print_table(&net, &result),
     }
 }
@@ -130,11 +132,15 @@ mod tests {
         let rec = rig.run(&mrdamp_rig::Program::validation(3, 1).unwrap()).unwrap();
         std::fs::write(&csv, mrdamp_rig::to_csv(&rec).unwrap()).unwrap();
         let out = dir.join("net.json");
+        let record = |columns: Option<&str>| RecordArgs {
+            data: csv.clone(),
+            units: mrdamp_records::Units::Si,
+            columns: columns.map(String::from),
+            keep_saturated: false,
+        };
         let args = |model| train::Args {
             model,
-            data: csv.clone(),
-            columns: None,
-            units: Units::Si,
+            record: record(None),
             seed: 3,
             iterations: Some(2),
             out: out.clone(),
@@ -142,20 +148,19 @@ mod tests {
         train::run(args(mrdamp_nn::NetworkKind::DirectFnn)).unwrap();
         let net = Narx::load(&out).unwrap();
         assert_eq!(net.provenance.seed, 3);
+        assert_eq!(net.provenance.data_quality.as_ref().unwrap().saturated_samples, 0);
         let v = |format| Args {
             network: out.clone(),
             set: None,
-            data: Some(csv.clone()),
-            columns: None,
-            units: Units::Si,
+            record: Some(record(None)),
             temperature: 20.0,
             seed: 1,
             format,
         };
         run(v(OutputFormat::Json)).unwrap();
-        run(Args { set: Some(4), data: None, ..v(OutputFormat::Table) }).unwrap_err();
+        run(Args { set: Some(4), record: None, ..v(OutputFormat::Table) }).unwrap_err();
         let bad = train::run(train::Args {
-            columns: Some("t,x".into()),
+            record: record(Some("t,x")),
             ..args(mrdamp_nn::NetworkKind::DirectRnn)
         });
         assert!(matches!(bad, Err(CliError::Usage(m)) if m.contains("--columns")));

@@ -23,6 +23,8 @@ const VALIDATE_JSON_HELP: &str = "`{\"nrmse\": f, \"one_step_nrmse\": f, \"sampl
 
 /// Arguments of `mrdamp validate`.
 #[derive(Debug, clap::Args)]
+// clap writes the flattened, optional record group's `--data` as required in the usage line.
+#[command(override_usage = "mrdamp validate [OPTIONS] --network <NETWORK> <--set <SET>|--data <DATA>>")]
 pub struct Args {
     /// Network file (JSON, as written by `mrdamp train` or `cargo xtask train-networks`).
     #[arg(long)]

@@ -94,11 +94,26 @@ struct Table {
     rate: Option<f64>,
 }
 
-/// Parses the header and rows; `uniform` asks that `t` be uniformly spaced (unless the map
-/// names a rate column present in the file). The policy is [`crate::table`]'s; each channel's
-/// values (in SI) must lie within its [`PhysicalRange`].
-fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Result<Table, Error> {
-    let mut csv = CsvText::new(text, source, &map.required_names().join(","))?;
+/// Where the channels of a [`ColumnMap`] are in a file's header.
+pub(crate) struct Layout {
+    /// The time column.
+    pub it: usize,
+    /// The velocity column, when the map names one and the file has it.
+    pub ixd: Option<usize>,
+    /// The temperature column, likewise.
+    pub itemp: Option<usize>,
+    /// The rate column (read on the first row only), likewise.
+    pub irate: Option<usize>,
+    /// The columns read on every row — index, factor to SI, physical range — in the order
+    /// t, x, (xdot), voltage, force, (temperature).
+    pub columns: Vec<(usize, f64, Option<PhysicalRange>)>,
+}
+
+/// The [`Layout`] of `map` in `csv`'s header.
+///
+/// # Errors
+/// [`Error::Data`] at the header for a required column it lacks.
+pub(crate) fn layout(csv: &CsvText<'_>, map: &ColumnMap) -> Result<Layout, Error> {
     let (it, ix, iv, iforce) = (
         csv.require(&map.time.names)?,
         csv.require(&map.displacement.names)?,
@@ -109,7 +124,7 @@ fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Resu
     let itemp = map.temperature.as_ref().and_then(|s| csv.column(&s.names));
     let irate = map.rate.as_ref().and_then(|r| csv.column(&[r]));
     let scale = |s: &Option<ColumnSpec>| s.as_ref().map_or(1.0, |s| s.scale);
-    let columns: Vec<(usize, f64, Option<PhysicalRange>)> = [
+    let columns = [
         (Some(it), map.time.scale, None),
         (Some(ix), map.displacement.scale, Some(PhysicalRange::DISPLACEMENT)),
         (ixd, scale(&map.velocity), Some(PhysicalRange::VELOCITY)),
@@ -120,6 +135,15 @@ fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Resu
     .into_iter()
     .filter_map(|(i, s, r)| i.map(|i| (i, s, r)))
     .collect();
+    Ok(Layout { it, ixd, itemp, irate, columns })
+}
+
+/// Parses the header and rows; `uniform` asks that `t` be uniformly spaced (unless the map
+/// names a rate column present in the file). The policy is [`crate::table`]'s; each channel's
+/// values (in SI) must lie within its [`PhysicalRange`].
+fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Result<Table, Error> {
+    let mut csv = CsvText::new(text, source, &map.required_names().join(","))?;
+    let Layout { it, ixd, itemp, irate, columns } = layout(&csv, map)?;
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
     let mut rate = None;
     let mut first_row = true;
@@ -158,15 +182,40 @@ pub(crate) fn check_time(t: &[f64], uniform: bool) -> Result<(), String> {
     if k == 0 {
         return Ok(());
     }
-    if t[k] <= t[k - 1] {
-        return Err(format!("{} does not increase from {}", t[k], t[k - 1]));
+    check_time_at([t[0], t[1]], t[k - 1], t[k], k, uniform)
+}
+
+/// [`check_time`] of sample `k ≥ 1` at `t` after `previous`, from the first two times
+/// `first` (what a reader that keeps no column needs).
+pub(crate) fn check_time_at(
+    first: [f64; 2],
+    previous: f64,
+    t: f64,
+    k: usize,
+    uniform: bool,
+) -> Result<(), String> {
+    if t <= previous {
+        return Err(format!("{t} does not increase from {previous}"));
     }
-    let dt = t[1] - t[0];
-    let expected = t[0] + k as f64 * dt;
-    if uniform && (t[k] - expected).abs() > 1e-3 * dt {
-        return Err(format!("{} breaks the uniform spacing {dt} s (expected {expected})", t[k]));
+    let dt = first[1] - first[0];
+    let expected = first[0] + k as f64 * dt;
+    if uniform && (t - expected).abs() > 1e-3 * dt {
+        return Err(format!("{t} breaks the uniform spacing {dt} s (expected {expected})"));
     }
     Ok(())
+}
+
+/// The sample interval (s) of `n ≥ 2` rows from `first` to `last` whose first spacing is
+/// `first_step`: `1/rate` when the file gives its rate, otherwise the mean spacing (the
+/// first spacing when the two agree to 10⁻⁹, so that `t_k = k·dt` reads back exactly).
+pub(crate) fn interval(rate: Option<f64>, first: f64, first_step: f64, last: f64, n: usize) -> f64 {
+    match rate {
+        Some(r) => 1.0 / r,
+        None => {
+            let mean = (last - first) / (n - 1) as f64;
+            if (first_step - mean).abs() <= 1e-9 * mean { first_step } else { mean }
+        }
+    }
 }
 
 /// Parses a record from CSV text in the layout `map`; `source` names it in errors.
@@ -187,14 +236,7 @@ pub(crate) fn check_time(t: &[f64], uniform: bool) -> Result<(), String> {
 pub fn parse_csv(text: &str, source: &str, map: &ColumnMap) -> Result<DamperRecord, Error> {
     let Table { t, channels, has_velocity, rate } = parse_table(text, source, map, true)?;
     let n = t.len();
-    let dt = match rate {
-        Some(r) => 1.0 / r,
-        None => {
-            let mean = (t[n - 1] - t[0]) / (n - 1) as f64;
-            let first = t[1] - t[0];
-            if (first - mean).abs() <= 1e-9 * mean { first } else { mean }
-        }
-    };
+    let dt = interval(rate, t[0], t[1] - t[0], t[n - 1], n);
     let xdot = has_velocity.then_some(channels.xdot);
     let rec = DamperRecord::new(dt, t[0], channels.x, xdot, channels.voltage, channels.force)
         .map_err(|e| Error::data(source, e.to_string()))?;

@@ -3,6 +3,7 @@
 
 mod columns;
 mod csv;
+mod csv_every;
 mod ops;
 mod quality;
 mod record;
@@ -11,7 +12,8 @@ mod units;
 
 pub use columns::{SampledColumn, parse_column, parse_columns, read_column, read_columns};
 pub use csv::{Channel, parse_csv, parse_csv_resampled, read_csv, read_csv_resampled, to_csv};
+pub use csv_every::{parse_csv_every, read_csv_every};
 pub use quality::{DataQuality, Offset, QualityConfig, SaturatedInterval, assess};
 pub use record::{DamperRecord, Motion, VelocitySource, differentiate};
-pub use table::{CsvText, PhysicalRange};
+pub use table::{CsvLines, CsvText, PhysicalRange};
 pub use units::{ColumnMap, ColumnSpec, Units};

@@ -76,6 +76,56 @@ pub struct Row<'a> {
     fields: Vec<&'a str>,
 }
 
+/// A line without its line end (`\r` of a CRLF), or `None` for a blank or `#` comment line.
+fn content(line: &str) -> Option<&str> {
+    let line = line.trim_end_matches('\r');
+    (!line.trim().is_empty() && !line.starts_with('#')).then_some(line)
+}
+
+/// The lines of a text read from `R` one at a time (a file far larger than memory): the
+/// same lines, numbers and skips as [`CsvText::new`] (a UTF-8 BOM dropped, CRLF and LF
+/// alike, blank and `#` comment lines skipped), each borrowed from one reused buffer.
+pub struct CsvLines<'s, R> {
+    reader: R,
+    source: &'s str,
+    buffer: String,
+    line: usize,
+}
+
+impl<'s, R: std::io::BufRead> CsvLines<'s, R> {
+    /// The lines of `reader`; `source` names it in errors.
+    pub fn new(reader: R, source: &'s str) -> Self {
+        Self { reader, source, buffer: String::new(), line: 0 }
+    }
+
+    /// The next line that is neither blank nor a comment, with its number (from 1).
+    ///
+    /// # Errors
+    /// [`Error::Data`] naming the source and the line when it cannot be read (an I/O error,
+    /// text that is not UTF-8).
+    pub fn next_line(&mut self) -> Result<Option<(usize, &str)>, Error> {
+        loop {
+            self.buffer.clear();
+            let read = self.reader.read_line(&mut self.buffer).map_err(|e| {
+                Error::data(self.source, format!("line {}: cannot read: {e}", self.line + 1))
+            })?;
+            if read == 0 {
+                return Ok(None);
+            }
+            self.line += 1;
+            if self.current().is_some() {
+                return Ok(self.current().map(|text| (self.line, text)));
+            }
+        }
+    }
+
+    /// The content of the line in the buffer (see [`content`]), the BOM dropped on line 1.
+    fn current(&self) -> Option<&str> {
+        let text = self.buffer.strip_suffix('\n').unwrap_or(&self.buffer);
+        content(if self.line == 1 { text.strip_prefix('\u{feff}').unwrap_or(text) } else { text })
+    }
+}
+
 /// Splits a line into trimmed, unquoted fields.
 fn fields(line: &str) -> Vec<&str> {
     line.split(',').map(|f| f.trim().trim_matches('"')).collect()
@@ -89,18 +139,31 @@ impl<'a> CsvText<'a> {
     /// [`Error::Data`] for a text with no header row.
     pub fn new(text: &'a str, source: &'a str, example: &str) -> Result<Self, Error> {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
-            .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-        let Some((header_line, header_text)) = lines.next() else {
+        let mut lines = text.lines().enumerate().filter_map(|(i, l)| content(l).map(|l| (i + 1, l)));
+        let mut csv = Self::with_header(lines.next(), source, example)?;
+        csv.lines = Box::new(lines);
+        Ok(csv)
+    }
+
+    /// A text read line by line elsewhere ([`CsvLines`]): its header (line and text, `None`
+    /// for a file with none), with no rows of its own; the caller hands each data line to
+    /// [`CsvText::row`].
+    ///
+    /// # Errors
+    /// [`Error::Data`] for a text with no header row.
+    pub fn with_header(
+        header: Option<(usize, &'a str)>,
+        source: &'a str,
+        example: &str,
+    ) -> Result<Self, Error> {
+        let Some((header_line, header_text)) = header else {
             return Err(Error::data(
                 source,
                 format!("empty file: expected a header row such as `{example}`"),
             ));
         };
-        Ok(Self { source, header: fields(header_text), header_line, header_text, lines: Box::new(lines) })
+        let lines = Box::new(std::iter::empty());
+        Ok(Self { source, header: fields(header_text), header_line, header_text, lines })
     }
 
     /// The index of the first of `names` in the header.
@@ -138,16 +201,25 @@ impl<'a> CsvText<'a> {
     /// [`Error::Data`] naming the line, for a row with more or fewer fields than the header.
     pub fn next_row(&mut self) -> Option<Result<Row<'a>, Error>> {
         let (line, text) = self.lines.next()?;
+        Some(self.row(line, text))
+    }
+
+    /// The data line `text` (line `line`, from 1) as a row, its field count checked against
+    /// the header's.
+    ///
+    /// # Errors
+    /// As [`CsvText::next_row`].
+    pub fn row<'t>(&self, line: usize, text: &'t str) -> Result<Row<'t>, Error> {
         let fields = fields(text);
         if fields.len() != self.header.len() {
             let (n, m) = (fields.len(), self.header.len());
             let what = if n > m { "an extra column" } else { "a missing column" };
-            return Some(Err(self.at(
+            return Err(self.at(
                 line,
                 format!("{n} fields, expected {m} ({what}; the header is `{}`)", shown(self.header_text)),
-            )));
+            ));
         }
-        Some(Ok(Row { line, fields }))
+        Ok(Row { line, fields })
     }
 
     /// The finite number in column `j` of `row`, within `range` when given.
@@ -184,7 +256,7 @@ impl<'a> CsvText<'a> {
     }
 
     /// The raw text of column `j` of `row`.
-    pub fn text<'r>(&self, row: &'r Row<'a>, j: usize) -> &'a str {
+    pub fn text<'t>(&self, row: &Row<'t>, j: usize) -> &'t str {
         row.fields[j]
     }
 }

@@ -431,7 +431,9 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
     })
 }
 
-/// The Dyke least-squares fit and its figures on both parts of the split.
+/// The Dyke least-squares fit and its figures on both parts of the split, saturated samples
+/// left out of both (the default of `mrdamp chebyshev fit` and `validate`; the shipped
+/// record has none).
 ///
 /// # Errors
 /// As [`fit_dyke`].
@@ -439,9 +441,10 @@ pub fn dyke_study(
     rec: &mrdamp_records::DamperRecord,
     cfg: &DykeChebyshevConfig,
 ) -> Result<DykeChebyshevResult> {
-    let f = fit_dyke(rec, cfg)?;
-    let train = FigureOfMerit::of(&f.train.force, &dyke::predict(&f.series, &f.train))?;
-    let validation = FigureOfMerit::of(&f.validation.force, &dyke::predict(&f.series, &f.validation))?;
+    let f = fit_dyke(rec, cfg, false)?;
+    let (train, _) = dyke::scored_merit(&f.train, &dyke::predict(&f.series, &f.train), false)?;
+    let (validation, _) =
+        dyke::scored_merit(&f.validation, &dyke::predict(&f.series, &f.validation), false)?;
     Ok(DykeChebyshevResult {
         config: cfg.clone(),
         train_samples: f.train.len(),

@@ -6,35 +6,47 @@ use std::path::Path;
 
 use mrdamp_chebyshev::{ChebyshevSeries, Range, fit_least_squares};
 use mrdamp_core::{Error, Result};
-use mrdamp_records::{ColumnMap, DamperRecord, Units, parse_csv};
+use mrdamp_records::{
+    ColumnMap, DamperRecord, DataQuality, QualityConfig, Units, assess, parse_csv_every, read_csv_every,
+};
 use serde::{Deserialize, Serialize};
+
+use super::FigureOfMerit;
 
 /// Parses the converted CSV text (`"t","A","D","Y","fs","V","F",` header; trailing comma on
 /// each row) with [`Units::Dyke`] into SI units, keeping every `decimate`-th row
-/// ([`DamperRecord::subsample`]).
+/// ([`DamperRecord::subsample`]); the rows are read one by one and only the kept ones held
+/// ([`parse_csv_every`]), every row checked.
 ///
 /// # Errors
 /// [`Error::Data`] naming the line for a missing column or an unparsable number, or fewer
 /// than 10 rows kept.
 pub fn parse_dyke(text: &str, source: &str, decimate: usize) -> Result<DamperRecord> {
-    if decimate == 0 {
-        return Err(Error::invalid("decimate", 0, "must be >= 1 (keep every n-th row)"));
-    }
-    let r = parse_csv(text, source, &ColumnMap::of(Units::Dyke))?.subsample(decimate);
-    if r.len() < 10 {
-        return Err(Error::data(source, format!("only {} data rows", r.len())));
-    }
-    Ok(r)
+    kept_rows(parse_csv_every(text.as_bytes(), source, &ColumnMap::of(Units::Dyke), check(decimate)?)?, source)
 }
 
-/// Reads and parses the file at `path`.
+/// Reads and parses the file at `path` as [`parse_dyke`] does, line by line: the memory
+/// grows with the decimated record, not with the file.
 ///
 /// # Errors
 /// [`Error::Data`] when the file cannot be read or parsed.
 pub fn read_dyke(path: &Path, decimate: usize) -> Result<DamperRecord> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
-    parse_dyke(&text, &name, decimate)
+    kept_rows(read_csv_every(path, &ColumnMap::of(Units::Dyke), check(decimate)?)?, &name)
+}
+
+fn check(decimate: usize) -> Result<usize> {
+    if decimate == 0 {
+        return Err(Error::invalid("decimate", 0, "must be >= 1 (keep every n-th row)"));
+    }
+    Ok(decimate)
+}
+
+fn kept_rows(r: DamperRecord, source: &str) -> Result<DamperRecord> {
+    if r.len() < 10 {
+        return Err(Error::data(source, format!("only {} data rows", r.len())));
+    }
+    Ok(r)
 }
 
 /// Settings of the Dyke least-squares fit.
@@ -66,14 +78,20 @@ pub struct DykeFit {
     pub train: DamperRecord,
     /// Validation part.
     pub validation: DamperRecord,
+    /// The training part's defects ([`assess`]); `saturated_excluded` tells whether its
+    /// saturated samples were left out of the least-squares rows.
+    pub data_quality: DataQuality,
 }
 
-/// Splits `rec` in time and fits the least-squares series on the first part.
+/// Splits `rec` in time and fits the least-squares series on the first part, leaving out
+/// the part's saturated samples ([`assess`] with [`QualityConfig::default`]) unless
+/// `keep_saturated`. The normalisation ranges span every training sample (a prediction
+/// stays within them on the samples left out, too).
 ///
 /// # Errors
 /// For a training fraction outside (0, 1), a split that leaves either part too small, or a
-/// failed fit.
-pub fn fit_dyke(rec: &DamperRecord, cfg: &DykeChebyshevConfig) -> Result<DykeFit> {
+/// failed fit (fewer rows left than coefficients).
+pub fn fit_dyke(rec: &DamperRecord, cfg: &DykeChebyshevConfig, keep_saturated: bool) -> Result<DykeFit> {
     if !(cfg.train_fraction > 0.0 && cfg.train_fraction < 1.0) {
         return Err(Error::invalid("train_fraction", cfg.train_fraction, "must be within (0, 1)"));
     }
@@ -90,10 +108,37 @@ pub fn fit_dyke(rec: &DamperRecord, cfg: &DykeChebyshevConfig) -> Result<DykeFit
             Range::new(name, lo - pad, hi + pad)
         })
         .collect::<Result<Vec<_>>>()?;
-    let points: Vec<f64> =
-        (0..train.len()).flat_map(|k| [train.x[k], train.xdot[k], train.voltage[k]]).collect();
-    let series = fit_least_squares(ranges, cfg.terms.clone(), &points, &train.force)?;
-    Ok(DykeFit { series, train, validation })
+    let mut data_quality = assess(&train, &QualityConfig::default());
+    let scored = data_quality.scored(!keep_saturated);
+    let rows: Vec<usize> = (0..train.len()).filter(|&k| scored[k]).collect();
+    let points: Vec<f64> = rows.iter().flat_map(|&k| [train.x[k], train.xdot[k], train.voltage[k]]).collect();
+    let force: Vec<f64> = rows.iter().map(|&k| train.force[k]).collect();
+    let series = fit_least_squares(ranges, cfg.terms.clone(), &points, &force)?;
+    Ok(DykeFit { series, train, validation, data_quality })
+}
+
+/// The figures of `predicted` against the force of `part` (a part of the split), leaving
+/// out the part's saturated samples ([`assess`] with [`QualityConfig::default`]) unless
+/// `keep_saturated`, and the part's defects.
+///
+/// # Errors
+/// When the lengths differ, every sample is saturated, or the force scored has zero RMS.
+pub fn scored_merit(
+    part: &DamperRecord,
+    predicted: &[f64],
+    keep_saturated: bool,
+) -> Result<(FigureOfMerit, DataQuality)> {
+    let mut data_quality = assess(part, &QualityConfig::default());
+    let scored = data_quality.scored(!keep_saturated);
+    let (reference, predicted): (Vec<f64>, Vec<f64>) = part
+        .force
+        .iter()
+        .zip(predicted)
+        .zip(&scored)
+        .filter(|(_, s)| **s)
+        .map(|((r, p), _)| (*r, *p))
+        .unzip();
+    Ok((FigureOfMerit::of(&reference, &predicted)?, data_quality))
 }
 
 /// The time split of `rec`: the first `train_fraction` of the samples, and the rest.

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use mrdamp_chebyshev::ChebyshevSeries;
 use mrdamp_core::{Error, Result};
+use mrdamp_records::DataQuality;
 use serde::{Deserialize, Serialize};
 
 use super::{Chapter4Config, DykeChebyshevConfig, StoredFit};
@@ -27,6 +28,10 @@ pub enum ChebyshevFitFile {
         data: PathBuf,
         /// Its settings.
         config: DykeChebyshevConfig,
+        /// The training part's defects, and whether its saturated samples were left out of
+        /// the fit (absent from fit files written before it was recorded).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        data_quality: Option<DataQuality>,
         /// The series (displacement m, velocity m/s, voltage V → N).
         series: ChebyshevSeries,
     },
@@ -49,5 +54,39 @@ impl ChebyshevFitFile {
     pub fn from_json(text: &str, source: &str) -> Result<Self> {
         serde_json::from_str(mrdamp_core::strip_bom(text))
             .map_err(|e| Error::data(source, format!("is not a chebyshev fit file: {e}")))
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dyke_fit_file_without_data_quality_still_parses() {
+        let series = mrdamp_chebyshev::fit_least_squares(
+            vec![mrdamp_chebyshev::Range::new("x", -1.0, 1.0).unwrap()],
+            vec![2],
+            &[-1.0, 0.0, 1.0],
+            &[1.0, 2.0, 3.0],
+        )
+        .unwrap();
+        let file = ChebyshevFitFile::Dyke {
+            data: "d.csv".into(),
+            config: DykeChebyshevConfig::default(),
+            data_quality: Some(DataQuality { samples: 3, ..DataQuality::default() }),
+            series,
+        };
+        let text = file.to_json().unwrap();
+        assert!(text.contains("\"data_quality\""));
+        assert_eq!(ChebyshevFitFile::from_json(&text, "f").unwrap(), file);
+        let mut old: serde_json::Value = serde_json::from_str(&text).unwrap();
+        old.as_object_mut().unwrap().remove("data_quality");
+        let ChebyshevFitFile::Dyke { data_quality, .. } =
+            ChebyshevFitFile::from_json(&old.to_string(), "f").unwrap()
+        else {
+            panic!("not a Dyke fit")
+        };
+        assert_eq!(data_quality, None);
     }
 }

@@ -65,6 +65,11 @@ pub struct FitArgs {
     /// (`fixtures/data/dyke-1996/ranran_50_converted.csv`), named `dyke-1996 (shipped)` in the fit.
     #[arg(long)]
     pub data: Option<PathBuf>,
+    /// Fit saturated samples too (`--set dyke`: runs of a channel's extreme value in the
+    /// training part, see `data_quality` in the fit); by default they are left out of the
+    /// least squares. Sets 1–3 come from the virtual rig or the model, without sensor defects.
+    #[arg(long)]
+    pub keep_saturated: bool,
     /// Output JSON file.
     #[arg(long)]
     pub out: PathBuf,
@@ -83,17 +88,31 @@ pub struct ValidateArgs {
     /// Write SVG figures (the surface and the validation loops) into this directory.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Score saturated samples too (a Dyke fit: runs of a channel's extreme value in the
+    /// validation split, see `data_quality` in the output); by default they are left out of
+    /// the figures. Sets 1–5 are simulated on the virtual rig or the model, without sensor
+    /// defects: their output has no `data_quality`.
+    #[arg(long)]
+    pub keep_saturated: bool,
     /// Output format.
     #[arg(
         long,
         default_value = "json",
         value_parser = OutputFormat::parser(
             "`{\"reference_rms\", \"predicted_rms\", \"rms_difference\", \"nrmse\"}` \
-             (N, N, fraction, fraction)",
+             (N, N, fraction, fraction), and `\"data_quality\": {…}` of the split for a Dyke fit",
             "A one-row table",
         )
     )]
     pub format: OutputFormat,
+}
+
+/// What `chebyshev validate` prints for a Dyke fit: the figures and the split's defects.
+#[derive(serde::Serialize)]
+struct DykeValidation {
+    #[serde(flatten)]
+    merit: FigureOfMerit,
+    data_quality: mrdamp_records::DataQuality,
 }
 
 /// Runs `mrdamp chebyshev`.
@@ -141,8 +160,11 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
         };
         let data = a.data.clone().unwrap_or_else(|| PathBuf::from(DYKE_1996));
         let rec = read_data(&data, None, config.decimate)?;
-        let f = chebyshev::fit_dyke(&rec, &config).map_err(core(&[]))?;
-        ChebyshevFitFile::Dyke { data, config, series: f.series }
+        let f = chebyshev::fit_dyke(&rec, &config, a.keep_saturated).map_err(core(&[]))?;
+        for warning in f.data_quality.warnings() {
+            note!("{warning} (training part)");
+        }
+        ChebyshevFitFile::Dyke { data, config, data_quality: Some(f.data_quality), series: f.series }
     } else {
         if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
             return Err(CliError::usage(
@@ -203,7 +225,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
     let file = ChebyshevFitFile::from_json(&text, "--fit").map_err(|e| {
         CliError::usage("--fit", a.fit.display(), e.to_string().trim_start_matches("--fit: "))
     })?;
-    let (merit, trace, title, surfaces) = match &file {
+    let (merit, trace, title, surfaces, data_quality) = match &file {
         ChebyshevFitFile::Surface { config, fit } => {
             if a.set == "dyke" {
                 return Err(CliError::usage("--set", "dyke", "a Table 4.2 surface validates on sets 1-5"));
@@ -227,9 +249,9 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
             let (m, tr) = chebyshev::validate(fit, &program, &config.acquisition).map_err(core(&["set"]))?;
             let title =
                 format!("{} fit of set {}, validation set {set}", fit.spec.source.name(), fit.spec.set());
-            (m, tr, title, Some(fit))
+            (m, tr, title, Some(fit), None)
         }
-        ChebyshevFitFile::Dyke { data, config, series } => {
+        ChebyshevFitFile::Dyke { data, config, series, .. } => {
             if a.set != "dyke" {
                 return Err(CliError::usage(
                     "--set",
@@ -240,7 +262,11 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
             let rec = read_data(data, Some(&a.fit), config.decimate)?;
             let (_, val) = chebyshev::split_dyke(&rec, config).map_err(core(&[]))?;
             let predicted = chebyshev::dyke::predict(series, &val);
-            let m = FigureOfMerit::of(&val.force, &predicted).map_err(core(&[]))?;
+            let (m, quality) =
+                chebyshev::dyke::scored_merit(&val, &predicted, a.keep_saturated).map_err(core(&[]))?;
+            for warning in quality.warnings() {
+                note!("{warning} (validation split)");
+            }
             let tr = ValidationTrace {
                 dt: val.dt,
                 x: val.x,
@@ -249,7 +275,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                 reference: val.force,
                 predicted,
             };
-            (m, tr, "Dyke 1996 least-squares fit, validation split".to_string(), None)
+            (m, tr, "Dyke 1996 least-squares fit, validation split".to_string(), None, Some(quality))
         }
     };
     if let Some(dir) = &plot_dir {
@@ -275,7 +301,10 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
         staging.commit()?;
     }
     match a.format {
-        OutputFormat::Json => print_json(&merit),
+        OutputFormat::Json => match data_quality {
+            Some(data_quality) => print_json(&DykeValidation { merit, data_quality }),
+            None => print_json(&merit),
+        },
         OutputFormat::Table => {
             let mut t = Table::new();
             t.set_header(["reference RMS (N)", "predicted RMS (N)", "RMS difference", "NRMSE"]);

@@ -10,6 +10,7 @@ mod car_cli;
 mod contract_inputs;
 mod contract_outputs;
 mod controller_params_cli;
+mod data_quality_chebyshev;
 mod determinism;
 mod fault_cli;
 mod identify_cli;

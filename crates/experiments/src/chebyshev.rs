@@ -443,8 +443,7 @@ pub fn dyke_study(
 ) -> Result<DykeChebyshevResult> {
     let f = fit_dyke(rec, cfg, false)?;
     let (train, _) = dyke::scored_merit(&f.train, &dyke::predict(&f.series, &f.train), false)?;
-    let (validation, _) =
-        dyke::scored_merit(&f.validation, &dyke::predict(&f.series, &f.validation), false)?;
+    let (validation, _) = dyke::scored_merit(&f.validation, &dyke::predict(&f.series, &f.validation), false)?;
     Ok(DykeChebyshevResult {
         config: cfg.clone(),
         train_samples: f.train.len(),

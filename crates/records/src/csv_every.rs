@@ -93,10 +93,7 @@ pub fn parse_csv_every(
         None => {
             let last_kept = dx.len() - 1;
             let one_sided = |i: usize| i == 0 || (i == last_kept && (n - 1) % step == 0);
-            dx.iter()
-                .enumerate()
-                .map(|(i, d)| if one_sided(i) { d / dt } else { d / (2.0 * dt) })
-                .collect()
+            dx.iter().enumerate().map(|(i, d)| if one_sided(i) { d / dt } else { d / (2.0 * dt) }).collect()
         }
     };
     let (voltage, force) = (next(), next());
@@ -152,7 +149,8 @@ mod tests {
 
     #[test]
     fn the_shipped_dyke_record_reads_the_same_streamed() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/data/dyke-1996/ranran_50_converted.csv");
+        let path =
+            concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/data/dyke-1996/ranran_50_converted.csv");
         let text = std::fs::read_to_string(path).unwrap();
         let map = ColumnMap::of(Units::Dyke);
         for step in [1, 2, 3, 7] {
@@ -219,7 +217,8 @@ mod tests {
         let bytes = b"t,x,voltage,force\n0,0,1,1\n0.001,\xff,1,1\n";
         let e = parse_csv_every(&bytes[..], "a.csv", &ColumnMap::of(Units::Si), 1).unwrap_err().to_string();
         assert!(e.contains("a.csv") && e.contains("line 3: cannot read"), "{e}");
-        let e = read_csv_every(Path::new("/nonexistent/mrdamp.csv"), &ColumnMap::of(Units::Si), 1).unwrap_err();
+        let e =
+            read_csv_every(Path::new("/nonexistent/mrdamp.csv"), &ColumnMap::of(Units::Si), 1).unwrap_err();
         assert!(e.to_string().contains("cannot read"), "{e}");
     }
 }

@@ -106,9 +106,10 @@ impl<'s, R: std::io::BufRead> CsvLines<'s, R> {
     pub fn next_line(&mut self) -> Result<Option<(usize, &str)>, Error> {
         loop {
             self.buffer.clear();
-            let read = self.reader.read_line(&mut self.buffer).map_err(|e| {
-                Error::data(self.source, format!("line {}: cannot read: {e}", self.line + 1))
-            })?;
+            let read = self
+                .reader
+                .read_line(&mut self.buffer)
+                .map_err(|e| Error::data(self.source, format!("line {}: cannot read: {e}", self.line + 1)))?;
             if read == 0 {
                 return Ok(None);
             }

@@ -116,7 +116,10 @@ fn a_clipped_force_is_reported_and_left_out_of_the_dyke_fit() {
     let expected = saturated(validation);
     assert!(expected > 0, "the validation split clips too");
     assert_eq!(vq["saturated_samples"], expected, "{v}");
-    assert_eq!((vq["samples"].as_u64(), vq["saturated_excluded"].as_bool()), (Some(validation.len() as u64), Some(true)));
+    assert_eq!(
+        (vq["samples"].as_u64(), vq["saturated_excluded"].as_bool()),
+        (Some(validation.len() as u64), Some(true))
+    );
     assert!(err.contains("(validation split)") && err.contains("`force`"), "{err}");
     let (all, _) = validate("fit.json", &["--keep-saturated"]);
     assert_eq!(all["data_quality"]["saturated_excluded"], false);
@@ -141,7 +144,10 @@ fn the_shipped_record_has_no_saturated_samples() {
 #[test]
 fn surface_fits_carry_no_data_quality() {
     let dir = tempdir();
-    stdout_ok(&run_in(dir.path(), &["chebyshev", "fit", "--set", "1", "--terms", "6x6", "--out", "fit.json"]));
+    stdout_ok(&run_in(
+        dir.path(),
+        &["chebyshev", "fit", "--set", "1", "--terms", "6x6", "--out", "fit.json"],
+    ));
     let fit = std::fs::read_to_string(dir.path().join("fit.json")).unwrap();
     assert!(!fit.contains("data_quality"));
     let v = json(&run_in(dir.path(), &["chebyshev", "validate", "--fit", "fit.json", "--set", "1"]));

@@ -22,7 +22,10 @@ use super::FigureOfMerit;
 /// [`Error::Data`] naming the line for a missing column or an unparsable number, or fewer
 /// than 10 rows kept.
 pub fn parse_dyke(text: &str, source: &str, decimate: usize) -> Result<DamperRecord> {
-    kept_rows(parse_csv_every(text.as_bytes(), source, &ColumnMap::of(Units::Dyke), check(decimate)?)?, source)
+    kept_rows(
+        parse_csv_every(text.as_bytes(), source, &ColumnMap::of(Units::Dyke), check(decimate)?)?,
+        source,
+    )
 }
 
 /// Reads and parses the file at `path` as [`parse_dyke`] does, line by line: the memory

@@ -85,6 +85,8 @@ pub fn parse_csv_every(
     if ixd.is_none() && (n - 1) % step == 0 {
         dx.push(x_window[1] - x_window[0]); // backward at the last row
     }
+    // The columns grew by doubling; what follows (a fit) should not carry their slack.
+    kept.iter_mut().for_each(Vec::shrink_to_fit);
     let mut cols = kept.into_iter();
     let mut next = || cols.next().unwrap_or_default();
     let x = next();

@@ -3,6 +3,7 @@
 
 mod columns;
 mod csv;
+mod csv_every;
 mod ops;
 mod quality;
 mod record;
@@ -14,9 +15,10 @@ pub use csv::{
     Channel, parse_csv, parse_csv_resampled, parse_csv_resampled_with_gaps, read_csv, read_csv_resampled,
     read_csv_resampled_with_gaps, to_csv,
 };
+pub use csv_every::{parse_csv_every, read_csv_every};
 pub use quality::{
     DataQuality, GAP_FACTOR, Offset, QualityConfig, SaturatedInterval, TimeGap, assess, find_gaps,
 };
 pub use record::{DamperRecord, Motion, VelocitySource, differentiate};
-pub use table::{CsvText, PhysicalRange};
+pub use table::{CsvLines, CsvText, PhysicalRange};
 pub use units::{ColumnMap, ColumnSpec, Units};

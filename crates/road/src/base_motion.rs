@@ -14,6 +14,9 @@ use mrdamp_core::{Error, Excitation, Result, Road, ensure_positive};
 ///
 /// The interpolant passes through every sample exactly. Before `t = 0` the first and after
 /// the last sample the last displacement is held, with zero velocity and acceleration.
+///
+/// Its streaming form, whose samples arrive as they are computed, is
+/// [`StreamedBaseMotion`](crate::StreamedBaseMotion) (one rule for both).
 #[derive(Clone, Debug, PartialEq)]
 pub struct BaseMotion {
     dt: f64,
@@ -24,7 +27,7 @@ pub struct BaseMotion {
 
 fn check_finite(field: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(Error::invalid(format!("{field}[{i}]"), values[i], "must be finite")),
+        Some(i) => Err(not_finite(field, i, values[i])),
         None => Ok(()),
     }
 }
@@ -88,36 +91,72 @@ impl BaseMotion {
 
 impl Road for BaseMotion {
     fn excitation(&self, t: f64) -> Excitation {
-        let n = self.x.len();
-        if t < 0.0 || n < 2 {
-            return Excitation {
-                displacement: self.x.first().copied().unwrap_or(0.0),
-                ..Excitation::default()
-            };
-        }
-        if t > self.duration() {
-            return Excitation { displacement: self.x[n - 1], ..Excitation::default() };
-        }
-        let pos = t / self.dt;
-        let k = (pos.floor() as usize).min(n - 2);
-        let s = pos - k as f64;
-        let (s2, s3) = (s * s, s * s * s);
-        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        let h10 = s3 - 2.0 * s2 + s;
-        let h01 = -2.0 * s3 + 3.0 * s2;
-        let h11 = s3 - s2;
-        let h = self.dt;
-        let hermite = |p0: f64, d0: f64, p1: f64, d1: f64| h00 * p0 + h10 * h * d0 + h01 * p1 + h11 * h * d1;
-        Excitation {
-            displacement: hermite(self.x[k], self.v[k], self.x[k + 1], self.v[k + 1]),
-            velocity: hermite(self.v[k], self.a[k], self.v[k + 1], self.a[k + 1]),
-            acceleration: self.a[k] + s * (self.a[k + 1] - self.a[k]),
+        let sample =
+            |k: usize| Excitation { displacement: self.x[k], velocity: self.v[k], acceleration: self.a[k] };
+        match locate(self.dt, self.len(), t) {
+            At::Before => held(self.x[0]),
+            At::After => held(self.x[self.len() - 1]),
+            At::Between(k, s) => hermite(self.dt, s, &sample(k), &sample(k + 1)),
         }
     }
 
     fn name(&self) -> &str {
         "prescribed"
     }
+}
+
+/// Where a time falls on a motion of `len ≥ 2` samples at interval `dt` (s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum At {
+    /// Before `t = 0`: the first displacement, held.
+    Before,
+    /// After the last sample, `t > (len − 1)·dt`: the last displacement, held.
+    After,
+    /// In the interval from sample `k` (`k ≤ len − 2`) at `s = (t − t_k)/dt` (within [0, 1]
+    /// up to round-off).
+    Between(usize, f64),
+}
+
+/// Where `t` (s) falls on a motion of `len ≥ 2` samples at interval `dt` (s): the one rule
+/// of [`BaseMotion`] and [`crate::StreamedBaseMotion`].
+pub(crate) fn locate(dt: f64, len: usize, t: f64) -> At {
+    if t < 0.0 {
+        return At::Before;
+    }
+    if t > (len - 1) as f64 * dt {
+        return At::After;
+    }
+    let pos = t / dt;
+    let k = (pos.floor() as usize).min(len - 2);
+    At::Between(k, pos - k as f64)
+}
+
+/// A displacement `x` (m) held, with zero velocity and acceleration.
+pub(crate) fn held(x: f64) -> Excitation {
+    Excitation { displacement: x, ..Excitation::default() }
+}
+
+/// The cubic Hermite interpolant at `s ∈ [0, 1]` between the samples `e0` and `e1` `dt` (s)
+/// apart (see [`BaseMotion`]).
+#[inline]
+pub(crate) fn hermite(dt: f64, s: f64, e0: &Excitation, e1: &Excitation) -> Excitation {
+    let (s2, s3) = (s * s, s * s * s);
+    let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+    let h10 = s3 - 2.0 * s2 + s;
+    let h01 = -2.0 * s3 + 3.0 * s2;
+    let h11 = s3 - s2;
+    let h = dt;
+    let hermite = |p0: f64, d0: f64, p1: f64, d1: f64| h00 * p0 + h10 * h * d0 + h01 * p1 + h11 * h * d1;
+    Excitation {
+        displacement: hermite(e0.displacement, e0.velocity, e1.displacement, e1.velocity),
+        velocity: hermite(e0.velocity, e0.acceleration, e1.velocity, e1.acceleration),
+        acceleration: e0.acceleration + s * (e1.acceleration - e0.acceleration),
+    }
+}
+
+/// The error of a non-finite sample: `field[index] = value`.
+pub(crate) fn not_finite(field: &str, index: usize, value: f64) -> Error {
+    Error::invalid(format!("{field}[{index}]"), value, "must be finite")
 }
 
 #[cfg(test)]

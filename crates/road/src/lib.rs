@@ -12,6 +12,7 @@ mod random;
 mod sampled;
 mod spec;
 mod speed;
+mod streamed_base_motion;
 mod uniform;
 
 pub use band_limited::{BandLimitedRoad, BandLimitedRoadConfig};
@@ -27,4 +28,5 @@ pub use random::{RandomRoad, RandomRoadConfig};
 pub use sampled::SampledProfile;
 pub use spec::{AnyRoad, RoadSpec};
 pub use speed::{MAX_SPEED, ensure_speed};
+pub use streamed_base_motion::StreamedBaseMotion;
 pub use uniform::MAX_SAMPLES;

@@ -10,6 +10,7 @@ mod in_order;
 mod network;
 mod resolve;
 mod scenario_file;
+mod seat;
 pub mod shipped;
 mod summary;
 mod suspension;
@@ -22,8 +23,8 @@ use std::str::FromStr;
 use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
 use mrdamp_comfort::WeightedSummary;
 use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
-use mrdamp_plants::{QuarterCar, QuarterCarParams, Seat, SeatParams};
-use mrdamp_road::{AnyRoad, BaseMotion, RoadSpec};
+use mrdamp_plants::{QuarterCar, QuarterCarParams, SeatParams};
+use mrdamp_road::RoadSpec;
 use mrdamp_signal::Metrics;
 use mrdamp_sim::fault::{Fault, FaultReport, MonitorSettings};
 use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
@@ -44,8 +45,9 @@ pub use resolve::{
     is_car, resolve, resolve_onto, resolve_road,
 };
 pub use scenario_file::{read_scenario, scenario_from_toml, scenario_to_toml};
+pub use seat::body_motion;
 pub use shipped::ShippedNetwork;
-use summary::{Columns, Forward, Summarise};
+use summary::{Forward, Summarise};
 pub use suspension::{DamperKind, Suspension, SystemKind};
 pub use vehicle::{
     CarSetup, DEFAULT_SPEED, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner,
@@ -328,36 +330,12 @@ pub fn run_plant_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
     )
 }
 
-/// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample.
-pub fn body_motion(record: &Record) -> Result<BaseMotion, Error> {
-    let col = |name: &str| {
-        record
-            .column(name)
-            .map(<[f64]>::to_vec)
-            .ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
-    };
-    BaseMotion::new(record.dt, col("x_b")?, col("xdot_b")?, col("body_acceleration")?)
-}
-
-/// The columns of the quarter car's record that drive a seat ([`body_motion`]).
-const BASE_COLUMNS: &[&str] = &["x_b", "xdot_b", "body_acceleration"];
-
-/// The base motion of the columns [`BASE_COLUMNS`] (moved, not copied).
-fn base_motion(record: Record) -> Result<BaseMotion, Error> {
-    let dt = record.dt;
-    let mut columns: BTreeMap<String, Vec<f64>> = record.into_columns().collect();
-    let mut take = |name: &str| {
-        columns.remove(name).ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
-    };
-    BaseMotion::new(dt, take("x_b")?, take("xdot_b")?, take("body_acceleration")?)
-}
-
 /// Where a run's samples go: the plant's own rows (all columns, or the reported signals only)
 /// and, for the seat, the rows of the quarter car beneath it.
 pub(crate) struct Sinks<'a> {
     pub(crate) rows: &'a mut dyn Sink,
     pub(crate) forward: Forward,
-    pub(crate) vehicle: &'a mut dyn Sink,
+    pub(crate) vehicle: &'a mut (dyn Sink + Send),
 }
 
 impl Sinks<'_> {
@@ -388,8 +366,8 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 /// Runs the scenario without keeping its record: `rows` receives, sample by sample, `t` and
 /// the reported signals ([`RunSummary::signals`], the columns `mrdamp simulate --out` writes);
 /// the metrics and the comfort are computed as the run goes (the same bytes as [`run`]'s).
-/// The memory does not grow with the duration, except for the seat, whose quarter car beneath
-/// is kept as its base motion (three columns).
+/// The memory does not grow with the duration, for the seat too: the quarter car beneath it
+/// runs in step with it, in a second thread, its body motion streamed to the seat's base.
 ///
 /// # Errors
 /// As [`run`], and the sink's own.
@@ -409,37 +387,11 @@ fn run_into(scenario: &Scenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> 
     }
 }
 
-/// The quarter car beneath a seat, run with the base suspension into `vehicle`: its body
-/// motion (the seat's base) and the comfort of its body acceleration.
-pub(crate) fn seat_base<D: Damper + Copy>(
+fn run_with<D: Damper + Copy + Send>(
     scenario: &Scenario,
-    (quarter, road): (QuarterCar, AnyRoad),
     mr: D,
-    vehicle: &mut dyn Sink,
-) -> Result<(BaseMotion, Result<Option<WeightedSummary>, Error>), Error> {
-    let sim = &scenario.sim;
-    let mut base = Columns::new(BASE_COLUMNS);
-    let mut tee = (&mut base, vehicle);
-    let mut below = Summarise::new(Vec::new(), &["body_acceleration"], Forward::All, &mut tee);
-    run_plant_into(
-        quarter,
-        road,
-        scenario.base.unwrap_or(Suspension::Passive),
-        scenario.controllers.passive_damper(false),
-        mr,
-        Target::Vehicle,
-        &scenario.sliding_mode,
-        &scenario.controllers,
-        scenario.network.as_ref(),
-        sim,
-        &mut below,
-    )?;
-    let body = below.comfort("body_acceleration");
-    drop(below);
-    Ok((base_motion(base.record)?, body))
-}
-
-fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+    mut sinks: Sinks<'_>,
+) -> Result<RunSummary, Error> {
     if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
         if !scenario.faults.is_empty() {
             return Err(Error::invalid(
@@ -473,14 +425,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
         names
     };
     match scenario.plant {
-        PlantKind::Seat => {
-            let (base, body) = seat_base(scenario, (quarter, road), mr, &mut *sinks.vehicle)?;
-            let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
-            let mut sum = sinks.summarise(reported(seat.output_names()), &["seat_acceleration"]);
-            let passive = gains.passive_damper(true);
-            let report = own_loop(scenario, seat, base, passive, mr, Target::Seat, &mut sum)?;
-            Ok(summary_of(scenario, sum, Some(body), report))
-        }
+        PlantKind::Seat => seat::run_seat(scenario, (quarter, road), mr, sinks, &reported),
         _ => {
             let comfort = &["body_acceleration", "seat_acceleration"];
             let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
@@ -494,7 +439,7 @@ fn run_with<D: Damper + Copy>(scenario: &Scenario, mr: D, mut sinks: Sinks<'_>) 
 /// The plant's own loop with the scenario's suspension, every sample into `sink`: plain, or
 /// through the fault stage ([`run_plant_faulted_into`]) when the scenario has faults — the one
 /// difference between the two (the quarter car beneath a seat always runs fault-free).
-fn own_loop<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
+pub(crate) fn own_loop<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
     scenario: &Scenario,
     plant: P,
     road: R,

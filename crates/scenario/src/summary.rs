@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use mrdamp_comfort::{RunningSummary, WeightedSummary, Weighting};
 use mrdamp_core::Error;
 use mrdamp_signal::{Metrics, RunningMetrics};
-use mrdamp_sim::{Record, Sink};
+use mrdamp_sim::Sink;
 
 /// The comfort of one acceleration column: absent (`Ok(None)`), its running summary, or the
 /// weighting's refusal of the sample interval.
@@ -131,41 +131,5 @@ impl Sink for Summarise<'_> {
                 self.rows.push(&self.picked)
             }
         }
-    }
-}
-
-/// A record of only the columns `wanted` (in that order, after `t`): the seat's base motion
-/// out of the quarter car beneath it, without keeping that car's whole record.
-pub(crate) struct Columns {
-    wanted: &'static [&'static str],
-    idx: Vec<usize>,
-    row: Vec<f64>,
-    /// The columns kept.
-    pub(crate) record: Record,
-}
-
-impl Columns {
-    pub(crate) fn new(wanted: &'static [&'static str]) -> Self {
-        Self { wanted, idx: Vec::new(), row: Vec::new(), record: Record::default() }
-    }
-}
-
-impl Sink for Columns {
-    fn begin(&mut self, dt: f64, names: &[String], samples: usize) -> Result<(), Error> {
-        self.idx = std::iter::once(Some(0))
-            .chain(self.wanted.iter().map(|w| position(names, w)))
-            .collect::<Option<_>>()
-            .ok_or_else(|| Error::data("quarter-car record", format!("no column of {:?}", self.wanted)))?;
-        let kept: Vec<String> = self.idx.iter().map(|&i| names[i].clone()).collect();
-        self.row = vec![0.0; kept.len()];
-        self.record.begin(dt, &kept, samples)
-    }
-
-    #[inline]
-    fn push(&mut self, row: &[f64]) -> Result<(), Error> {
-        for (v, &i) in self.row.iter_mut().zip(&self.idx) {
-            *v = row[i];
-        }
-        self.record.push(&self.row)
     }
 }

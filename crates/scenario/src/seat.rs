@@ -1,0 +1,180 @@
+//! The seat on the body of a separately solved quarter car (eqs 7.1–7.2), both loops run in
+//! step: the quarter car in a second thread sends its body motion, in chunks, through a
+//! bounded channel to the seat's base ([`StreamedBaseMotion`]), so neither loop keeps more
+//! than a few chunks and the memory does not grow with the duration.
+//!
+//! Deterministic by construction: the seat reads the body's samples by index, whatever the
+//! scheduling. Errors: a quarter car that fails before it starts, or before a sample the
+//! seat needs, is the run's error (the seat, starved, stops); a seat that fails on its own
+//! hangs up, which stops the quarter car, and is the run's error. A panic in either thread
+//! is the run's panic; neither side can wait for ever on the other.
+
+use std::sync::mpsc::{SyncSender, sync_channel};
+
+use mrdamp_comfort::WeightedSummary;
+use mrdamp_core::{Damper, Error, Excitation, PlantOutputs};
+use mrdamp_plants::{QuarterCar, Seat, SeatParams};
+use mrdamp_road::{AnyRoad, BaseMotion, StreamedBaseMotion};
+use mrdamp_sim::{Record, Sink};
+
+use crate::summary::{Forward, Summarise};
+use crate::{RunSummary, Scenario, Sinks, Suspension, Target, own_loop, run_plant_into, summary_of};
+
+/// The columns of the quarter car's rows that drive a seat: displacement, velocity and
+/// acceleration of its body.
+const BASE_COLUMNS: [&str; 3] = ["x_b", "xdot_b", "body_acceleration"];
+
+/// Samples of body motion per message (24 B each, ≈ 98 kB a chunk).
+const CHUNK: usize = 4096;
+
+/// Chunks the quarter car may send ahead of the seat (the channel's bound).
+const CHUNKS_IN_FLIGHT: usize = 4;
+
+/// The quarter car's body motion as a seat base: `x_b`, `ẋ_b`, `ẍ_b` at every sample of a
+/// record kept whole.
+///
+/// # Errors
+/// [`Error::Data`] when the record lacks one of the columns; as [`BaseMotion::new`].
+pub fn body_motion(record: &Record) -> Result<BaseMotion, Error> {
+    let col = |name: &str| {
+        record
+            .column(name)
+            .map(<[f64]>::to_vec)
+            .ok_or_else(|| Error::data("quarter-car record", format!("no `{name}`")))
+    };
+    let [x, v, a] = BASE_COLUMNS;
+    BaseMotion::new(record.dt, col(x)?, col(v)?, col(a)?)
+}
+
+/// The sink that sends the quarter car's body motion to the seat, [`CHUNK`] samples a
+/// message, after an empty one when the run begins (the seat's sign that the quarter car
+/// started).
+struct BaseRows {
+    to_seat: SyncSender<Vec<Excitation>>,
+    columns: [usize; 3],
+    chunk: Vec<Excitation>,
+}
+
+impl BaseRows {
+    fn new(to_seat: SyncSender<Vec<Excitation>>) -> Self {
+        Self { to_seat, columns: [0; 3], chunk: Vec::new() }
+    }
+
+    fn send(&mut self, chunk: Vec<Excitation>) -> Result<(), Error> {
+        self.to_seat
+            .send(chunk)
+            .map_err(|_| Error::data("seat base", "the seat stopped before the quarter car beneath it"))
+    }
+
+    /// Sends the samples not sent yet.
+    fn finish(mut self) -> Result<(), Error> {
+        if self.chunk.is_empty() {
+            return Ok(());
+        }
+        let chunk = std::mem::take(&mut self.chunk);
+        self.send(chunk)
+    }
+}
+
+impl Sink for BaseRows {
+    fn begin(&mut self, _dt: f64, names: &[String], _samples: usize) -> Result<(), Error> {
+        let position = |c: &str| names.iter().position(|n| n == c);
+        let [x, v, a] = BASE_COLUMNS.map(position);
+        self.columns = x
+            .zip(v)
+            .zip(a)
+            .map(|((x, v), a)| [x, v, a])
+            .ok_or_else(|| Error::data("quarter-car record", format!("no column of {BASE_COLUMNS:?}")))?;
+        self.chunk = Vec::with_capacity(CHUNK);
+        self.send(Vec::new())
+    }
+
+    #[inline]
+    fn push(&mut self, row: &[f64]) -> Result<(), Error> {
+        let [x, v, a] = self.columns;
+        self.chunk.push(Excitation { displacement: row[x], velocity: row[v], acceleration: row[a] });
+        if self.chunk.len() == CHUNK {
+            let chunk = std::mem::replace(&mut self.chunk, Vec::with_capacity(CHUNK));
+            self.send(chunk)?;
+        }
+        Ok(())
+    }
+}
+
+/// The comfort of the body beneath the seat: absent, its summary, or the weighting's refusal.
+type BodyComfort = Result<Option<WeightedSummary>, Error>;
+
+/// The quarter car beneath a seat, run with the base suspension: every row into `vehicle`,
+/// its body motion to the seat through `to_seat`; returns the comfort of its body.
+fn quarter_car_below<D: Damper + Copy>(
+    scenario: &Scenario,
+    (quarter, road): (QuarterCar, AnyRoad),
+    mr: D,
+    vehicle: &mut (dyn Sink + Send),
+    to_seat: SyncSender<Vec<Excitation>>,
+) -> Result<BodyComfort, Error> {
+    let mut base = BaseRows::new(to_seat);
+    let mut tee = (&mut base, vehicle);
+    let mut below = Summarise::new(Vec::new(), &["body_acceleration"], Forward::All, &mut tee);
+    run_plant_into(
+        quarter,
+        road,
+        scenario.base.unwrap_or(Suspension::Passive),
+        scenario.controllers.passive_damper(false),
+        mr,
+        Target::Vehicle,
+        &scenario.sliding_mode,
+        &scenario.controllers,
+        scenario.network.as_ref(),
+        &scenario.sim,
+        &mut below,
+    )?;
+    let body = below.comfort("body_acceleration");
+    drop(below);
+    base.finish()?;
+    Ok(body)
+}
+
+/// Runs the seat of `scenario` on the quarter car `below` (the body's rows into
+/// `sinks.vehicle`, the seat's into `sinks.rows`); `reported` names the signals of the seat's
+/// outputs it reports.
+pub(crate) fn run_seat<D: Damper + Copy + Send>(
+    scenario: &Scenario,
+    below: (QuarterCar, AnyRoad),
+    mr: D,
+    sinks: Sinks<'_>,
+    reported: &dyn Fn(&[&str]) -> Vec<String>,
+) -> Result<RunSummary, Error> {
+    let sim = &scenario.sim;
+    let Sinks { rows, forward, vehicle } = sinks;
+    std::thread::scope(|scope| {
+        let (to_seat, from_below) = sync_channel(CHUNKS_IN_FLIGHT);
+        let quarter_car = scope.spawn(move || quarter_car_below(scenario, below, mr, vehicle, to_seat));
+        let base = StreamedBaseMotion::new(sim.dt, sim.samples() + 1, from_below)?;
+        // The seat starts once the quarter car has (its set-up errors come first, as when it
+        // ran whole before the seat).
+        let started = base.wait_for_start();
+        let seat = started.then(|| {
+            let seat = Seat::new(scenario.seat.unwrap_or(SeatParams::section_7_2()))?;
+            let mut sum =
+                Summarise::new(reported(seat.output_names()), &["seat_acceleration"], forward, rows);
+            let passive = scenario.controllers.passive_damper(true);
+            let report = own_loop(scenario, seat, &base, passive, mr, Target::Seat, &mut sum)?;
+            Ok::<_, Error>((sum, report))
+        });
+        let (starved, base_error) = (!started || base.starved(), base.error());
+        drop(base); // hangs up: a quarter car still running stops
+        let below = quarter_car.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        // The quarter car's failure starved the seat: it is the cause.
+        let body = match below {
+            Err(e) if starved => return Err(e),
+            below => below,
+        };
+        if let Some(e) = base_error {
+            return Err(e);
+        }
+        let (sum, report) =
+            seat.unwrap_or_else(|| Err(Error::data("seat base", "the quarter car never started")))?;
+        Ok(summary_of(scenario, sum, Some(body?), report))
+    })
+}

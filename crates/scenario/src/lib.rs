@@ -375,7 +375,7 @@ pub fn run_streaming(scenario: &Scenario, rows: &mut dyn Sink) -> Result<RunSumm
     run_into(scenario, Sinks { rows, forward: Forward::Reported, vehicle: &mut Discard })
 }
 
-fn run_into(scenario: &Scenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+pub(crate) fn run_into(scenario: &Scenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     scenario.sim.validate()?;
     let model = scenario
         .mr_damper

@@ -178,3 +178,102 @@ pub(crate) fn run_seat<D: Damper + Copy + Send>(
         Ok(summary_of(scenario, sum, Some(body?), report))
     })
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use mrdamp_road::RoadSpec;
+    use mrdamp_sim::{Discard, SimConfig};
+
+    use super::*;
+    use crate::{PlantKind, run, run_into};
+
+    /// A sink that counts its rows and fails at row `fail_at`.
+    struct FailAt {
+        fail_at: usize,
+        rows: usize,
+    }
+
+    impl Sink for FailAt {
+        fn begin(&mut self, _: f64, _: &[String], _: usize) -> Result<(), Error> {
+            Ok(())
+        }
+        fn push(&mut self, _: &[f64]) -> Result<(), Error> {
+            self.rows += 1;
+            if self.rows == self.fail_at {
+                return Err(Error::data("test sink", format!("failed at row {}", self.fail_at)));
+            }
+            Ok(())
+        }
+    }
+
+    fn seat(suspension: &str, duration: f64) -> Scenario {
+        let sim = SimConfig { duration, ..SimConfig::default() };
+        Scenario::new(
+            PlantKind::Seat,
+            RoadSpec::Bump { speed: 0.856 },
+            suspension.parse().unwrap(),
+            None,
+            sim,
+        )
+    }
+
+    #[test]
+    fn the_streamed_base_gives_the_seat_the_recorded_body_motions_run() {
+        // The seat on the base motion of the kept quarter-car record, run whole, is the run.
+        let s = seat("smc+cs", 2.0);
+        let r = run(&s).unwrap();
+        let base = body_motion(r.vehicle_record.as_ref().unwrap()).unwrap();
+        let mut whole = Record::default();
+        let seat = Seat::new(SeatParams::section_7_2()).unwrap();
+        let passive = s.controllers.passive_damper(true);
+        let mr = mrdamp_bouc_wen::ModifiedBoucWen::new(mrdamp_bouc_wen::ModifiedBoucWenParams::table_4_1())
+            .unwrap();
+        own_loop(&s, seat, base, passive, mr, Target::Seat, &mut whole).unwrap();
+        for name in ["seat_acceleration", "seat_travel", "voltage"] {
+            let (a, b) = (r.record.column(name).unwrap(), whole.column(name).unwrap());
+            assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()) && a.len() == b.len(), "{name}");
+        }
+    }
+
+    #[test]
+    fn a_quarter_car_that_fails_midway_is_the_runs_error() {
+        let s = seat("skyhook+cs", 20.0);
+        let (mut rows, mut vehicle) = (Record::default(), FailAt { fail_at: 10_000, rows: 0 });
+        let sinks = Sinks { rows: &mut rows, forward: Forward::All, vehicle: &mut vehicle };
+        let e = run_into(&s, sinks).unwrap_err().to_string();
+        assert_eq!(e, "test sink: failed at row 10000");
+        // The seat ran up to the last chunk the quarter car sent, no further.
+        assert!(rows.len() <= 10_000, "{} seat rows", rows.len());
+    }
+
+    #[test]
+    fn a_seat_that_fails_stops_the_quarter_car_beneath_it() {
+        // 10⁶ samples; the seat's sink fails at its 100th row, and the quarter car stops
+        // within the chunks in flight instead of running to the end.
+        let s = seat("passive", 1000.0);
+        let (mut rows, mut vehicle) = (FailAt { fail_at: 100, rows: 0 }, FailAt { fail_at: 0, rows: 0 });
+        let sinks = Sinks { rows: &mut rows, forward: Forward::Reported, vehicle: &mut vehicle };
+        let e = run_into(&s, sinks).unwrap_err().to_string();
+        assert_eq!(e, "test sink: failed at row 100");
+        assert!(vehicle.rows <= (CHUNKS_IN_FLIGHT + 3) * CHUNK, "{} quarter-car rows", vehicle.rows);
+    }
+
+    #[test]
+    fn a_quarter_car_that_cannot_start_is_the_runs_error() {
+        // Its inverse network is missing: the quarter car's error, before the seat's own (a
+        // negative mass), as when the quarter car ran whole before the seat.
+        let mut s = seat("passive", 1.0);
+        s.base = Some("smc+inverse-rnn".parse().unwrap());
+        s.seat = Some(SeatParams { m_s: -1.0, ..SeatParams::section_7_2() });
+        let run = |s: &Scenario| {
+            let sinks = Sinks { rows: &mut Discard, forward: Forward::Reported, vehicle: &mut Discard };
+            run_into(s, sinks).unwrap_err().to_string()
+        };
+        let e = run(&s);
+        assert!(e.starts_with("network = none"), "{e}");
+        s.base = Some(Suspension::Passive);
+        let e = run(&s);
+        assert!(e.starts_with("m_s = -1"), "then the seat's: {e}");
+    }
+}

@@ -10,8 +10,9 @@ use crate::common::{assert_error, run_in, s, tempdir};
 use mrdamp_comfort::{WeightedSummary, Weighting};
 use mrdamp_signal::Metrics;
 
-/// The scenarios compared: every plant (the seat on a controlled base, the half and the full
-/// car), controlled and passive suspensions, a random road and a fault.
+/// The scenarios compared: every plant (the seat on a controlled base, on a passive one over
+/// more than two of its base's chunks, and with faults; the half and the full car), controlled
+/// and passive suspensions, a random road and faults.
 const CASES: &[&[&str]] = &[
     &["--plant", "quarter-car", "--road", "bump", "--suspension", "smc+cs", "--duration", "2"],
     &["--plant", "quarter-car", "--road", "random", "--suspension", "passive", "--duration", "1.5"],
@@ -26,6 +27,23 @@ const CASES: &[&[&str]] = &[
         "groundhook+hsf",
         "--duration",
         "1.5",
+    ],
+    &["--plant", "seat", "--road", "random", "--suspension", "passive", "--duration", "9.5"],
+    &[
+        "--plant",
+        "seat",
+        "--road",
+        "bump",
+        "--base",
+        "smc+cs",
+        "--suspension",
+        "smc+cs",
+        "--duration",
+        "2",
+        "--fault",
+        "sws:stuck@0.5",
+        "--fault",
+        "power:loss@1-1.2",
     ],
     &["--plant", "half-car", "--road", "bump", "--suspension", "skyhook+cs", "--duration", "1"],
     &["--plant", "full-car", "--road", "iso8608:C", "--suspension", "modal-skyhook+sfm", "--duration", "0.8"],

@@ -6,7 +6,8 @@
 //! Deterministic by construction: the seat reads the body's samples by index, whatever the
 //! scheduling. Errors: a quarter car that fails before it starts, or before a sample the
 //! seat needs, is the run's error (the seat, starved, stops); a seat that fails on its own
-//! hangs up, which stops the quarter car, and is the run's error. A panic in either thread
+//! hangs up, which stops the quarter car, and is the run's error. So when both fail, the
+//! first in simulated time is reported. A panic in either thread
 //! is the run's panic; neither side can wait for ever on the other.
 
 use std::sync::mpsc::{SyncSender, sync_channel};
@@ -116,7 +117,7 @@ fn quarter_car_below<D: Damper + Copy>(
     let mut base = BaseRows::new(to_seat);
     let mut tee = (&mut base, vehicle);
     let mut below = Summarise::new(Vec::new(), &["body_acceleration"], Forward::All, &mut tee);
-    run_plant_into(
+    let run = run_plant_into(
         quarter,
         road,
         scenario.base.unwrap_or(Suspension::Passive),
@@ -128,10 +129,14 @@ fn quarter_car_below<D: Damper + Copy>(
         scenario.network.as_ref(),
         &scenario.sim,
         &mut below,
-    )?;
+    );
     let body = below.comfort("body_acceleration");
     drop(below);
-    base.finish()?;
+    // Every sample computed goes to the seat, also of a run that failed: the seat then stops
+    // exactly where the quarter car did (unless it failed before, on its own).
+    let sent = base.finish();
+    run?;
+    sent?;
     Ok(body)
 }
 
@@ -243,8 +248,8 @@ mod tests {
         let sinks = Sinks { rows: &mut rows, forward: Forward::All, vehicle: &mut vehicle };
         let e = run_into(&s, sinks).unwrap_err().to_string();
         assert_eq!(e, "test sink: failed at row 10000");
-        // The seat ran up to the last chunk the quarter car sent, no further.
-        assert!(rows.len() <= 10_000, "{} seat rows", rows.len());
+        // The seat ran up to where the quarter car stopped, no further.
+        assert!((9_990..=10_000).contains(&rows.len()), "{} seat rows", rows.len());
     }
 
     #[test]

@@ -130,12 +130,12 @@ fn quarter_car_below<D: Damper + Copy>(
         &scenario.sim,
         &mut below,
     );
-    let body = below.comfort("body_acceleration");
+    let body = run.map(|()| below.comfort("body_acceleration"));
     drop(below);
     // Every sample computed goes to the seat, also of a run that failed: the seat then stops
     // exactly where the quarter car did (unless it failed before, on its own).
     let sent = base.finish();
-    run?;
+    let body = body?;
     sent?;
     Ok(body)
 }

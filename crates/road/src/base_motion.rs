@@ -119,6 +119,7 @@ pub(crate) enum At {
 
 /// Where `t` (s) falls on a motion of `len ≥ 2` samples at interval `dt` (s): the one rule
 /// of [`BaseMotion`] and [`crate::StreamedBaseMotion`].
+#[inline]
 pub(crate) fn locate(dt: f64, len: usize, t: f64) -> At {
     if t < 0.0 {
         return At::Before;

@@ -2,7 +2,6 @@
 //! [`BaseMotion`](crate::BaseMotion), for a seat run in step with the quarter car beneath it.
 
 use std::cell::RefCell;
-use std::collections::VecDeque;
 use std::sync::mpsc::Receiver;
 
 use mrdamp_core::{Error, Excitation, Result, Road, ensure_positive};
@@ -39,7 +38,7 @@ struct Window {
     started: bool,
     /// The index of `samples[0]`.
     first: usize,
-    samples: VecDeque<Excitation>,
+    samples: Vec<Excitation>,
     /// Sample 0 (held before `t = 0`).
     origin: Option<Excitation>,
     /// Samples received so far.
@@ -72,7 +71,7 @@ impl StreamedBaseMotion {
             source: Some(source),
             started: false,
             first: 0,
-            samples: VecDeque::new(),
+            samples: Vec::new(),
             origin: None,
             received: 0,
             fault: None,
@@ -114,6 +113,8 @@ impl StreamedBaseMotion {
 
 impl Window {
     /// Receives one chunk (checking its samples); false when the sender has hung up.
+    #[cold]
+    #[inline(never)]
     fn receive(&mut self) -> bool {
         let Some(chunk) = self.source.as_ref().and_then(|rx| rx.recv().ok()) else {
             self.source = None;
@@ -137,19 +138,36 @@ impl Window {
             if self.received == 0 {
                 self.origin = Some(e);
             }
-            self.samples.push_back(e);
+            self.samples.push(e);
             self.received += 1;
         }
         true
     }
 
     /// Samples `k` and `k + 1` (receiving up to `k + 1`, dropping those more than
-    /// [`KEPT_BEHIND`] before `k`), or `None` after a fault.
+    /// [`KEPT_BEHIND`] before `k` first), or `None` after a fault.
+    #[inline]
     fn pair(&mut self, k: usize, t: f64) -> Option<(Excitation, Excitation)> {
+        // Nearly every query of a loop falls inside the window.
+        if self.fault.is_none() && k >= self.first && k + 1 < self.received {
+            let i = k - self.first;
+            return Some((self.samples[i], self.samples[i + 1]));
+        }
+        self.pair_beyond(k, t)
+    }
+
+    /// [`Window::pair`] outside the window: receiving, or a fault.
+    #[inline(never)]
+    fn pair_beyond(&mut self, k: usize, t: f64) -> Option<(Excitation, Excitation)> {
         if k < self.first {
             self.fault.get_or_insert(Fault::Behind { t, needed: k });
         }
         while self.fault.is_none() && self.received <= k + 1 {
+            // Before a chunk comes in, the samples no query needs any more go (only then, so
+            // that a query inside the window only reads it).
+            let drop = k.saturating_sub(KEPT_BEHIND).saturating_sub(self.first).min(self.samples.len());
+            self.samples.drain(..drop);
+            self.first += drop;
             if !self.receive() {
                 self.fault = Some(Fault::Starved { needed: self.received, received: self.received });
             }
@@ -157,10 +175,8 @@ impl Window {
         if self.fault.is_some() {
             return None;
         }
-        let drop = k.saturating_sub(KEPT_BEHIND).saturating_sub(self.first).min(self.samples.len());
-        self.samples.drain(..drop);
-        self.first += drop;
-        Some((self.samples[k - self.first], self.samples[k + 1 - self.first]))
+        let i = k - self.first;
+        Some((self.samples[i], self.samples[i + 1]))
     }
 }
 
@@ -169,6 +185,7 @@ const NOT_A_MOTION: Excitation =
     Excitation { displacement: f64::NAN, velocity: f64::NAN, acceleration: f64::NAN };
 
 impl Road for StreamedBaseMotion {
+    #[inline]
     fn excitation(&self, t: f64) -> Excitation {
         let mut w = self.window.borrow_mut();
         if w.fault.is_some() {
@@ -303,11 +320,13 @@ mod tests {
         assert!(!stream.starved());
         assert!(stream.error().unwrap().to_string().starts_with("velocity[2] = inf"), "{:?}", stream.error());
 
-        let (tx, rx) = sync_channel(1);
-        tx.send(samples(40, 0.01)).unwrap();
+        let (tx, rx) = sync_channel(2);
+        let all = samples(40, 0.01);
+        tx.send(all[..20].to_vec()).unwrap();
+        tx.send(all[20..].to_vec()).unwrap();
         let stream = StreamedBaseMotion::new(0.01, 40, rx).unwrap();
         assert!(stream.excitation(0.3).velocity.is_finite());
-        assert!(stream.excitation(0.1).velocity.is_nan(), "sample 10 was dropped");
+        assert!(stream.excitation(0.1).velocity.is_nan(), "samples 0–19 were dropped");
         assert!(stream.error().unwrap().to_string().contains("already dropped"));
 
         let (_tx, rx) = sync_channel::<Vec<Excitation>>(1);

@@ -1,7 +1,7 @@
 //! `mrdamp simulate` streams: its `--out` CSV and its JSON are those of the run recorded
 //! whole (the library's `mrdamp_scenario::run`, metrics and comfort recomputed from the kept
 //! record's columns), and `--record-every N` thins the written rows only. (Its memory:
-//! `simulate_memory.rs`.)
+//! `memory.rs`.)
 
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -1,5 +1,5 @@
-//! The peak memory of a long `mrdamp simulate` does not grow with its duration (it streams).
-//! Its own test binary, so that no other test's memory is in this process when it forks the
+//! The peak memory of a long `mrdamp simulate`, `damper` or `sweep` does not grow with the
+//! duration (they stream). Its own test binary, so that no other test's memory is in this process when it forks the
 //! child: the kernel counts the parent's resident set at the fork in the child's peak, so the
 //! figure is an upper bound of the child's own.
 #![allow(clippy::unwrap_used, clippy::panic)]
@@ -14,21 +14,32 @@ use std::process::{Command, Stdio};
 use common::{BIN, tempdir};
 
 /// Peak resident memory (bytes) of `mrdamp args`, from the kernel's accounting of the
-/// child (`wait4`'s `ru_maxrss`, in KiB on Linux), and its standard output. `std` reaps a
-/// child without its resource usage, hence the one `libc` call.
+/// child (`wait4`'s `ru_maxrss`, in KiB on Linux), the first MiB of its standard output and
+/// that output's length (B). Only a MiB is kept: what this process holds when it forks the
+/// next child counts in that child's peak (tests run in parallel). `std` reaps a child
+/// without its resource usage, hence the one `libc` call.
 #[allow(unsafe_code, clippy::zombie_processes)] // reaped by `wait4` below
-fn peak_rss(dir: &Path, args: &[&str]) -> (u64, Vec<u8>) {
+fn peak_rss(dir: &Path, args: &[&str]) -> (u64, Vec<u8>, usize) {
     use std::io::Read;
     let mut child = Command::new(BIN)
         .args(args)
         .current_dir(dir)
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
+        .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let mut stdout = Vec::new();
-    child.stdout.take().unwrap().read_to_end(&mut stdout).unwrap();
+    let (mut stdout, mut len, mut chunk) = (Vec::new(), 0usize, vec![0u8; 1 << 16]);
+    let mut pipe = child.stdout.take().unwrap();
+    loop {
+        let n = pipe.read(&mut chunk).unwrap();
+        if n == 0 {
+            break;
+        }
+        len += n;
+        let room = (1usize << 20).saturating_sub(stdout.len()).min(n);
+        stdout.extend_from_slice(&chunk[..room]);
+    }
     let pid = libc::pid_t::try_from(child.id()).unwrap();
     let mut status = 0;
     // SAFETY: `wait4` on our own child, with valid pointers to a status word and a zeroed
@@ -37,7 +48,7 @@ fn peak_rss(dir: &Path, args: &[&str]) -> (u64, Vec<u8>) {
     let reaped = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
     assert_eq!(reaped, pid);
     assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0, "{args:?} failed: {status}");
-    (u64::try_from(usage.ru_maxrss).unwrap() * 1024, stdout)
+    (u64::try_from(usage.ru_maxrss).unwrap() * 1024, stdout, len)
 }
 
 /// Peak RSS (bytes) of `mrdamp simulate --plant PLANT` on the bump with the passive
@@ -48,7 +59,7 @@ fn rss(dir: &Path, plant: &str, duration: &str, out: bool) -> u64 {
     if out {
         a.extend_from_slice(&["--out", "long.csv", "--record-every", "1000"]);
     }
-    let (bytes, stdout) = peak_rss(dir, &a);
+    let (bytes, stdout, _) = peak_rss(dir, &a);
     assert!(String::from_utf8(stdout).unwrap().contains("\"metrics\""));
     bytes
 }
@@ -88,4 +99,41 @@ fn a_long_seat_run_streams_in_bounded_memory() {
     // rides on would take 3 columns × 8 B × 2·10⁶ ≈ 46 MB more at 2000 s (and the whole
     // quarter-car record ≈ 200 MB), far beyond the 4 MB allowed.
     bounded("seat");
+}
+
+#[test]
+fn a_long_damper_test_streams_in_bounded_memory() {
+    // 200 s and 2000 s of the damper on the test machine, as JSON (metrics only) and as CSV
+    // on stdout: holding the record would take 4 columns × 8 B × 2·10⁶ ≈ 61 MB more at 2000 s.
+    let dir = tempdir();
+    let rss = |duration: &str, format: &str| {
+        let a = ["damper", "--model", "bingham", "--amplitude", "0.01", "--frequency", "1", "--voltage", "1"];
+        let (bytes, _, len) =
+            peak_rss(dir.path(), &[&a[..], &["--duration", duration, "--format", format]].concat());
+        (bytes, len)
+    };
+    let ((short, _), (long, _)) = (rss("200", "json"), rss("2000", "json"));
+    assert!(long < short + 4 * MB, "damper json: {} MB (200 s) → {} MB (2000 s)", short / MB, long / MB);
+    let (csv, bytes) = rss("2000", "csv");
+    assert!(bytes > 50 * MB as usize, "the CSV is the whole record ({bytes} B)");
+    assert!(csv < short + 4 * MB, "damper csv: {} MB against {} MB", csv / MB, short / MB);
+}
+
+#[test]
+fn a_sweep_of_long_runs_streams_in_bounded_memory() {
+    // A sweep writes only each run's metrics: two 2000 s runs on one thread peak as one 200 s run does.
+    let dir = tempdir();
+    let rss = |duration: &str| {
+        let grid = format!(
+            "[base]\nplant = \"quarter-car\"\nroad = \"bump\"\nsim.duration = {duration}\n\
+             [grid]\nsuspension = [\"passive\", \"skyhook+cs\"]\n"
+        );
+        std::fs::write(dir.path().join("grid.toml"), grid).unwrap();
+        let _ = std::fs::remove_file(dir.path().join("runs.jsonl"));
+        peak_rss(dir.path(), &["sweep", "grid.toml", "--out", "runs.jsonl", "--threads", "1"]).0
+    };
+    let (short, long) = (rss("200"), rss("2000"));
+    assert!(long < short + 4 * MB, "sweep: {} MB (200 s) → {} MB (2000 s)", short / MB, long / MB);
+    let lines = std::fs::read_to_string(dir.path().join("runs.jsonl")).unwrap();
+    assert_eq!(lines.lines().filter(|l| l.contains("\"metrics\"")).count(), 2, "{lines}");
 }

@@ -21,7 +21,9 @@ pub struct Args {
     #[arg(long, value_parser = PlantKind::NAMES.to_vec(), required_unless_present = "scenario")]
     pub plant: Option<String>,
     /// The road: bump, random, band-limited, csv:PATH (a t,x profile in s and m), or
-    /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`).
+    /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`). Random and
+    /// band-limited roads are built whole before the run (band-limited: one FFT over the
+    /// duration, ≈ 0.9 GB at 10 000 s).
     #[arg(long, required_unless_present = "scenario")]
     pub road: Option<String>,
     /// Vehicle speed (m/s), within (0, 100], for bump (default 0.856), random and iso8608

@@ -5,23 +5,10 @@
 
 mod common;
 
-use mrdamp_nn::{
-    LmConfig, NarxSpec, NetworkKind, ParallelStage, TrainConfig, prediction_nrmse_scored, train, train_scored,
-};
+use common::{quick, small};
+
+use mrdamp_nn::{NetworkKind, ParallelStage, prediction_nrmse_scored, train, train_scored};
 use mrdamp_records::{QualityConfig, assess};
-
-fn small(kind: NetworkKind) -> NarxSpec {
-    NarxSpec { hidden: vec![8, 8], ..NarxSpec::thesis(kind) }
-}
-
-fn quick(seed: u64, sp: usize, stages: Vec<ParallelStage>) -> TrainConfig {
-    TrainConfig {
-        series_parallel_iterations: sp,
-        parallel_stages: stages,
-        lm: LmConfig { max_fail: 4, ..LmConfig::default() },
-        ..TrainConfig::standard(seed)
-    }
-}
 
 /// The training record with its force clipped at 60 % of its peak, and the mask of the
 /// unclipped samples (from `assess`, as `mrdamp train` makes it).

@@ -5,20 +5,9 @@
 
 mod common;
 
-use mrdamp_nn::{LmConfig, Narx, NarxSpec, NetworkKind, ParallelStage, TrainConfig, prediction_nrmse, train};
+use common::{quick, small};
 
-fn small(kind: NetworkKind) -> NarxSpec {
-    NarxSpec { hidden: vec![8, 8], ..NarxSpec::thesis(kind) }
-}
-
-fn quick(seed: u64, sp: usize, stages: Vec<ParallelStage>) -> TrainConfig {
-    TrainConfig {
-        series_parallel_iterations: sp,
-        parallel_stages: stages,
-        lm: LmConfig { max_fail: 4, ..LmConfig::default() },
-        ..TrainConfig::standard(seed)
-    }
-}
+use mrdamp_nn::{Narx, NetworkKind, ParallelStage, prediction_nrmse, train};
 
 fn errors(net: &Narx, rec: &mrdamp_nn::DamperRecord) -> (f64, f64) {
     let (e0, x, y) = net.spec.direction.channels(rec);

@@ -5,7 +5,7 @@
 
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::Damper;
-use mrdamp_nn::DamperRecord;
+use mrdamp_nn::{DamperRecord, LmConfig, NarxSpec, NetworkKind, ParallelStage, TrainConfig};
 use mrdamp_signal::{band_limited_noise, stream};
 use mrdamp_sim::prescribed::drive_record;
 
@@ -55,4 +55,21 @@ pub fn sinusoid(amplitude: f64, volts: f64) -> DamperRecord {
     let x: Vec<f64> =
         (0..n).map(|k| amplitude * (4.0 * std::f64::consts::PI * k as f64 * DT).sin()).collect();
     simulate(&x, &vec![volts; n])
+}
+
+/// The thesis's network of `kind` with two hidden layers of 8 neurons: small enough to train
+/// in a test.
+pub fn small(kind: NetworkKind) -> NarxSpec {
+    NarxSpec { hidden: vec![8, 8], ..NarxSpec::thesis(kind) }
+}
+
+/// A short training: `sp` series-parallel iterations, then `stages`, stopping after 4 failed
+/// validation checks.
+pub fn quick(seed: u64, sp: usize, stages: Vec<ParallelStage>) -> TrainConfig {
+    TrainConfig {
+        series_parallel_iterations: sp,
+        parallel_stages: stages,
+        lm: LmConfig { max_fail: 4, ..LmConfig::default() },
+        ..TrainConfig::standard(seed)
+    }
 }

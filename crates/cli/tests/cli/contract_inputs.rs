@@ -54,6 +54,11 @@ const CASES: &[(&str, &[&str])] = &[
         "damper --model bingham --amplitude 0.01 --frequency 1 --voltage 1 --dt 1e-300",
         &["--dt", "1e-300", "[1e-6, 0.1]"],
     ),
+    // a model that diverges on the user's input names that input and what would be stable
+    (
+        "damper --model modified-bouc-wen --amplitude 1000 --frequency 2 --voltage 1",
+        &["--amplitude 1000 m", "diverged", "2πAf", "lower --amplitude or --frequency, or raise --substeps"],
+    ),
     (
         "simulate --plant quarter-car --road bump --suspension skyhook+cs --controller-params gains.json",
         &["--controller-params gains.json", "skyhook.c_sky = -1", ">= 0"],

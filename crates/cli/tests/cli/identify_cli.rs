@@ -158,14 +158,14 @@ fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/parameters").join(name)
 }
 
-/// Identifies `model` on the short record with a small global stage, then feeds the file to
-/// `damper --params`, `simulate --damper-params` and `evaluate`.
+/// Identifies `model` on the short record with a small global stage (its progress shown on
+/// stderr), then feeds the file to `damper --params`, `simulate --damper-params` and `evaluate`.
 fn round_trip(model: &str) {
     let tmp = tempdir();
     let dir = tmp.path().to_path_buf();
     let rec = short_record(&dir);
     let params = dir.join("params.json");
-    let fit = json(&mrdamp(&[
+    let run = mrdamp(&[
         "identify",
         "--model",
         model,
@@ -179,7 +179,12 @@ fn round_trip(model: &str) {
         "8",
         "--format",
         "json",
-    ]));
+    ]);
+    // progress on stderr: the global search's last generation, then the local stages.
+    let progress = String::from_utf8_lossy(&run.stderr);
+    assert!(progress.contains("global generation    3/3 best NRMSE"), "{progress}");
+    assert!(progress.lines().any(|l| l.starts_with("local ") && l.contains(" it ")), "{progress}");
+    let fit = json(&run);
     // stdout and the file hold the same object, in the shape.
     let file: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&params).unwrap()).unwrap();
     assert_eq!(file, fit);

@@ -2,7 +2,7 @@
 //! duration (they stream). Its own test binary, so that no other test's memory is in this process when it forks the
 //! child: the kernel counts the parent's resident set at the fork in the child's peak, so the
 //! figure is an upper bound of the child's own.
-#![allow(clippy::unwrap_used, clippy::panic)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 // The CLI suites' helpers (crates/cli/tests/cli); this suite is a binary of its own, see above.
 #[path = "cli/common.rs"]

@@ -13,6 +13,18 @@ pub fn run_in(dir: &Path, args: &[&str]) -> Output {
     Command::new(BIN).args(args).current_dir(dir).stdin(Stdio::null()).output().unwrap()
 }
 
+/// The subcommands `mrdamp --help` lists (without `help`).
+pub fn subcommands() -> Vec<String> {
+    let out = Command::new(BIN).arg("--help").output().unwrap();
+    let help = String::from_utf8(out.stdout).unwrap();
+    let list = help.split("Commands:\n").nth(1).expect("a Commands: list in mrdamp --help");
+    list.lines()
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next().map(String::from))
+        .filter(|c| c != "help")
+        .collect()
+}
+
 /// Runs `mrdamp args` in the current directory (no standard input).
 pub fn mrdamp(args: &[&str]) -> Output {
     Command::new(BIN).args(args).stdin(Stdio::null()).output().unwrap()

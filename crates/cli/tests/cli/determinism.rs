@@ -1,5 +1,7 @@
 //! Same command, same bytes: each fast subcommand runs twice (in two directories) and its
 //! stdout and output files are compared byte for byte. No wall time reaches a file.
+//! `reproduce` (minutes) is not here: its files are the report's artifacts, which `cargo
+//! xtask reproduce-tables --check` regenerates and compares with the committed bytes.
 
 use std::path::Path;
 
@@ -39,6 +41,8 @@ fn read_tree(p: &Path) -> Vec<u8> {
 fn every_fast_subcommand_gives_the_same_bytes_twice() {
     let params = repo().join("fixtures/parameters/spencer-1997.json");
     let network = repo().join("fixtures/networks/direct-fnn.json");
+    // 27 runs of 10 s on two threads: the results file is in grid order, not completion order.
+    let sweep = repo().join("examples/sweep.toml");
     let cases: Vec<(Vec<&str>, bool)> = vec![
         (
             vec![
@@ -115,7 +119,45 @@ fn every_fast_subcommand_gives_the_same_bytes_twice() {
             ],
             true,
         ),
+        (vec!["chebyshev", "fit", "--set", "1", "--out", "fit.json"], false),
+        (vec!["sweep", sweep.to_str().unwrap(), "--out", "results.jsonl"], false),
+        (
+            vec![
+                "road",
+                "--profile",
+                "iso8608:C",
+                "--speed",
+                "20",
+                "--duration",
+                "2",
+                "--seed",
+                "1",
+                "--out",
+                "road.csv",
+            ],
+            false,
+        ),
+        (
+            vec![
+                "comfort",
+                "--data",
+                "rec.csv",
+                "--column",
+                "force",
+                "--weighting",
+                "wk",
+                "--format",
+                "json",
+            ],
+            true,
+        ),
+        (vec!["plot", "--data", "rec.csv", "--kind", "time", "--out", "t.svg"], true),
+        (vec!["plot", "--data", "rec.csv", "--kind", "loop", "--columns", "x,force", "--out", "l.png"], true),
     ];
+    let covered: std::collections::BTreeSet<&str> = cases.iter().map(|(args, _)| args[0]).collect();
+    for command in subcommands() {
+        assert!(command == "reproduce" || covered.contains(command.as_str()), "{command} is not run twice");
+    }
     for (args, record) in cases {
         let first = outputs(&args, record);
         let second = outputs(&args, record);

@@ -221,18 +221,6 @@ fn every_worked_example_prints_what_the_readme_shows() {
     assert!(failures.is_empty(), "README examples that do not print what it shows:{failures}");
 }
 
-/// The subcommands `mrdamp --help` lists (without `help`).
-fn subcommands() -> Vec<String> {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrdamp")).arg("--help").output().unwrap();
-    let help = String::from_utf8(out.stdout).unwrap();
-    let list = help.split("Commands:\n").nth(1).expect("a Commands: list in mrdamp --help");
-    list.lines()
-        .take_while(|l| !l.trim().is_empty())
-        .filter_map(|l| l.split_whitespace().next().map(String::from))
-        .filter(|c| c != "help")
-        .collect()
-}
-
 #[test]
 fn every_subcommand_has_a_worked_example() {
     let text = std::fs::read_to_string(crate::common::repo().join("README.md")).unwrap();
@@ -243,7 +231,7 @@ fn every_subcommand_has_a_worked_example() {
             used.insert(w[1].to_string());
         }
     }
-    let all = subcommands();
+    let all = crate::common::subcommands();
     assert!(!all.is_empty(), "no subcommand found in mrdamp --help");
     let missing: Vec<&String> = all.iter().filter(|c| !used.contains(*c)).collect();
     assert!(missing.is_empty(), "subcommands with no `$ mrdamp …` example in README.md: {missing:?}");

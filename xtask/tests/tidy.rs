@@ -281,29 +281,35 @@ fn the_cycle_finder_finds_cycles() {
     assert_eq!(c.first(), c.last());
 }
 
+/// Every file of the checkout (not `target`, `.git` or Python caches), sorted.
+fn checkout_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = fs::read_dir(dir) else { return };
+    let mut entries: Vec<_> = entries.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            if p.file_name().is_some_and(|n| n != "target" && n != ".git" && n != "__pycache__") {
+                checkout_files(&p, out);
+            }
+        } else {
+            out.push(p);
+        }
+    }
+}
+
+/// No file of the repository — source, manifest, script, test, doc or data — names the
+/// `shared` folder beside the developers' checkout: a fresh clone has none.
 #[test]
 fn nothing_reads_the_folder_beside_the_repository() {
     let needle = ["..", "shared"].join("/");
-    let mut problems = Vec::new();
     let mut files = Vec::new();
-    for dir in ["crates", "xtask", "examples", ".ci"] {
-        rust_files(&root().join(dir), &mut files);
-    }
-    for dir in ["crates", "xtask", "examples"] {
-        let Ok(entries) = fs::read_dir(root().join(dir)) else { continue };
-        for e in entries.flatten() {
-            let manifest = e.path().join("Cargo.toml");
-            if manifest.exists() {
-                files.push(manifest);
-            }
-        }
-    }
-    files.push(root().join(".ci/run"));
-    for f in files {
-        if read(&f).contains(&needle) {
-            problems.push(f.display().to_string());
-        }
-    }
+    checkout_files(&root(), &mut files);
+    assert!(files.len() > 100, "{} files: the walk missed the checkout", files.len());
+    let problems: Vec<String> = files
+        .iter()
+        .filter(|f| fs::read(f).is_ok_and(|b| b.windows(needle.len()).any(|w| w == needle.as_bytes())))
+        .map(|f| f.display().to_string())
+        .collect();
     assert!(problems.is_empty(), "these files refer to {needle}: {}", problems.join(", "));
 }
 

@@ -30,7 +30,8 @@ pub struct Args {
     /// runs are kept, a torn last line redone); one of another grid is refused.
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads, ≥ 1 (default: one per core). The output does not depend on it.
+    /// Worker threads, within [1, 256] (default: one per core). The output does not depend
+    /// on it.
     #[arg(long)]
     pub threads: Option<usize>,
     /// Show progress on stderr even when it is not a terminal (plain lines, one a second);
@@ -70,11 +71,17 @@ fn load_grid(path: &std::path::Path) -> Result<(SweepGrid, Vec<GridRun>), CliErr
     Ok((grid, runs))
 }
 
+/// The most worker threads a sweep starts (each holds a run's state; beyond the cores they
+/// only share them).
+const MAX_THREADS: usize = 256;
+
 /// Runs `mrdamp sweep`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = OutFile::check("--out", &a.out)?;
     let threads = match a.threads {
-        Some(0) => return Err(CliError::usage("--threads", 0, "must be ≥ 1")),
+        Some(n) if !(1..=MAX_THREADS).contains(&n) => {
+            return Err(CliError::usage("--threads", n, format!("must be within [1, {MAX_THREADS}]")));
+        }
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };

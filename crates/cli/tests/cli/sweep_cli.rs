@@ -150,7 +150,10 @@ fn bad_keys_and_values_exit_2_naming_the_key_value_and_range_before_any_run() {
         assert_usage(&out, needles);
         assert!(!dir.path().join("r.jsonl").exists(), "{grid}: nothing is written");
     }
-    assert_usage(&sweep(dir.path(), SMALL, "r.jsonl", &["--threads", "0"]), &["--threads", "≥ 1"]);
+    for threads in ["0", "257", "18446744073709551615"] {
+        let out = sweep(dir.path(), SMALL, "r.jsonl", &["--threads", threads]);
+        assert_usage(&out, &["--threads", threads, "[1, 256]"]);
+    }
     let out = run_in(dir.path(), &["sweep", "missing.toml", "--out", "r.jsonl"]);
     assert_usage(&out, &["missing.toml", "cannot be read"]);
 }
@@ -201,4 +204,28 @@ fn sigint_leaves_whole_lines_that_a_rerun_completes_to_the_same_bytes() {
     }
     stdout_ok(&run_in(dir.path(), &["sweep", "grid.toml", "--out", "r.jsonl"]));
     assert_eq!(std::fs::read_to_string(&path).unwrap(), reference);
+}
+
+/// SIGTERM before the first run has finished leaves no results file (the file is opened at
+/// its first line): nothing half-made where there was nothing. The one run takes ≈ 5 s on
+/// an idle machine; the file used to appear within 0.1 s.
+#[test]
+fn a_signal_before_the_first_result_leaves_no_file() {
+    let dir = tempdir();
+    let grid = "[base]\nplant = \"quarter-car\"\nroad = \"random\"\nsim.duration = 5000\n\n\
+                [grid]\nsuspension = [\"passive\"]\nseeds = [1]\n";
+    std::fs::write(dir.path().join("grid.toml"), grid).unwrap();
+    let mut child = Command::new(BIN)
+        .args(["sweep", "grid.toml", "--out", "r.jsonl", "--threads", "1"])
+        .current_dir(dir.path())
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    let killed = Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    assert_eq!(child.wait().unwrap().code(), Some(143), "the 5000 s run finished within 1 s?");
+    assert!(listing(dir.path()) == ["grid.toml"], "left {:?}", listing(dir.path()));
 }

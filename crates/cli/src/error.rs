@@ -19,6 +19,12 @@ impl CliError {
         Self::Usage(format!("{flag} = {value}: {expected}"))
     }
 
+    /// A failed write to standard output (I/O: exit 1, the stream named; a broken pipe is
+    /// the reader's choice, exit 0, see `main`).
+    pub fn stdout(e: std::io::Error) -> Self {
+        Self::Other(anyhow::Error::from(e).context("writing standard output"))
+    }
+
     /// A library error, with parameter names mapped to the flags in `flags` (`dt` → `--dt`).
     /// Invalid parameters and malformed data are the user's input: exit 2.
     pub fn from_core(e: Error, flags: &[&str]) -> Self {
@@ -81,12 +87,6 @@ pub fn human(message: &str) -> String {
 impl From<anyhow::Error> for CliError {
     fn from(e: anyhow::Error) -> Self {
         Self::Other(e)
-    }
-}
-
-impl From<std::io::Error> for CliError {
-    fn from(e: std::io::Error) -> Self {
-        Self::Other(e.into())
     }
 }
 

@@ -28,7 +28,8 @@ use crate::error::CliError;
 /// broken pipe as the reader's choice (exit 0).
 macro_rules! outln {
     ($($arg:tt)*) => {
-        std::io::Write::write_fmt(&mut std::io::stdout().lock(), format_args!("{}\n", format_args!($($arg)*)))?
+        std::io::Write::write_fmt(&mut std::io::stdout().lock(), format_args!("{}\n", format_args!($($arg)*)))
+            .map_err($crate::error::CliError::stdout)?
     };
 }
 
@@ -72,7 +73,7 @@ impl OutputFormat {
 /// Prints a value as pretty JSON on stdout.
 pub fn print_json<T: serde::Serialize>(value: &T) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value).map_err(anyhow::Error::from)?;
-    writeln!(std::io::stdout().lock(), "{text}")?;
+    writeln!(std::io::stdout().lock(), "{text}").map_err(CliError::stdout)?;
     Ok(())
 }
 

@@ -96,8 +96,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         let mut csv = CsvRows::every_column(std::io::BufWriter::new(std::io::stdout().lock()), 1)
             .map_err(|e| CliError::from_core(e, FLAGS))?;
         let run = damper_test::run(&test, &mut csv);
-        run.map_err(|e| csv.take_io_error().map_or_else(|| diverged(e), CliError::from))?;
-        csv.into_inner().flush()?;
+        run.map_err(|e| csv.take_io_error().map_or_else(|| diverged(e), CliError::stdout))?;
+        csv.into_inner().flush().map_err(CliError::stdout)?;
         return Ok(());
     }
     let result = damper_test::run(&test, &mut Discard).map_err(diverged)?;

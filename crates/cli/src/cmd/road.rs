@@ -99,8 +99,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         (_, None) => {
             let mut w = std::io::BufWriter::new(std::io::stdout().lock());
-            write_csv(&mut w)?;
-            w.flush()?;
+            write_csv(&mut w).map_err(CliError::stdout)?;
+            w.flush().map_err(CliError::stdout)?;
             Ok(())
         }
         (_, Some(_)) => Ok(()),

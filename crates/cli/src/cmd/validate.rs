@@ -112,7 +112,7 @@ fn print_table(net: &Narx, v: &Validation) -> Result<(), CliError> {
         format!("{:.4}", v.one_step_nrmse),
         f,
     ]);
-    writeln!(std::io::stdout().lock(), "{t}")?;
+    writeln!(std::io::stdout().lock(), "{t}").map_err(CliError::stdout)?;
     Ok(())
 }
 

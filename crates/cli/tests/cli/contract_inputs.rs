@@ -300,3 +300,49 @@ fn track_saturates_the_actuator_and_reports_it() {
     assert!(out.status.success(), "table is the default format");
     assert!(String::from_utf8_lossy(&out.stdout).contains("saturated"));
 }
+
+/// A failed write to stdout (a full disk: `/dev/full`) is an I/O failure: exit 1, one line
+/// naming standard output (a closed pipe is the reader's choice, exit 0: broken_pipe.rs).
+#[test]
+fn a_full_stdout_exits_1_naming_it() {
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").expect("/dev/full (Linux)");
+    for args in [
+        &[
+            "simulate",
+            "--plant",
+            "quarter-car",
+            "--road",
+            "bump",
+            "--suspension",
+            "passive",
+            "--format",
+            "json",
+        ][..],
+        &[
+            "damper",
+            "--model",
+            "bingham",
+            "--amplitude",
+            "0.01",
+            "--frequency",
+            "1",
+            "--voltage",
+            "1",
+            "--format",
+            "csv",
+        ],
+        &["road", "--profile", "iso8608:C", "--speed", "20", "--duration", "2", "--seed", "1"],
+    ] {
+        let out = Command::new(BIN)
+            .args(args)
+            .stdin(Stdio::null())
+            .stdout(full.try_clone().unwrap())
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: writing standard output: "), "{args:?}: {err}");
+    }
+}

@@ -1,8 +1,11 @@
 //! Every reader of user files, fed arbitrary bytes, returns an error or a value and never
-//! panics: the record CSV reader, the network file, the Chebyshev fit file and the road
-//! profile CSV. 1000 cases each by default (a few seconds); set PROPTEST_CASES for more.
+//! panics: the record CSV readers (whole and decimating as it reads), the column reader of
+//! `comfort` and `plot`, the network file, the Chebyshev fit file, the road profile CSV, the
+//! damper parameter file, the vehicle and controller parameter files, the scenario file and
+//! the sweep grid. 1000 cases each by default (a few seconds); set PROPTEST_CASES for more.
 
-use mrdamp_records::{ColumnMap, Units, parse_csv};
+use mrdamp_records::{ColumnMap, Units, parse_columns, parse_csv, parse_csv_every};
+use mrdamp_scenario::{ControllerSettings, ExpandOptions, SlidingModeSettings, SweepGrid};
 use proptest::prelude::*;
 
 /// Bytes that look enough like the files for the readers to go past their first check:
@@ -44,6 +47,50 @@ proptest! {
             let _ = parse_csv(&text, "fuzz.csv", &ColumnMap::of(units));
         }
         let _ = mrdamp_experiments::networks::records::parse_csv(&text, "fuzz.csv", ["t", "x", "v", "force"], Units::Si, 1e-3);
+    }
+
+    #[test]
+    fn decimating_record_reader_never_panics(bytes in near_text(&["t,x,v,force\n", "\"t\",\"D\",\"Y\",\"V\",\"F\",\"fs\",\n0,", ""])) {
+        for (units, step) in [(Units::Si, 1), (Units::Dyke, 3)] {
+            let _ = parse_csv_every(&bytes[..], "fuzz.csv", &ColumnMap::of(units), step);
+        }
+    }
+
+    #[test]
+    fn column_reader_never_panics(bytes in near_text(&["t,body_acceleration,sws\n", "t,x\n0,", ""])) {
+        let _ = parse_columns(&String::from_utf8_lossy(&bytes), "fuzz.csv", &["body_acceleration", "sws"]);
+    }
+
+    #[test]
+    fn damper_parameter_file_reader_never_panics(bytes in near_text(&["{\"model\":\"bingham\",\"parameters\":{", "{\"model\":\"modified-bouc-wen\",", ""])) {
+        if let Ok(model) = mrdamp_bouc_wen::ParametricModel::from_json_str(&String::from_utf8_lossy(&bytes), "fuzz.json") {
+            let _ = model.damper();
+        }
+    }
+
+    #[test]
+    fn vehicle_parameter_file_reader_never_panics(bytes in near_text(&["{\"m_s\":1460,\"front\":{", "{\"front\":{\"k_s\":", ""])) {
+        let _ = mrdamp_plants::VehicleParams::from_json("fuzz.json", &String::from_utf8_lossy(&bytes));
+    }
+
+    #[test]
+    fn controller_parameter_file_reader_never_panics(bytes in near_text(&["{\"skyhook\":{\"c_sky\":", "{\"sliding_mode\":{", ""])) {
+        let (mut controllers, mut sliding_mode) = (ControllerSettings::default(), SlidingModeSettings::default());
+        let _ = mrdamp_scenario::apply_controller_params("fuzz.json", &String::from_utf8_lossy(&bytes), &mut controllers, &mut sliding_mode);
+    }
+
+    #[test]
+    fn scenario_file_reader_never_panics(bytes in near_text(&["plant = \"quarter-car\"\nroad = ", "{\"plant\":\"seat\",\"sim\":{", ""])) {
+        let _ = mrdamp_scenario::scenario_from_toml("fuzz.toml", &String::from_utf8_lossy(&bytes));
+    }
+
+    #[test]
+    fn sweep_grid_reader_never_panics(bytes in near_text(&["[base]\nplant = \"quarter-car\"\n[grid]\nseeds = ", "[grid]\nroad.speed = { start = ", ""])) {
+        if let Ok(grid) = toml::from_str::<SweepGrid>(&String::from_utf8_lossy(&bytes))
+            && grid.len() <= 1000
+        {
+            let _ = mrdamp_scenario::expand(&grid, &ExpandOptions::default());
+        }
     }
 
     #[test]

@@ -99,8 +99,7 @@ impl ParametricModel {
     /// As [`ParametricModel::from_json_str`], and [`Error::Data`] when the file cannot be read.
     pub fn load(path: &std::path::Path) -> Result<Self, Error> {
         let source = path.display().to_string();
-        let text =
-            std::fs::read_to_string(path).map_err(|e| Error::data(&source, format!("cannot read: {e}")))?;
+        let text = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&source, &e))?;
         Self::from_json_str(&text, &source)
     }
 

@@ -19,6 +19,28 @@ impl CliError {
         Self::Usage(format!("{flag} = {value}: {expected}"))
     }
 
+    /// A file given by `flag` that could not be read (`e`): the user's input (exit 2) when
+    /// the path names no readable file, an I/O failure (exit 1) otherwise
+    /// ([`mrdamp_core::read_failure`]); both name the flag and the path.
+    pub fn unreadable(flag: &str, path: &std::path::Path, e: &std::io::Error) -> Self {
+        match mrdamp_core::read_failure(&path.display().to_string(), e) {
+            Error::Io { .. } => {
+                Self::Other(anyhow::anyhow!("{flag} {}: cannot be read: {e}", path.display()))
+            }
+            _ => Self::usage(flag, path.display(), format!("cannot be read: {e}")),
+        }
+    }
+
+    /// `message` (naming the flag and file) for the error `e` of reading the user's file: an
+    /// I/O failure ([`Error::Io`], exit 1) or bad input (exit 2).
+    pub fn of_input(e: &Error, message: String) -> Self {
+        if matches!(e, Error::Io { .. }) {
+            Self::Other(anyhow::anyhow!(message))
+        } else {
+            Self::Usage(message)
+        }
+    }
+
     /// A failed write to standard output (I/O: exit 1, the stream named; a broken pipe is
     /// the reader's choice, exit 0, see `main`).
     pub fn stdout(e: std::io::Error) -> Self {

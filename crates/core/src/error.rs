@@ -27,6 +27,15 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// A file that exists could not be read (a device or file-system failure, not the
+    /// user's input): [`crate::read_failure`] tells the two apart.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What failed (the system's message).
+        message: String,
+    },
     /// Malformed input data (a CSV record, a JSON file).
     #[error("{source_name}: {message}")]
     Data {

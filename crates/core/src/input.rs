@@ -12,13 +12,27 @@ pub fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
+/// The error of a user's file `path` that could not be read, by whose doing: a path that
+/// names no readable file (absent, a directory, no permission) or text that is not UTF-8 is
+/// the user's input ([`Error::Data`]); any other failure (an I/O error of the device or file
+/// system) is [`Error::Io`]. Both say `PATH: cannot read: …`.
+pub fn read_failure(path: &str, e: &std::io::Error) -> Error {
+    use std::io::ErrorKind as K;
+    let message = format!("cannot read: {e}");
+    match e.kind() {
+        K::NotFound | K::PermissionDenied | K::IsADirectory | K::InvalidData | K::InvalidInput => {
+            Error::data(path, message)
+        }
+        _ => Error::Io { path: path.to_string(), message },
+    }
+}
+
 /// The text of the file at `path`, a byte-order mark dropped ([`strip_bom`]).
 ///
 /// # Errors
-/// [`Error::Data`] naming the path when it cannot be read or is not UTF-8.
+/// As [`read_failure`] when it cannot be read or is not UTF-8.
 pub fn read_text(path: &Path) -> Result<String, Error> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::data(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| read_failure(&path.display().to_string(), &e))?;
     Ok(match text.strip_prefix('\u{feff}') {
         Some(rest) => rest.to_string(),
         None => text,

@@ -251,7 +251,7 @@ impl Narx {
     /// [`Error::Data`] when the file cannot be read or parsed.
     pub fn load(path: &Path) -> Result<Self, Error> {
         let name = path.display().to_string();
-        let s = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
+        let s = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
         Self::from_json(&name, &s)
     }
 }

@@ -154,7 +154,7 @@ impl VehicleParams {
     /// [`Error::Data`] when the file cannot be read; those of [`VehicleParams::from_json`].
     pub fn load(path: &Path) -> Result<Self, Error> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::data(&name, e.to_string()))?;
+        let text = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
         Self::from_json(&name, &text)
     }
 

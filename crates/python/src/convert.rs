@@ -62,6 +62,7 @@ pub fn error(e: Error, files: &[&Path]) -> PyErr {
             }
             PyValueError::new_err(e.to_string())
         }
+        Error::Io { .. } => PyOSError::new_err(e.to_string()),
         _ => PyRuntimeError::new_err(e.to_string()),
     }
 }

@@ -116,7 +116,7 @@ pub fn parse_csv_every(
 /// [`Error::Data`] naming the file when it cannot be read or is malformed.
 pub fn read_csv_every(path: &Path, map: &ColumnMap, step: usize) -> Result<DamperRecord, Error> {
     let name = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| Error::data(&name, format!("cannot read: {e}")))?;
+    let file = std::fs::File::open(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
     parse_csv_every(std::io::BufReader::with_capacity(1 << 16, file), &name, map, step)
 }
 

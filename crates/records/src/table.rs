@@ -101,15 +101,14 @@ impl<'s, R: std::io::BufRead> CsvLines<'s, R> {
     /// The next line that is neither blank nor a comment, with its number (from 1).
     ///
     /// # Errors
-    /// [`Error::Data`] naming the source and the line when it cannot be read (an I/O error,
-    /// text that is not UTF-8).
+    /// Naming the source and the line when it cannot be read: [`Error::Data`] for text that
+    /// is not UTF-8, [`Error::Io`] for an I/O failure ([`mrdamp_core::read_failure`]).
     pub fn next_line(&mut self) -> Result<Option<(usize, &str)>, Error> {
         loop {
             self.buffer.clear();
-            let read = self
-                .reader
-                .read_line(&mut self.buffer)
-                .map_err(|e| Error::data(self.source, format!("line {}: cannot read: {e}", self.line + 1)))?;
+            let read = self.reader.read_line(&mut self.buffer).map_err(|e| {
+                mrdamp_core::read_failure(&format!("{}: line {}", self.source, self.line + 1), &e)
+            })?;
             if read == 0 {
                 return Ok(None);
             }

@@ -102,7 +102,7 @@ pub fn parse_csv(text: &str, source: &str) -> Result<RigRecord> {
 /// column, see [`parse_csv`]).
 pub fn read_record(path: &Path) -> Result<RigRecord> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::data(&name, format!("cannot read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
     parse_csv(&text, &name)
 }
 
@@ -114,7 +114,7 @@ pub fn read_record(path: &Path) -> Result<RigRecord> {
 pub fn read_settings(csv: &Path) -> Result<RecordSettings> {
     let path = sidecar_path(csv);
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::data(&name, format!("cannot read: {e}")))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
     serde_json::from_str(mrdamp_core::strip_bom(&text)).map_err(|e| Error::data(&name, e.to_string()))
 }
 

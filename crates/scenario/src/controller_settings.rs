@@ -219,8 +219,7 @@ pub fn load_controller_params(
     sliding_mode: &mut SlidingModeSettings,
 ) -> Result<(), Error> {
     let name = path.display().to_string();
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::data(&name, format!("cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
     apply_controller_params(&name, &text, controllers, sliding_mode)
 }
 

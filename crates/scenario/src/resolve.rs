@@ -356,8 +356,7 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     let own_speed = road_speed(&s.road).is_some();
     let Some(vehicle) = s.vehicle.as_mut() else { return Ok(()) };
     if let Some(p) = &a.vehicle_params {
-        vehicle.params = VehicleParams::load(p)
-            .map_err(|e| Error::data(format!("--vehicle-params {}", p.display()), e.to_string()))?;
+        vehicle.params = VehicleParams::load(p).map_err(|e| file_error("--vehicle-params", p, e))?;
     }
     if !own_speed {
         if let Some(speed) = a.speed {
@@ -370,11 +369,20 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     Ok(())
 }
 
+/// The error of the file `p` given by `flag`, named by both: an I/O failure stays one
+/// ([`Error::Io`]), anything else is the file's content ([`Error::Data`]).
+fn file_error(flag: &str, p: &std::path::Path, e: Error) -> Error {
+    let source = format!("{flag} {}", p.display());
+    match e {
+        Error::Io { message, .. } => Error::Io { path: source, message },
+        e => Error::data(source, e.to_string()),
+    }
+}
+
 /// `--damper-params`: the MR damper's model and parameters from a file.
 fn damper_params(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
     let Some(p) = &a.damper_params else { return Ok(()) };
-    let model = mrdamp_bouc_wen::ParametricModel::load(p)
-        .map_err(|e| Error::data(format!("--damper-params {}", p.display()), e.to_string()))?;
+    let model = mrdamp_bouc_wen::ParametricModel::load(p).map_err(|e| file_error("--damper-params", p, e))?;
     if s.mr_damper.is_none() {
         return Err(Error::invalid(
             "--damper-params",

@@ -55,8 +55,7 @@ pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
 /// [`Error::Data`] from the path when it cannot be read, and as [`scenario_from_toml`].
 pub fn read_scenario(path: &Path) -> Result<Scenario, Error> {
     let name = path.display().to_string();
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::data(&name, format!("cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| mrdamp_core::read_failure(&name, &e))?;
     scenario_from_toml(&name, &text)
 }
 

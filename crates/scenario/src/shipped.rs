@@ -103,7 +103,10 @@ pub fn checked_inverse(flag: &str, source: NetworkSource, dt: f64) -> Result<(Ne
     let bad = |why: String| Error::invalid(flag, &label, why);
     let text = match &source {
         NetworkSource::File(p) => {
-            std::fs::read_to_string(p).map_err(|e| bad(format!("cannot be read: {e}")))?
+            std::fs::read_to_string(p).map_err(|e| match mrdamp_core::read_failure(&label, &e) {
+                io @ Error::Io { .. } => io,
+                _ => bad(format!("cannot be read: {e}")),
+            })?
         }
         NetworkSource::Text { json, .. } => json.to_string(),
     };

@@ -220,8 +220,7 @@ fn read_data(
 
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
     let plot_dir = a.plot.as_deref().map(|d| OutDir::check("--plot", d, true)).transpose()?;
-    let text = std::fs::read_to_string(&a.fit)
-        .map_err(|e| CliError::usage("--fit", a.fit.display(), format!("cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(&a.fit).map_err(|e| CliError::unreadable("--fit", &a.fit, &e))?;
     let file = ChebyshevFitFile::from_json(&text, "--fit").map_err(|e| {
         CliError::usage("--fit", a.fit.display(), e.to_string().trim_start_matches("--fit: "))
     })?;

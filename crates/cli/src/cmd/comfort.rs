@@ -38,8 +38,9 @@ pub struct Args {
 pub fn run(a: Args) -> Result<(), CliError> {
     let weighting: Weighting =
         a.weighting.parse().map_err(|e| CliError::usage("--weighting", &a.weighting, e))?;
-    let column = mrdamp_records::read_column(&a.data, &a.column)
-        .map_err(|e| CliError::Usage(format!("--data {} --column {}: {e}", a.data.display(), a.column)))?;
+    let column = mrdamp_records::read_column(&a.data, &a.column).map_err(|e| {
+        CliError::of_input(&e, format!("--data {} --column {}: {e}", a.data.display(), a.column))
+    })?;
     let m = ComfortMetrics::of(&column.values, column.dt, weighting)
         .map_err(|e| CliError::Usage(format!("--data {} (dt = {} s): {e}", a.data.display(), column.dt)))?;
     match a.format {

@@ -71,7 +71,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let test = DamperTest {
         damper: match (&a.params, &a.model) {
             (Some(p), _) => mrdamp_bouc_wen::ParametricModel::load(p)
-                .map_err(|e| CliError::Usage(format!("--params {}: {e}", p.display())))?,
+                .map_err(|e| CliError::of_input(&e, format!("--params {}: {e}", p.display())))?,
             (None, m) => {
                 damper_test::preset(m.as_deref().unwrap_or("")).map_err(|e| CliError::from_core(e, FLAGS))?
             }

@@ -48,7 +48,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         mrdamp_core::Error::InvalidParameter { field, value, expected } => {
             CliError::usage(&format!("--params {}: {field}", a.params.display()), value, expected)
         }
-        other => CliError::Usage(format!("--params {other}")),
+        other => CliError::of_input(&other, format!("--params {other}")),
     })?;
     let rec = load_record(&a.record, a.decimate, a.motion)?;
     let score = mrdamp_identify::evaluate_scored(&model, &rec, a.warmup, a.record.keep_saturated)

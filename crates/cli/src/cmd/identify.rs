@@ -95,8 +95,7 @@ pub fn load_record(record: &RecordArgs, decimate: usize, motion: Motion) -> Resu
     }
     let map = record.column_map()?;
     let path = &record.data;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::usage("--data", path.display(), format!("cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::unreadable("--data", path, &e))?;
     let rec = parse_csv(&text, &path.display().to_string(), &map)
         .map_err(|e| CliError::from_core(e, FLAGS))?
         .decimate(decimate);
@@ -142,7 +141,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         .compare
         .as_ref()
         .map(|p| {
-            ParametricModel::load(p).map_err(|e| CliError::Usage(format!("--compare {}: {e}", p.display())))
+            ParametricModel::load(p)
+                .map_err(|e| CliError::of_input(&e, format!("--compare {}: {e}", p.display())))
         })
         .transpose()?;
     let rec = load_record(&a.record, a.decimate, a.motion)?;

@@ -134,8 +134,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let settings = a.settings();
     let scenario = match &a.scenario {
         Some(path) => {
-            let base =
-                scenario::read_scenario(path).map_err(|e| CliError::Usage(format!("--scenario {e}")))?;
+            let base = scenario::read_scenario(path)
+                .map_err(|e| CliError::of_input(&e, format!("--scenario {e}")))?;
             scenario::resolve_onto(&base, &settings)
         }
         None => scenario::resolve(&settings),

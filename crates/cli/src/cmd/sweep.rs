@@ -56,8 +56,7 @@ fn network_options() -> ExpandOptions {
 /// Reads and expands the grid file: every error exits 2 naming the grid key.
 fn load_grid(path: &std::path::Path) -> Result<(SweepGrid, Vec<GridRun>), CliError> {
     let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::usage("GRID", &shown, format!("cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::unreadable("GRID", path, &e))?;
     let grid: SweepGrid = toml::from_str(mrdamp_core::strip_bom(&text)).map_err(|e| {
         let message: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
         CliError::Usage(format!("{shown}: {}", message.join(" ")))

@@ -346,3 +346,40 @@ fn a_full_stdout_exits_1_naming_it() {
         assert!(err.starts_with("error: writing standard output: "), "{args:?}: {err}");
     }
 }
+
+/// A file that exists but cannot be read (EIO: `/proc/self/mem` at offset 0 is unmapped) is
+/// an I/O failure, not bad input: exit 1, one line naming the path, nothing written. A path
+/// naming no file stays the user's input (exit 2, the cases above).
+#[test]
+fn an_unreadable_file_is_an_io_failure() {
+    let tmp = tempdir();
+    let dir = tmp.path();
+    fixtures(dir);
+    let m = "/proc/self/mem";
+    let sim = "simulate --plant quarter-car --road bump --suspension";
+    for args in [
+        format!("comfort --data {m} --column a"),
+        format!("plot --data {m} --out p.svg"),
+        format!("evaluate --params {m} --data rec.csv"),
+        format!("evaluate --params p.json --data {m}"),
+        format!("identify --model bingham --data {m} --out i.json"),
+        format!("train --model direct-fnn --data {m} --out n.json"),
+        format!("{sim} passive --scenario {m}"),
+        format!("{sim} mr-passive --damper-params {m}"),
+        format!("{sim} smc+inverse-rnn --network {m}"),
+        format!("{sim} skyhook+cs --controller-params {m}"),
+        format!("simulate --plant half-car --road bump --suspension passive --vehicle-params {m}"),
+        format!("simulate --plant quarter-car --road csv:{m} --suspension passive"),
+        format!("sweep {m} --out r.jsonl"),
+        format!("chebyshev validate --fit {m} --set 1"),
+        format!("chebyshev fit --set dyke --data {m} --out f.json"),
+    ] {
+        let before = listing(dir);
+        let out = run_in(dir, &args.split(' ').collect::<Vec<_>>());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args}: {err}");
+        assert!(err.contains(m) && err.contains("os error 5"), "{args}: {err}");
+        assert_eq!(listing(dir), before, "{args} wrote something");
+    }
+}

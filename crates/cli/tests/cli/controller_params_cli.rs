@@ -110,7 +110,7 @@ fn bad_files_exit_2_naming_file_field_value_and_range() {
     }
     let out =
         run_in(dir, &[QC, &["--suspension", "skyhook+cs", "--controller-params", "missing.json"]].concat());
-    assert_usage(&out, &["--controller-params missing.json", "cannot be read"]);
+    assert_usage(&out, &["--controller-params missing.json", "cannot read"]);
     // A car's corners scale their own system gains: a changed skyhook is refused, not ignored;
     // the damper controller's settings apply to every corner.
     write(dir, "sky.json", r#"{"skyhook": {"c_sky": 4000}}"#);

@@ -55,7 +55,7 @@ impl Existing {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
                 return Ok(Self { in_order: true, ..Self::default() });
             }
-            Err(e) => return Err(CliError::usage("--out", path.display(), format!("cannot be read: {e}"))),
+            Err(e) => return Err(CliError::unreadable("--out", path, &e)),
         };
         let foreign = |line_number: usize, why: String| {
             CliError::usage(

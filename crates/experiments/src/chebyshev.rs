@@ -18,7 +18,7 @@ use mrdamp_signal::{nrmse, rms};
 use serde::{Deserialize, Serialize};
 
 pub use dyke::{DykeChebyshevConfig, DykeFit, fit_dyke, read_dyke, split_dyke};
-pub use fit_file::ChebyshevFitFile;
+pub use fit_file::{ChebyshevFitFile, RecordLayout};
 pub use mrdamp_chebyshev::{ChebyshevSeries, DataSet};
 pub use programs::{Acquisition, Sine, Source, ValidationProgram};
 
@@ -417,7 +417,8 @@ pub fn chapter_4(cfg: &Chapter4Config, progress: &mut dyn FnMut(&str)) -> Result
     let dyke = match &cfg.dyke_path {
         Some(path) => {
             progress("chapter 4: Dyke 1996 least-squares fit");
-            Some(dyke_study(&read_dyke(path, cfg.dyke.decimate)?, &cfg.dyke)?)
+            let map = mrdamp_records::ColumnMap::of(mrdamp_records::Units::Dyke);
+            Some(dyke_study(&read_dyke(path, &map, cfg.dyke.decimate)?, &cfg.dyke)?)
         }
         None => None,
     };

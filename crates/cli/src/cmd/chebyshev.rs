@@ -5,11 +5,13 @@ use std::path::{Path, PathBuf};
 use clap::Subcommand;
 use comfy_table::Table;
 use mrdamp_experiments::chebyshev::{
-    self, Chapter4Config, ChebyshevFitFile, DykeChebyshevConfig, FigureOfMerit, FitSpec, Source,
-    ValidationTrace,
+    self, Chapter4Config, ChebyshevFitFile, DykeChebyshevConfig, FigureOfMerit, FitSpec, RecordLayout,
+    Source, ValidationTrace,
 };
+use mrdamp_records::{ColumnMap, Units};
 use mrdamp_report::chebyshev_plots as plots;
 
+use crate::cmd::record_args::column_names;
 use crate::error::CliError;
 use crate::output::{OutDir, OutFile, OutputFormat, Staging, print_json};
 
@@ -65,6 +67,14 @@ pub struct FitArgs {
     /// (`fixtures/data/dyke-1996/ranran_50_converted.csv`), named `dyke-1996 (shipped)` in the fit.
     #[arg(long)]
     pub data: Option<PathBuf>,
+    /// Column layout and units of `--data` (`--set dyke`; default: the Dyke record's own,
+    /// `dyke`). Written into the fit, so that `validate` reads the record alike.
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    /// Names of the time, displacement, voltage and force columns of `--data` (`--set dyke`),
+    /// in that order (default `t,D,Y,F`, the Dyke record's; the defaults of `--units` when given).
+    #[arg(long)]
+    pub columns: Option<String>,
     /// Fit saturated samples too (`--set dyke`: runs of a channel's extreme value in the
     /// training part, see `data_quality` in the fit); by default they are left out of the
     /// least squares. Sets 1–3 come from the virtual rig or the model, without sensor defects.
@@ -159,13 +169,30 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
             ..DykeChebyshevConfig::default()
         };
         let data = a.data.clone().unwrap_or_else(|| PathBuf::from(DYKE_1996));
-        let rec = read_data(&data, None, config.decimate)?;
+        let layout = match (a.units, &a.columns) {
+            (None, None) => None,
+            (units, columns) => {
+                let units = units.unwrap_or(Units::Dyke);
+                Some(RecordLayout { units, columns: column_names(units, columns.as_deref())? })
+            }
+        };
+        let rec = read_data(&data, None, layout.as_ref(), config.decimate)?;
         let f = chebyshev::fit_dyke(&rec, &config, a.keep_saturated).map_err(core(&[]))?;
         for warning in f.data_quality.warnings() {
             note!("{warning} (training part)");
         }
-        ChebyshevFitFile::Dyke { data, config, data_quality: Some(f.data_quality), series: f.series }
+        ChebyshevFitFile::Dyke { data, layout, config, data_quality: Some(f.data_quality), series: f.series }
     } else {
+        if let Some(flag) = [(a.units.is_some(), "--units"), (a.columns.is_some(), "--columns")]
+            .into_iter()
+            .find_map(|(given, flag)| given.then_some(flag))
+        {
+            return Err(CliError::usage(
+                flag,
+                "given",
+                format!("applies to --set dyke only (not set {})", a.set),
+            ));
+        }
         if !(a.set2_amplitude.is_finite() && a.set2_amplitude > 0.0 && a.set2_amplitude <= 0.015) {
             return Err(CliError::usage(
                 "--set2-amplitude",
@@ -193,14 +220,17 @@ fn fit(a: FitArgs) -> Result<(), CliError> {
 }
 
 /// Reads the Dyke record `data` names: the shipped one, or a file — as given, or, for a
-/// relative path written into a fit file, relative to that file's directory (`fit_file`).
+/// relative path written into a fit file, relative to that file's directory (`fit_file`) —
+/// with its columns as `layout` says (`None`: the Dyke record's own).
 fn read_data(
     data: &Path,
     fit_file: Option<&Path>,
+    layout: Option<&RecordLayout>,
     decimate: usize,
 ) -> Result<mrdamp_records::DamperRecord, CliError> {
+    let map = layout.map_or_else(|| ColumnMap::of(Units::Dyke), RecordLayout::column_map);
     if data == Path::new(DYKE_1996) {
-        return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, decimate).map_err(core(&[]));
+        return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, &map, decimate).map_err(core(&[]));
     }
     let beside_fit = fit_file.and_then(Path::parent).map(|dir| dir.join(data));
     let path = match beside_fit {
@@ -215,7 +245,7 @@ fn read_data(
             "must be the Dyke 1996 CSV (ranran_50_converted.csv); leave --data out for the shipped record",
         ));
     }
-    chebyshev::read_dyke(&path, decimate).map_err(core(&[]))
+    chebyshev::read_dyke(&path, &map, decimate).map_err(core(&[]))
 }
 
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
@@ -250,7 +280,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                 format!("{} fit of set {}, validation set {set}", fit.spec.source.name(), fit.spec.set());
             (m, tr, title, Some(fit), None)
         }
-        ChebyshevFitFile::Dyke { data, config, series, .. } => {
+        ChebyshevFitFile::Dyke { data, layout, config, series, .. } => {
             if a.set != "dyke" {
                 return Err(CliError::usage(
                     "--set",
@@ -258,7 +288,7 @@ fn validate(a: ValidateArgs) -> Result<(), CliError> {
                     "a Dyke fit validates only on `dyke` (its validation split)",
                 ));
             }
-            let rec = read_data(data, Some(&a.fit), config.decimate)?;
+            let rec = read_data(data, Some(&a.fit), layout.as_ref(), config.decimate)?;
             let (_, val) = chebyshev::split_dyke(&rec, config).map_err(core(&[]))?;
             let predicted = chebyshev::dyke::predict(series, &val);
             let (m, quality) =

@@ -51,18 +51,7 @@ impl RecordArgs {
     /// # Errors
     /// A usage error naming `--columns` unless it is four comma-separated non-empty names.
     pub fn column_names(&self) -> Result<[String; 4], CliError> {
-        let Some(s) = self.columns.as_deref() else {
-            return Ok(ColumnMap::of(self.units).required_names().map(String::from));
-        };
-        let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
-        match <[String; 4]>::try_from(parts) {
-            Ok(c) if c.iter().all(|p| !p.is_empty()) => Ok(c),
-            _ => Err(CliError::usage(
-                "--columns",
-                s,
-                "must be four comma-separated column names: time,x,v,force",
-            )),
-        }
+        column_names(self.units, self.columns.as_deref())
     }
 
     /// Reads `--data` resampled to `dt` (s) and assesses it (`train`, `validate`): the
@@ -90,5 +79,22 @@ impl RecordArgs {
             note!("{warning}");
         }
         Ok((record, data_quality, scored))
+    }
+}
+
+/// `--columns` (`columns`) as four names, the defaults of `units` when absent.
+///
+/// # Errors
+/// A usage error naming `--columns` unless it is four comma-separated non-empty names.
+pub fn column_names(units: Units, columns: Option<&str>) -> Result<[String; 4], CliError> {
+    let Some(s) = columns else {
+        return Ok(ColumnMap::of(units).required_names().map(String::from));
+    };
+    let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
+    match <[String; 4]>::try_from(parts) {
+        Ok(c) if c.iter().all(|p| !p.is_empty()) => Ok(c),
+        _ => {
+            Err(CliError::usage("--columns", s, "must be four comma-separated column names: time,x,v,force"))
+        }
     }
 }

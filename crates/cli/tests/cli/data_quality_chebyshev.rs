@@ -153,3 +153,46 @@ fn surface_fits_carry_no_data_quality() {
     let v = json(&run_in(dir.path(), &["chebyshev", "validate", "--fit", "fit.json", "--set", "1"]));
     assert!(v.get("data_quality").is_none() && v.get("nrmse").is_some(), "{v}");
 }
+
+/// A copy of the Dyke record under other column names fits with `--columns` to the same
+/// series as the record itself, and the fit remembers the layout, so `validate` reads the
+/// copy alike and gives the same figures; without `--columns` the copy is refused naming the
+/// missing column, and the flags are refused for the Table 4.2 sets.
+#[test]
+fn columns_name_a_dyke_copy_s_own_headers() {
+    let tmp = tempdir();
+    let dir = tmp.path();
+    let shipped = repo().join("fixtures/data/dyke-1996/ranran_50_converted.csv");
+    let text = std::fs::read_to_string(shipped).unwrap();
+    let rows: Vec<&str> = text.lines().take(6001).collect();
+    write(dir, "own.csv", &(rows.join("\n") + "\n"));
+    let renamed = [r#""time","A","disp","volt","fs","V","load","#]
+        .into_iter()
+        .chain(rows[1..].iter().copied())
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(rows[0].starts_with(r#""t","A","D","Y","fs","V","F""#), "{}", rows[0]);
+    write(dir, "renamed.csv", &(renamed + "\n"));
+    let fit = |data: &str, out: &str, extra: &[&str]| {
+        let mut args =
+            vec!["chebyshev", "fit", "--set", "dyke", "--data", data, "--terms", "6x6x2", "--out", out];
+        args.extend_from_slice(extra);
+        run_in(dir, &args)
+    };
+    stdout_ok(&fit("own.csv", "own.json", &[]));
+    stdout_ok(&fit("renamed.csv", "renamed.json", &["--columns", "time,disp,volt,load"]));
+    let read = |name: &str| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join(name)).unwrap()).unwrap()
+    };
+    let (own, renamed) = (read("own.json"), read("renamed.json"));
+    assert_eq!(own["series"], renamed["series"]);
+    assert!(own.get("layout").is_none(), "the record's own layout is not written");
+    assert_eq!(renamed["layout"]["columns"], serde_json::json!(["time", "disp", "volt", "load"]));
+    let validate = |f: &str| stdout_ok(&run_in(dir, &["chebyshev", "validate", "--fit", f, "--set", "dyke"]));
+    assert_eq!(validate("own.json"), validate("renamed.json"));
+
+    assert_usage(&fit("renamed.csv", "x.json", &[]), &["renamed.csv", "`t`"]);
+    let surface = run_in(dir, &["chebyshev", "fit", "--set", "1", "--columns", "a,b,c,d", "--out", "x.json"]);
+    assert_usage(&surface, &["--columns", "--set dyke only"]);
+    assert!(!dir.join("x.json").exists());
+}

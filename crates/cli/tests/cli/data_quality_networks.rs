@@ -162,10 +162,11 @@ fn rows_missing_from_the_time_column_are_gaps_reported_and_never_scored() {
 }
 
 #[test]
-fn keep_saturated_is_documented_for_every_record_command() {
-    for cmd in ["identify", "evaluate", "train", "validate"] {
-        let help = stdout_ok(&mrdamp(&[cmd, "--help"]));
-        assert!(help.contains("--keep-saturated") && help.contains("saturated samples"), "{cmd}: {help}");
+fn keep_saturated_and_columns_are_documented_for_every_record_command() {
+    for cmd in [&["identify"][..], &["evaluate"], &["train"], &["validate"], &["chebyshev", "fit"]] {
+        let help = stdout_ok(&mrdamp(&[cmd, &["--help"]].concat()));
+        assert!(help.contains("--keep-saturated") && help.contains("saturated samples"), "{cmd:?}: {help}");
+        assert!(help.contains("--columns") && help.contains("--units"), "{cmd:?}: {help}");
     }
     // --set and --data exclude each other; --keep-saturated belongs to --data.
     let out = mrdamp(&["validate", "--network", "x.json", "--set", "1", "--keep-saturated"]);

@@ -7,35 +7,34 @@ use std::path::Path;
 use mrdamp_chebyshev::{ChebyshevSeries, Range, fit_least_squares};
 use mrdamp_core::{Error, Result};
 use mrdamp_records::{
-    ColumnMap, DamperRecord, DataQuality, QualityConfig, Units, assess, parse_csv_every, read_csv_every,
+    ColumnMap, DamperRecord, DataQuality, QualityConfig, assess, parse_csv_every, read_csv_every,
 };
 use serde::{Deserialize, Serialize};
 
 use super::FigureOfMerit;
 
 /// Parses the converted CSV text (`"t","A","D","Y","fs","V","F",` header; trailing comma on
-/// each row) with [`Units::Dyke`] into SI units, keeping every `decimate`-th row
+/// each row) with the column layout `map` (the record's own:
+/// `ColumnMap::of(Units::Dyke)`, [`mrdamp_records::Units::Dyke`]) into SI units, keeping every `decimate`-th row
 /// ([`DamperRecord::subsample`]); the rows are read one by one and only the kept ones held
 /// ([`parse_csv_every`]), every row checked.
 ///
 /// # Errors
 /// [`Error::Data`] naming the line for a missing column or an unparsable number, or fewer
 /// than 10 rows kept.
-pub fn parse_dyke(text: &str, source: &str, decimate: usize) -> Result<DamperRecord> {
-    kept_rows(
-        parse_csv_every(text.as_bytes(), source, &ColumnMap::of(Units::Dyke), check(decimate)?)?,
-        source,
-    )
+pub fn parse_dyke(text: &str, source: &str, map: &ColumnMap, decimate: usize) -> Result<DamperRecord> {
+    kept_rows(parse_csv_every(text.as_bytes(), source, map, check(decimate)?)?, source)
 }
 
-/// Reads and parses the file at `path` as [`parse_dyke`] does, line by line: the memory
-/// grows with the decimated record, not with the file.
+/// Reads and parses the file at `path` as [`parse_dyke`] does, line by line, with the
+/// column layout `map` (the Dyke record's own, `ColumnMap::of(Units::Dyke)`, or a copy's
+/// under other names or units): the memory grows with the decimated record, not with the file.
 ///
 /// # Errors
 /// [`Error::Data`] when the file cannot be read or parsed.
-pub fn read_dyke(path: &Path, decimate: usize) -> Result<DamperRecord> {
+pub fn read_dyke(path: &Path, map: &ColumnMap, decimate: usize) -> Result<DamperRecord> {
     let name = path.display().to_string();
-    kept_rows(read_csv_every(path, &ColumnMap::of(Units::Dyke), check(decimate)?)?, &name)
+    kept_rows(read_csv_every(path, map, check(decimate)?)?, &name)
 }
 
 fn check(decimate: usize) -> Result<usize> {
@@ -174,19 +173,23 @@ pub fn predict(series: &ChebyshevSeries, rec: &DamperRecord) -> Vec<f64> {
 mod tests {
     use super::*;
 
+    fn dyke() -> ColumnMap {
+        ColumnMap::of(mrdamp_records::Units::Dyke)
+    }
+
     #[test]
     fn parses_units_and_decimates() {
         let text = "\"t\",\"A\",\"D\",\"Y\",\"fs\",\"V\",\"F\",\n\
                     0,1,2.0,2.25,3004.8,10,900,\n0.1,1,3.0,2.25,,20,910,\n"
             .to_string()
             + &(0..20).map(|k| format!("{},1,1.0,0.0,,-5,-100,\n", 0.2 + 0.1 * k as f64)).collect::<String>();
-        let r = parse_dyke(&text, "test", 1).unwrap();
+        let r = parse_dyke(&text, "test", &dyke(), 1).unwrap();
         assert_eq!(r.len(), 22);
         assert!((r.x[0] - 0.02).abs() < 1e-15 && (r.xdot[1] - 0.2).abs() < 1e-15 && r.force[1] == 910.0);
-        assert_eq!(parse_dyke(&text, "test", 2).unwrap().len(), 11);
+        assert_eq!(parse_dyke(&text, "test", &dyke(), 2).unwrap().len(), 11);
         let bad = text.replace("910", "x");
-        let e = parse_dyke(&bad, "test", 1).unwrap_err();
+        let e = parse_dyke(&bad, "test", &dyke(), 1).unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");
-        assert!(parse_dyke("\"t\",\"D\"\n", "test", 1).is_err());
+        assert!(parse_dyke("\"t\",\"D\"\n", "test", &dyke(), 1).is_err());
     }
 }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use mrdamp_chebyshev::ChebyshevSeries;
 use mrdamp_core::{Error, Result};
-use mrdamp_records::DataQuality;
+use mrdamp_records::{ColumnMap, DataQuality, Units};
 use serde::{Deserialize, Serialize};
 
 use super::{Chapter4Config, DykeChebyshevConfig, StoredFit};
@@ -26,6 +26,9 @@ pub enum ChebyshevFitFile {
     Dyke {
         /// The data file it was trained on.
         data: PathBuf,
+        /// The data file's columns when not the Dyke record's own (`--units`, `--columns`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        layout: Option<RecordLayout>,
         /// Its settings.
         config: DykeChebyshevConfig,
         /// The training part's defects, and whether its saturated samples were left out of
@@ -35,6 +38,23 @@ pub enum ChebyshevFitFile {
         /// The series (displacement m, velocity m/s, voltage V → N).
         series: ChebyshevSeries,
     },
+}
+
+/// A record's units and the names of its time, displacement, voltage and force columns.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RecordLayout {
+    /// The units (and default names) of the columns.
+    pub units: Units,
+    /// Time, displacement, voltage and force, by name.
+    pub columns: [String; 4],
+}
+
+impl RecordLayout {
+    /// The column map that reads such a record.
+    pub fn column_map(&self) -> ColumnMap {
+        let [t, x, v, f] = &self.columns;
+        ColumnMap::with_names(self.units, [t, x, v, f])
+    }
 }
 
 impl ChebyshevFitFile {
@@ -73,6 +93,7 @@ mod tests {
         .unwrap();
         let file = ChebyshevFitFile::Dyke {
             data: "d.csv".into(),
+            layout: None,
             config: DykeChebyshevConfig::default(),
             data_quality: Some(DataQuality { samples: 3, ..DataQuality::default() }),
             series,

@@ -30,7 +30,8 @@ pub struct Args {
     /// A parameter file (`{"model", "parameters"}`, e.g. written by `mrdamp identify`).
     #[arg(long, conflicts_with = "model")]
     pub params: Option<std::path::PathBuf>,
-    /// Displacement amplitude A (m).
+    /// Displacement amplitude A (m), finite and ≥ 0; a run whose peak stroke speed 2πAf is
+    /// beyond what --dt and --substeps integrate stably exits 2 saying what would be stable.
     #[arg(long)]
     pub amplitude: f64,
     /// Frequency f (Hz), within (0, 1/(10·dt)]: at least 10 samples per period.

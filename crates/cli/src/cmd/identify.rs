@@ -44,7 +44,8 @@ pub struct Args {
     /// N within [1, 100]; at least 100 samples must remain.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
-    /// Seconds at the start excluded from the residual (records that begin in motion).
+    /// Seconds at the start excluded from the residual (records that begin in motion),
+    /// within [0, the fitted part's duration) (s).
     #[arg(long, default_value_t = 0.0)]
     pub warmup: f64,
     /// Motion between samples.

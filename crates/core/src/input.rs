@@ -39,16 +39,24 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
     })
 }
 
+/// The most characters of a user's text [`shown`] quotes.
+pub const SHOWN_CHARS: usize = 120;
+
 /// `text` (a cell, a header: content of a user's file) fit to quote in a one-line message:
-/// control characters (but tab) escaped as `\u{1b}`, `\n`, …
+/// control characters (but tab) escaped as `\u{1b}`, `\n`, …, and a text of more than
+/// [`SHOWN_CHARS`] characters cut there, with its length (`…` (1436 characters)).
 pub fn shown(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
+    let mut out = String::with_capacity(text.len().min(4 * SHOWN_CHARS));
+    for c in text.chars().take(SHOWN_CHARS) {
         if c.is_control() && c != '\t' {
             out.extend(c.escape_default());
         } else {
             out.push(c);
         }
+    }
+    let count = text.chars().count();
+    if count > SHOWN_CHARS {
+        out.push_str(&format!("… ({count} characters)"));
     }
     out
 }
@@ -63,6 +71,9 @@ mod tests {
         assert_eq!(strip_bom("\u{feff}{}"), "{}");
         assert_eq!(strip_bom("{}"), "{}");
         assert_eq!(shown("x\u{1b}[2J\ty\r"), "x\\u{1b}[2J\ty\\r");
+        let long = "a,".repeat(700);
+        assert_eq!(shown(&long), format!("{}… (1400 characters)", &long[..SHOWN_CHARS]));
+        assert_eq!(shown(&long[..SHOWN_CHARS]), long[..SHOWN_CHARS]);
         let e = read_text(Path::new("/nonexistent/mrdamp.json")).unwrap_err().to_string();
         assert!(e.starts_with("/nonexistent/mrdamp.json: cannot read"), "{e}");
     }

@@ -15,7 +15,7 @@ mod vehicle;
 pub use control::{ConstantVoltage, DamperController, NoController, SystemController};
 pub use damper::{Damper, DamperEval, DamperKinematics};
 pub use error::{Error, Result, ensure_finite, ensure_non_negative, ensure_positive, ensure_range};
-pub use input::{read_failure, read_text, shown, strip_bom};
+pub use input::{SHOWN_CHARS, read_failure, read_text, shown, strip_bom};
 /// What a damper controller commands for one sample; defined with the controllers that run
 /// on an ECU (`mrdamp-embedded-control`).
 pub use mrdamp_embedded_control::VoltageCommand;

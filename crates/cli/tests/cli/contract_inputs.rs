@@ -254,6 +254,13 @@ fn messages_are_human_sized() {
     );
     assert_eq!(out.status.code(), Some(2));
     assert!(!out.stderr.contains(&0x1b), "raw escape echoed: {}", String::from_utf8_lossy(&out.stderr));
+    // A header of 200 columns is quoted cut, with its length.
+    let header: Vec<String> = (0..200).map(|i| format!("col{i}")).collect();
+    write(dir, "wide.csv", &format!("{}\n{}\n", header.join(","), vec!["1"; 200].join(",")));
+    let out = run_in(dir, &["plot", "--data", "wide.csv", "--out", "w.svg"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.len() < 400 && err.contains("… (1289 characters)`"), "{err}");
 }
 
 /// With stderr closed (a pipe nobody reads, as `2>/dev/full`), errors keep their exit code

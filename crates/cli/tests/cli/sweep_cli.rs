@@ -150,6 +150,10 @@ fn bad_keys_and_values_exit_2_naming_the_key_value_and_range_before_any_run() {
         assert_usage(&out, needles);
         assert!(!dir.path().join("r.jsonl").exists(), "{grid}: nothing is written");
     }
+    let huge = "[base]\nplant = \"quarter-car\"\nsuspension = \"passive\"\nroad = \"random\"\n[grid]\n\
+                road.speed = { start = 1, through = 100, step = 0.1 }\nseeds = { start = 1, through = 1000, step = 1 }\n";
+    assert_usage(&sweep(dir.path(), huge, "r.jsonl", &[]), &["grid", "at most 100000 runs"]);
+    assert!(!dir.path().join("r.jsonl").exists());
     for threads in ["0", "257", "18446744073709551615"] {
         let out = sweep(dir.path(), SMALL, "r.jsonl", &["--threads", threads]);
         assert_usage(&out, &["--threads", threads, "[1, 256]"]);

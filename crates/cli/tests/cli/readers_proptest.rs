@@ -2,7 +2,7 @@
 //! panics: the record CSV readers (whole and decimating as it reads), the column reader of
 //! `comfort` and `plot`, the network file, the Chebyshev fit file, the road profile CSV, the
 //! damper parameter file, the vehicle and controller parameter files, the scenario file and
-//! the sweep grid. 1000 cases each by default (a few seconds); set PROPTEST_CASES for more.
+//! the sweep grid. 2000 cases each by default (a few seconds); set PROPTEST_CASES for more.
 
 use mrdamp_records::{ColumnMap, Units, parse_columns, parse_csv, parse_csv_every};
 use mrdamp_scenario::{ControllerSettings, ExpandOptions, SlidingModeSettings, SweepGrid};
@@ -33,7 +33,7 @@ fn near_text(prefixes: &'static [&'static str]) -> impl Strategy<Value = Vec<u8>
 }
 
 fn config() -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(1000);
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(2000);
     ProptestConfig { cases, ..ProptestConfig::default() }
 }
 

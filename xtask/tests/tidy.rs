@@ -6,6 +6,7 @@
 //! - no source file is longer than [`MAX_FILE_LINES`] lines and no crate holds more than
 //!   [`MAX_CRATE_SHARE`] of the workspace's source lines;
 //! - no crate's top-level modules refer to each other in a circle;
+//! - road names are parsed in one place and the run's defaults are numbers in one place;
 //! - nothing in the repository reads the `shared` folder that sits beside the developers'
 //!   checkout (a fresh clone does not have it);
 //! - a package built alone (`cargo run -p mrdamp-cli`, `cargo xtask`, maturin, `cargo xtask
@@ -175,6 +176,75 @@ fn files_and_crates_stay_small() {
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The names of the run's defaults: each is defined once, as a number, in the crate that owns
+/// it (`RoadSpec`'s road defaults in `mrdamp-road`, `SimConfig`'s engine defaults in
+/// `mrdamp-sim`); every other place refers to that definition.
+const DEFAULT_NAMES: [&str; 9] = [
+    "DEFAULT_SEED",
+    "DEFAULT_SPEED",
+    "DEFAULT_DURATION",
+    "BUMP_DURATION",
+    "ROAD_DURATION",
+    "ROAD_SPEED",
+    "DEFAULT_DT",
+    "DEFAULT_SUBSTEPS",
+    "DURATION",
+];
+
+/// The places in `text` (a Rust file's library code) that parse a road name or define a
+/// run default as a number: the problems of [`one_road_grammar_and_one_defaults_table`].
+fn second_homes(text: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    for line in library_code(text).lines() {
+        let l = line.trim();
+        let parses_a_name = ["strip_prefix(", "starts_with(", "split_once(", "startswith("]
+            .iter()
+            .any(|call| ["\"csv:\"", "\"iso8608:\""].iter().any(|p| l.contains(&format!("{call}{p}"))));
+        let road_from_str = l.contains("FromStr for Road") || l.contains("FromStr for mrdamp_road::Road");
+        let defines_a_default = l.contains("const ")
+            && DEFAULT_NAMES.iter().any(|n| l.contains(&format!("const {n}:")))
+            && l.split('=').nth(1).is_some_and(|v| v.trim().starts_with(|c: char| c.is_ascii_digit()));
+        if parses_a_name || road_from_str || defines_a_default {
+            found.push(l.to_string());
+        }
+    }
+    found
+}
+
+/// One road grammar and one table of defaults: road names (`csv:PATH`, `iso8608:…`) are
+/// parsed only by `mrdamp_road::RoadName`, and the run's defaults (seed, speeds, durations,
+/// sample interval, sub-steps) are numbers only where they are owned (`RoadSpec`,
+/// `SimConfig`).
+#[test]
+fn one_road_grammar_and_one_defaults_table() {
+    let homes = [root().join("crates/road/src/spec.rs"), root().join("crates/sim/src/config.rs")];
+    let mut files = Vec::new();
+    for member in members() {
+        rust_files(&root().join(&member).join("src"), &mut files);
+    }
+    assert!(files.len() > 100, "{} files: the walk missed the sources", files.len());
+    let mut problems = Vec::new();
+    for f in files.iter().filter(|f| !homes.contains(f)) {
+        problems.extend(second_homes(&read(f)).into_iter().map(|l| format!("{}: {l}", f.display())));
+    }
+    let python = root().join("crates/python/python/mrdamp");
+    for f in fs::read_dir(&python).unwrap().flatten().map(|e| e.path()) {
+        if f.extension().is_some_and(|e| e == "py") {
+            problems.extend(second_homes(&read(&f)).into_iter().map(|l| format!("{}: {l}", f.display())));
+        }
+    }
+    let in_homes: Vec<String> = homes.iter().flat_map(|f| second_homes(&read(f))).collect();
+    assert!(in_homes.iter().any(|l| l.contains("strip_prefix(\"csv:\")")), "the grammar moved: {in_homes:?}");
+    assert!(problems.is_empty(), "a second road parser or defaults table:\n  {}", problems.join("\n  "));
+}
+
+#[test]
+fn second_homes_are_found() {
+    let copy = "fn f(t: &str) {\n    if let Some(p) = t.strip_prefix(\"iso8608:\") {}\n}\nconst DEFAULT_SEED: u64 = 1;\n\
+                impl FromStr for RoadSpec {}\n// t.strip_prefix(\"csv:\") in a comment\nconst DEFAULT_SEED: u64 = RoadSpec::DEFAULT_SEED;\n";
+    assert_eq!(second_homes(copy).len(), 3, "{:?}", second_homes(copy));
 }
 
 /// The code of a source file that the library is built from: without comment lines (a doc

@@ -6,9 +6,9 @@ use mrdamp_scenario::{PlantKind, Scenario, ScenarioResult, Suspension, run};
 use mrdamp_sim::SimConfig;
 use serde::{Deserialize, Serialize};
 
-/// Duration (s) of every bump run: the bump ends by 1.43 s at V₀; 5 s lets the body settle
-/// (the PTP values are reached in the first two seconds).
-pub const BUMP_DURATION: f64 = 5.0;
+/// Duration (s) of every bump run, the bump's default run length: the bump ends by 1.43 s at
+/// V₀; 5 s lets the body settle (the PTP values are reached in the first two seconds).
+pub const BUMP_DURATION: f64 = mrdamp_road::RoadSpec::BUMP_DURATION;
 
 /// Peak-to-peak values of one quarter-car bump run (Tables 6.4, 6.5).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -176,7 +176,7 @@ pub fn road_bound(a_min: f64, a_max: f64, points: usize) -> Result<RoadBound, Er
 mod tests {
     use mrdamp_plants::QuarterCar;
     use mrdamp_road::{RandomRoad, RandomRoadConfig};
-    use mrdamp_scenario::{Suspension, Target, run_plant};
+    use mrdamp_scenario::{ControllerSpec, Hardware, Suspension, Target};
     use mrdamp_sim::SimConfig;
 
     use super::*;
@@ -194,17 +194,12 @@ mod tests {
         let mut n = 0.0;
         for seed in 1..=3 {
             let road = RandomRoad::new(RandomRoadConfig::thesis(seed, dur), dt).unwrap();
-            let r = run_plant(
-                QuarterCar::new(models.quarter_car).unwrap(),
-                road,
-                Suspension::Passive,
-                LinearViscous { c: models.c_s },
-                LinearViscous { c: models.c_s },
-                Target::Vehicle,
-                None,
-                &SimConfig { duration: dur, ..SimConfig::default() },
-            )
-            .unwrap();
+            let plant = QuarterCar::new(models.quarter_car).unwrap();
+            let damper = LinearViscous { c: models.c_s };
+            let hardware = Hardware { plant, road, mr: damper, passive: damper };
+            let mut r = mrdamp_sim::Record::default();
+            let sim = SimConfig { duration: dur, ..SimConfig::default() };
+            ControllerSpec::new(Suspension::Passive, Target::Vehicle).run(hardware, &sim, &mut r).unwrap();
             for (k, name) in ["sws", "body_acceleration", "dynamic_tyre_load"].iter().enumerate() {
                 let c = &r.column(name).unwrap()[2000..];
                 sums[k] += c.iter().map(|x| x * x).sum::<f64>();

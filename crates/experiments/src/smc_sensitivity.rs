@@ -8,12 +8,11 @@
 
 use std::path::PathBuf;
 
-use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen};
+use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::Error;
-use mrdamp_plants::{QuarterCar, QuarterCarParams};
 use mrdamp_road::{Bump, BumpParams, RandomRoad, RandomRoadConfig, RoadSpec};
 use mrdamp_scenario::{
-    NetworkSource, PlantKind, Scenario, SlidingModeSettings, Suspension, Target, run, run_plant_with,
+    ControllerSpec, PlantKind, Scenario, SlidingModeSettings, Suspension, Target, run,
 };
 use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::{Record, SimConfig};
@@ -176,17 +175,12 @@ fn quarter_car<R: mrdamp_core::Road>(
     smc: &SlidingModeSettings,
     duration: f64,
 ) -> Result<Record, Error> {
-    run_plant_with(
-        QuarterCar::new(QuarterCarParams::table_6_1())?,
-        road,
-        s,
-        LinearViscous::table_6_1(),
-        ModifiedBoucWen::table_4_1(),
-        Target::Vehicle,
-        smc,
-        Some(&NetworkSource::from(cfg.network.as_path())),
-        &SimConfig { duration, ..cfg.sim },
-    )
+    let spec = ControllerSpec {
+        sliding_mode: *smc,
+        ..ControllerSpec::new(s, Target::Vehicle).with_network(cfg.network.as_path())
+    };
+    let sim = SimConfig { duration, ..cfg.sim };
+    crate::vehicle::thesis_quarter_car(&spec, road, ModifiedBoucWen::table_4_1(), &sim)
 }
 
 fn seat_row(

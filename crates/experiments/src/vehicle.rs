@@ -18,7 +18,7 @@ use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::{Record, SimConfig};
 use serde::{Deserialize, Serialize};
 
-use mrdamp_scenario::{Suspension, Target, run_plant};
+use mrdamp_scenario::{ControllerSpec, Hardware, Suspension, Target};
 
 /// The four systems of Tables 6.4–6.7: `(row key of fixtures/thesis, suspension)`.
 pub const SYSTEMS: [(&str, Suspension); 4] = [
@@ -85,6 +85,23 @@ fn quarter() -> Result<QuarterCar, Error> {
     QuarterCar::new(QuarterCarParams::table_6_1())
 }
 
+/// One run of the Table 6.1 quarter car with the controllers `spec` and the MR damper `mr`
+/// (Table 6.1's conventional damper for `passive`), its record kept.
+///
+/// # Errors
+/// Those of [`ControllerSpec::run`].
+pub fn thesis_quarter_car<R: mrdamp_core::Road, D: Damper>(
+    spec: &ControllerSpec,
+    road: R,
+    mr: D,
+    sim: &SimConfig,
+) -> Result<Record, Error> {
+    let mut record = Record::default();
+    let hardware = Hardware { plant: quarter()?, road, mr, passive: LinearViscous::table_6_1() };
+    spec.run(hardware, sim, &mut record)?;
+    Ok(record)
+}
+
 /// One quarter-car run with the Table 4.1 damper.
 pub fn run_quarter_car<R: mrdamp_core::Road>(
     road: R,
@@ -92,16 +109,8 @@ pub fn run_quarter_car<R: mrdamp_core::Road>(
     network: &Path,
     sim: &SimConfig,
 ) -> Result<Record, Error> {
-    run_plant(
-        quarter()?,
-        road,
-        s,
-        LinearViscous::table_6_1(),
-        ModifiedBoucWen::table_4_1(),
-        Target::Vehicle,
-        Some(network),
-        sim,
-    )
+    let spec = ControllerSpec::new(s, Target::Vehicle).with_network(network);
+    thesis_quarter_car(&spec, road, ModifiedBoucWen::table_4_1(), sim)
 }
 
 fn stats(r: &Record, f: fn(&[f64]) -> f64) -> Result<Values, Error> {
@@ -215,16 +224,8 @@ pub fn hils_road(cfg: &VehicleConfig) -> Result<BandLimitedRoad, Error> {
 pub fn hils_run(cfg: &VehicleConfig, s: Suspension) -> Result<Record, Error> {
     let sim = SimConfig { duration: cfg.hils_duration, ..cfg.sim };
     let rig = Rig::new(cfg.rig)?.hils_damper()?;
-    run_plant(
-        quarter()?,
-        hils_road(cfg)?,
-        s,
-        LinearViscous::table_6_1(),
-        rig,
-        Target::Vehicle,
-        Some(&cfg.inverse_network),
-        &sim,
-    )
+    let spec = ControllerSpec::new(s, Target::Vehicle).with_network(cfg.inverse_network.as_path());
+    thesis_quarter_car(&spec, hils_road(cfg)?, rig, &sim)
 }
 
 /// Table 6.7: RMS of each criterion with the rig in the loop.
@@ -290,16 +291,9 @@ pub fn fig_6_11(cfg: &VehicleConfig) -> Result<(Fig611, Record, Record), Error> 
     let sim = SimConfig { duration: cfg.hils_duration, ..cfg.sim };
     let hils = hils_run(cfg, Suspension::SMC_RNN)?;
     let neural = NeuralDamper::new(Narx::load(&cfg.direct_network)?);
-    let nn = run_plant(
-        quarter()?,
-        hils_road(cfg)?,
-        Suspension::SMC_RNN,
-        LinearViscous::table_6_1(),
-        neural,
-        Target::Vehicle,
-        Some(&cfg.inverse_network),
-        &sim,
-    )?;
+    let spec = ControllerSpec::new(Suspension::SMC_RNN, Target::Vehicle)
+        .with_network(cfg.inverse_network.as_path());
+    let nn = thesis_quarter_car(&spec, hils_road(cfg)?, neural, &sim)?;
     let (a, b) = match (hils.column("body_displacement"), nn.column("body_displacement")) {
         (Some(a), Some(b)) => (a, b),
         _ => return Err(Error::data("fig 6.11", "no body_displacement")),

@@ -6,6 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use mrdamp_core::{Error, Road};
+use mrdamp_road::RoadName;
 use mrdamp_scenario::{
     Scenario, SimulateArgs, SmcArgs, read_scenario, resolve, resolve_onto, resolve_road, scenario_from_toml,
 };
@@ -17,8 +18,8 @@ use crate::convert::{array, error, py_to_json_text, to_py};
 /// The files a run reads, for telling a missing file (`OSError`) from bad content.
 fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = scenario.map(Path::to_path_buf).into_iter().collect();
-    if let Some(path) = a.road.as_deref().and_then(|r| r.strip_prefix("csv:")) {
-        files.push(PathBuf::from(path));
+    if let Some(RoadName::Csv(path)) = a.road.as_deref().and_then(|r| r.parse().ok()) {
+        files.push(path);
     }
     files.extend(
         a.damper_params

@@ -26,7 +26,7 @@ pub use iso8608::{
 pub use iso8608_road::{Iso8608Road, Iso8608Wheel, Side, SpatialTrack, TrackPoint, rear_delay};
 pub use random::{RandomRoad, RandomRoadConfig};
 pub use sampled::SampledProfile;
-pub use spec::{AnyRoad, RoadSpec};
+pub use spec::{AnyRoad, RoadName, RoadSpec};
 pub use speed::{MAX_SPEED, ensure_speed};
 pub use streamed_base_motion::StreamedBaseMotion;
 pub use uniform::MAX_SAMPLES;

@@ -4,15 +4,16 @@ use crate::{
     BandLimitedRoad, BandLimitedRoadConfig, BaseMotion, Bump, BumpParams, Iso8608Profile, Iso8608Road,
     Iso8608Wheel, RandomRoad, RandomRoadConfig, SampledProfile, Side,
 };
-use mrdamp_core::{Excitation, Result, Road};
+use mrdamp_core::{Error, Excitation, Result, Road};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use std::str::FromStr;
 
 fn bump_speed() -> f64 {
     BumpParams::THESIS_SPEED
 }
 fn random_speed() -> f64 {
-    20.0
+    RoadSpec::DEFAULT_SPEED
 }
 fn f_max() -> f64 {
     3.0
@@ -76,6 +77,40 @@ pub enum RoadSpec {
 }
 
 impl RoadSpec {
+    /// The default seed of the generated roads (random, band-limited, ISO 8608).
+    pub const DEFAULT_SEED: u64 = 1;
+    /// The default speed (m/s) of the random and ISO 8608 roads: 20 m/s (72 km/h).
+    pub const DEFAULT_SPEED: f64 = 20.0;
+    /// The default length (s) of a generated road, and of a run on an ISO 8608 road.
+    pub const DEFAULT_DURATION: f64 = 10.0;
+    /// The default length (s) of a run over the bump.
+    pub const BUMP_DURATION: f64 = 5.0;
+    /// The road names [`RoadName`] takes, as an error lists them.
+    pub const GRAMMAR: &'static str = "bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…";
+
+    /// The default length (s) of a run on this road: the bump's [`RoadSpec::BUMP_DURATION`],
+    /// a generated road's own length, [`RoadSpec::DEFAULT_DURATION`] on an ISO 8608 road, a
+    /// CSV profile's last time stamp (the file is read).
+    ///
+    /// # Errors
+    /// Those of [`SampledProfile::from_csv`].
+    pub fn default_duration(&self) -> Result<f64> {
+        Ok(match self {
+            Self::Bump { .. } => Self::BUMP_DURATION,
+            Self::Random { duration, .. } | Self::BandLimited { duration, .. } => *duration,
+            Self::Iso8608 { .. } => Self::DEFAULT_DURATION,
+            Self::Csv { path } => SampledProfile::from_csv(path)?.times().last().copied().unwrap_or(0.0),
+        })
+    }
+
+    /// The speed (m/s) the road is driven at, if it carries one (bump, random, ISO 8608).
+    pub fn speed(&self) -> Option<f64> {
+        match self {
+            Self::Bump { speed } | Self::Random { speed, .. } | Self::Iso8608 { speed, .. } => Some(*speed),
+            Self::BandLimited { .. } | Self::Csv { .. } => None,
+        }
+    }
+
     /// Builds the road, sampling generated roads at `dt` (s).
     ///
     /// # Errors
@@ -97,6 +132,80 @@ impl RoadSpec {
                 AnyRoad::Iso8608(Iso8608Road::new(*profile, *seed)?.wheel(Side::Left, *speed, 0.0)?)
             }
         })
+    }
+}
+
+/// A road by its name, before its drive (speed, seed, length) is set: the one road grammar,
+/// `bump`, `random`, `band-limited`, `csv:PATH` (a `t,x` profile in s and m),
+/// `iso8608:CLASS` or `iso8608:gd=G,w=W[,…]` ([`Iso8608Profile`]'s text).
+#[derive(Clone, Debug, PartialEq)]
+pub enum RoadName {
+    /// `bump`.
+    Bump,
+    /// `random`.
+    Random,
+    /// `band-limited`.
+    BandLimited,
+    /// `csv:PATH`.
+    Csv(PathBuf),
+    /// `iso8608:…`.
+    Iso8608(Iso8608Profile),
+}
+
+impl RoadName {
+    /// The `kind` of its [`RoadSpec`] (`bump`, `random`, `band-limited`, `csv`, `iso8608`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Bump => "bump",
+            Self::Random => "random",
+            Self::BandLimited => "band-limited",
+            Self::Csv(_) => "csv",
+            Self::Iso8608(_) => "iso8608",
+        }
+    }
+
+    /// The road with every setting its name leaves out at its default: the thesis speeds
+    /// ([`BumpParams::THESIS_SPEED`], [`RoadSpec::DEFAULT_SPEED`]), [`RoadSpec::DEFAULT_SEED`],
+    /// [`RoadSpec::DEFAULT_DURATION`], the band-limited road's 3 Hz and 0.02 m (§6.5.2).
+    pub fn with_defaults(self) -> RoadSpec {
+        let (seed, speed, duration) = (RoadSpec::DEFAULT_SEED, RoadSpec::DEFAULT_SPEED, RoadSpec::DEFAULT_DURATION);
+        match self {
+            Self::Bump => RoadSpec::Bump { speed: bump_speed() },
+            Self::Random => RoadSpec::Random { seed, speed, duration },
+            Self::BandLimited => RoadSpec::BandLimited { seed, f_max: f_max(), peak: peak(), duration },
+            Self::Csv(path) => RoadSpec::Csv { path },
+            Self::Iso8608(profile) => RoadSpec::Iso8608 { profile, seed, speed },
+        }
+    }
+}
+
+impl FromStr for RoadName {
+    type Err = Error;
+    fn from_str(text: &str) -> Result<Self> {
+        if let Some(path) = text.strip_prefix("csv:") {
+            if path.is_empty() {
+                return Err(Error::invalid("road", text, "csv:PATH names a `t,x` profile file after `csv:`"));
+            }
+            return Ok(Self::Csv(path.into()));
+        }
+        if let Some(profile) = text.strip_prefix("iso8608:") {
+            let profile = profile.parse().map_err(|e: Error| Error::invalid("road", text, e.to_string()))?;
+            return Ok(Self::Iso8608(profile));
+        }
+        match text {
+            "bump" => Ok(Self::Bump),
+            "random" => Ok(Self::Random),
+            "band-limited" => Ok(Self::BandLimited),
+            other => Err(Error::invalid("road", other, format!("must be one of {}", RoadSpec::GRAMMAR))),
+        }
+    }
+}
+
+/// A road by name ([`RoadName`]) with its defaults ([`RoadName::with_defaults`]).
+impl FromStr for RoadSpec {
+    type Err = Error;
+    fn from_str(text: &str) -> Result<Self> {
+        text.parse::<RoadName>().map(RoadName::with_defaults)
     }
 }
 
@@ -167,6 +276,29 @@ mod tests {
         );
         let bad = serde_json::from_str::<RoadSpec>(r#"{"kind":"iso8608","profile":"Q","seed":2}"#);
         assert!(bad.unwrap_err().to_string().contains("iso8608 class = Q"));
+    }
+
+    #[test]
+    fn names_parse_to_their_defaults() {
+        let parsed = |t: &str| t.parse::<RoadSpec>().unwrap();
+        assert_eq!(parsed("bump"), RoadSpec::Bump { speed: 0.856 });
+        assert_eq!(parsed("random"), RoadSpec::Random { seed: 1, speed: 20.0, duration: 10.0 });
+        assert_eq!(parsed("band-limited"), RoadSpec::BandLimited { seed: 1, f_max: 3.0, peak: 0.02, duration: 10.0 });
+        assert_eq!(parsed("csv:a/b.csv"), RoadSpec::Csv { path: "a/b.csv".into() });
+        assert_eq!(
+            parsed("iso8608:gd=6.4e-5,w=2"),
+            RoadSpec::Iso8608 { profile: "gd=6.4e-5,w=2".parse().unwrap(), seed: 1, speed: 20.0 }
+        );
+        for (bad, needle) in
+            [("iso8608:Q", "road = iso8608:Q: iso8608 class = Q"), ("csv:", "road = csv:"), ("bus", "road = bus: must be one of bump")]
+        {
+            let e = bad.parse::<RoadSpec>().unwrap_err().to_string();
+            assert!(e.starts_with(needle), "{bad}: {e}");
+        }
+        assert_eq!(parsed("bump").default_duration().unwrap(), 5.0);
+        assert_eq!(parsed("iso8608:C").default_duration().unwrap(), 10.0);
+        assert_eq!(parsed("random").speed(), Some(20.0));
+        assert_eq!(parsed("band-limited").speed(), None);
     }
 
     #[test]

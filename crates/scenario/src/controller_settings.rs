@@ -129,7 +129,7 @@ impl ControllerSettings {
     /// # Errors
     /// [`Error::InvalidParameter`] naming the changed field (`skyhook`, `passive`, …).
     pub fn check_plant(&self, plant: PlantKind) -> Result<(), Error> {
-        if !crate::is_car(plant) {
+        if !plant.is_car() {
             return Ok(());
         }
         let preset = Self::default();

@@ -1,5 +1,5 @@
-//! The enum-dispatched controllers a [`Suspension`] builds, for the edge (CLI, scenarios).
-//! Hot benchmarks use the concrete types.
+//! The enum-dispatched controllers a suspension builds ([`crate::ControllerSpec`]), for the
+//! edge (CLI, scenarios, FMUs). Hot benchmarks use the concrete types.
 
 use mrdamp_core::{
     ConstantVoltage, DamperController, Error, NoController, Observation, SystemController, VoltageCommand,
@@ -7,17 +7,8 @@ use mrdamp_core::{
 use mrdamp_damper_control::{ContinuousState, Heaviside, InverseRnnController, Signum};
 use mrdamp_system_control::{Groundhook, Hybrid, Skyhook, SlidingMode, SlidingModeSettings};
 
-use crate::suspension::{DamperKind, Suspension, SystemKind};
-use crate::{ControllerSettings, NetworkSource};
-
-/// Which plant a controller serves (the sliding mode's presets differ).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Target {
-    /// The quarter car: Table 6.2.
-    Vehicle,
-    /// The seat: the values chosen in `mrdamp-system-control` (the thesis prints none).
-    Seat,
-}
+use crate::suspension::{DamperKind, SystemKind};
+use crate::{ControllerSettings, NetworkSource, Target};
 
 /// Any system controller (its state padded to the sliding mode's two).
 #[derive(Clone, Debug)]
@@ -35,20 +26,12 @@ pub enum AnySystem {
 }
 
 impl AnySystem {
-    /// The preset controller of a kind for a target (the sliding mode of Table 6.2).
-    pub fn build(kind: SystemKind, target: Target) -> Result<Self, Error> {
-        Self::build_with(kind, target, &SlidingModeSettings::table_6_2())
-    }
-
-    /// The controller of a kind for a target; a sliding mode takes `smc`
-    /// ([`SlidingModeSettings::vehicle`] or [`SlidingModeSettings::seat`]), the others their presets.
-    pub fn build_with(kind: SystemKind, target: Target, smc: &SlidingModeSettings) -> Result<Self, Error> {
-        Self::build_from(kind, target, smc, &ControllerSettings::default())
-    }
-
     /// The controller of a kind for a target: a sliding mode from `smc`, the skyhook,
     /// groundhook and hybrid from `gains` (one setting for the quarter car and the seat).
-    pub fn build_from(
+    ///
+    /// # Errors
+    /// Settings out of their ranges.
+    pub fn new(
         kind: SystemKind,
         target: Target,
         smc: &SlidingModeSettings,
@@ -115,15 +98,12 @@ pub enum AnyDamperController {
 }
 
 impl AnyDamperController {
-    /// The preset controller of a kind; the inverse RNN is loaded from `network`, which it
-    /// needs (the others ignore it).
-    pub fn build(kind: DamperKind, network: Option<&NetworkSource>) -> Result<Self, Error> {
-        Self::build_from(kind, &ControllerSettings::default(), network)
-    }
-
     /// The controller of a kind with its settings from `settings`; the inverse RNN is loaded
     /// from `network`, which it needs (the others ignore it).
-    pub fn build_from(
+    ///
+    /// # Errors
+    /// Settings out of their ranges; a missing or unreadable network.
+    pub fn new(
         kind: DamperKind,
         settings: &ControllerSettings,
         network: Option<&NetworkSource>,
@@ -173,45 +153,4 @@ impl DamperController for AnyDamperController {
             Self::InverseRnn(c) => c.v_max(),
         }
     }
-}
-
-/// The controllers of a suspension for a target: `(system, damper controller)`; `network` is
-/// the inverse network, needed by `…+inverse-rnn` suspensions only.
-pub fn controllers(
-    s: Suspension,
-    target: Target,
-    network: Option<&NetworkSource>,
-) -> Result<(AnySystem, AnyDamperController), Error> {
-    controllers_with(s, target, &SlidingModeSettings::table_6_2(), network)
-}
-
-/// [`controllers`] with the sliding mode's settings `smc`.
-pub fn controllers_with(
-    s: Suspension,
-    target: Target,
-    smc: &SlidingModeSettings,
-    network: Option<&NetworkSource>,
-) -> Result<(AnySystem, AnyDamperController), Error> {
-    controllers_from(s, target, smc, &ControllerSettings::default(), network)
-}
-
-/// [`controllers_with`] with every other controller's settings from `gains` (a scenario's
-/// `controllers`).
-pub fn controllers_from(
-    s: Suspension,
-    target: Target,
-    smc: &SlidingModeSettings,
-    gains: &ControllerSettings,
-    network: Option<&NetworkSource>,
-) -> Result<(AnySystem, AnyDamperController), Error> {
-    Ok(match s {
-        Suspension::Passive | Suspension::MrPassive => {
-            (AnySystem::None, AnyDamperController::Constant(ConstantVoltage(0.0)))
-        }
-        Suspension::Controlled(sys, d) => (
-            AnySystem::build_from(sys, target, smc, gains)?,
-            AnyDamperController::build_from(d, gains, network)?,
-        ),
-        Suspension::ModalSkyhook(_) => return Err(crate::vehicle::only_for_vehicles(s)),
-    })
 }

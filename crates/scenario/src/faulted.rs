@@ -2,16 +2,10 @@
 //! controller under the fail-safe supervisor ([`FaultStage`], also what the FMUs build), and
 //! the run reports each fault's detection and fallback times.
 
-use mrdamp_core::{Damper, Error, IdealSensors, Plant, Road};
-use mrdamp_sim::fault::{
-    FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard,
-};
-use mrdamp_sim::{ClosedLoop, Record, SimConfig, Sink, simulate_into};
+use mrdamp_core::{Error, IdealSensors};
+use mrdamp_sim::fault::{FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard};
 
-use crate::{
-    AnyDamperController, AnySystem, ControllerSettings, NetworkSource, SlidingModeSettings, Suspension,
-    Target, controllers_from,
-};
+use crate::{AnyDamperController, AnySystem};
 
 /// The seed of the fault noise streams (`sensor-fault-{i}:{fault}` of [`mrdamp_signal::stream`]).
 pub const FAULT_SEED: u64 = 1;
@@ -61,84 +55,6 @@ impl FaultStage {
     }
 }
 
-/// Runs a plant on a road with a controlled suspension whose sensors carry `faults`, through
-/// the [`FaultStage`] (monitor settings `monitor`). Returns the record and each fault's
-/// detection and fallback times.
-///
-/// # Errors
-/// The passive suspension (it has no sensors), or as [`crate::run_plant_with`].
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant_faulted<P: Plant + Copy, R: Road, D: Damper>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    mr: D,
-    target: Target,
-    smc: &SlidingModeSettings,
-    network: Option<&NetworkSource>,
-    sim: &SimConfig,
-    faults: &[Fault],
-    monitor: &MonitorSettings,
-) -> Result<(Record, FaultReport), Error> {
-    let gains = ControllerSettings::default();
-    let mut record = Record::default();
-    let report = run_plant_faulted_into(
-        plant,
-        road,
-        suspension,
-        mr,
-        target,
-        (smc, &gains),
-        network,
-        sim,
-        faults,
-        monitor,
-        &mut record,
-    )?;
-    Ok((record, report))
-}
-
-/// [`run_plant_faulted`] with every other controller's settings `gains` (a scenario's
-/// `controllers`) and every sample pushed into `sink` as the run goes; returns the fault
-/// report.
-///
-/// # Errors
-/// As [`run_plant_faulted`], and the sink's own.
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant_faulted_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    mr: D,
-    target: Target,
-    (smc, gains): (&SlidingModeSettings, &ControllerSettings),
-    network: Option<&NetworkSource>,
-    sim: &SimConfig,
-    faults: &[Fault],
-    monitor: &MonitorSettings,
-    sink: &mut K,
-) -> Result<FaultReport, Error> {
-    if suspension == Suspension::Passive {
-        return Err(Error::invalid(
-            "fault",
-            faults_text(faults),
-            "apply only to a suspension with an MR damper (not passive: it has no sensors)",
-        ));
-    }
-    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
-    let stage = FaultStage::new(system, controller, faults, monitor, sim.dt)?;
-    let mut lp = ClosedLoop {
-        plant,
-        damper: mr,
-        road,
-        sensors: stage.sensors,
-        system: stage.system,
-        controller: stage.controller,
-    };
-    simulate_into(&mut lp, sim, sink)?;
-    Ok(FaultStage::report(&lp.controller, faults))
-}
-
 /// The faults as `--fault` texts, space-separated.
 pub(crate) fn faults_text(faults: &[Fault]) -> String {
     faults.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ")
@@ -147,8 +63,8 @@ pub(crate) fn faults_text(faults: &[Fault]) -> String {
 #[cfg(test)]
 mod tests {
     use mrdamp_road::RoadSpec;
+    use mrdamp_sim::SimConfig;
 
-    use super::*;
     use crate::{PlantKind, Scenario, run};
 
     fn scenario(suspension: &str, road: RoadSpec, duration: f64) -> Scenario {

@@ -3,6 +3,7 @@
 
 mod comfort;
 mod controller_settings;
+mod controller_stage;
 mod dispatch;
 mod faulted;
 mod grid;
@@ -20,39 +21,36 @@ mod vehicle;
 use std::collections::BTreeMap;
 use std::str::FromStr;
 
-use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen, ModifiedBoucWenParams, ParametricModel};
+use mrdamp_bouc_wen::{ModifiedBoucWenParams, ParametricModel};
 use mrdamp_comfort::WeightedSummary;
-use mrdamp_core::{ConstantVoltage, Damper, Error, NoController, Plant, PlantOutputs, Road};
+use mrdamp_core::{Error, PlantOutputs};
 use mrdamp_plants::{QuarterCar, QuarterCarParams, SeatParams};
 use mrdamp_road::RoadSpec;
 use mrdamp_signal::Metrics;
-use mrdamp_sim::fault::{Fault, FaultReport, MonitorSettings};
-use mrdamp_sim::{ClosedLoop, Discard, Record, SimConfig, Sink, simulate_into};
+use mrdamp_sim::fault::{Fault, FaultReport};
+use mrdamp_sim::{Discard, Record, SimConfig, Sink};
 use serde::{Deserialize, Serialize};
 
 pub use comfort::RunComfort;
 pub use controller_settings::{
     ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
 };
-pub use dispatch::{AnyDamperController, AnySystem, Target, controllers, controllers_from, controllers_with};
-pub use faulted::{FAULT_SEED, FaultStage, Supervised, run_plant_faulted, run_plant_faulted_into};
+pub use controller_stage::{ControllerSpec, ControllerStage, Hardware, Target};
+pub use dispatch::{AnyDamperController, AnySystem};
+pub use faulted::{FAULT_SEED, FaultStage, Supervised};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
 pub use resolve::{
-    DEFAULT_DT, DEFAULT_SEED, DEFAULT_SUBSTEPS, SIMULATE_FLAGS, SimulateArgs, SmcArgs, check_iso8608_drive,
-    is_car, resolve, resolve_onto, resolve_road,
+    SIMULATE_FLAGS, SimulateArgs, SmcArgs, check_iso8608_drive, resolve, resolve_onto, resolve_road,
 };
 pub use scenario_file::{read_scenario, scenario_from_toml, scenario_to_toml};
 pub use seat::body_motion;
 pub use shipped::ShippedNetwork;
 use summary::{Forward, Summarise};
 pub use suspension::{DamperKind, Suspension, SystemKind};
-pub use vehicle::{
-    CarSetup, DEFAULT_SPEED, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner,
-    road_speed,
-};
+pub use vehicle::{CarSetup, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner};
 
 /// Which plant to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -71,6 +69,11 @@ pub enum PlantKind {
 impl PlantKind {
     /// The command-line names.
     pub const NAMES: &'static [&'static str] = &["quarter-car", "seat", "half-car", "full-car"];
+
+    /// True for the plants with corners (half and full car).
+    pub fn is_car(self) -> bool {
+        matches!(self, Self::HalfCar | Self::FullCar)
+    }
 
     /// Its command-line name.
     pub fn name(self) -> &'static str {
@@ -150,7 +153,6 @@ impl Scenario {
             PlantKind::Seat => Some(base.unwrap_or(Suspension::Passive)),
             _ => None,
         };
-        let is_car = matches!(plant, PlantKind::HalfCar | PlantKind::FullCar);
         let uses_mr = suspension.uses_mr_damper() || base.is_some_and(|b| b.uses_mr_damper());
         Self {
             plant,
@@ -163,7 +165,7 @@ impl Scenario {
             network: None,
             sliding_mode: SlidingModeSettings::table_6_2(),
             controllers: ControllerSettings::default(),
-            vehicle: is_car.then(|| CarSetup::new(&road)),
+            vehicle: plant.is_car().then(|| CarSetup::new(&road)),
             road,
             faults: Vec::new(),
         }
@@ -254,82 +256,6 @@ pub struct RunSummary {
     pub faults: Option<FaultReport>,
 }
 
-/// Runs a plant on a road with a suspension: `passive` is the conventional damper, `mr` the
-/// MR damper (a model, or the rig in the loop) for every other suspension.
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant<P: Plant + Copy, R: Road, D: Damper>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    passive: LinearViscous,
-    mr: D,
-    target: Target,
-    network: Option<&std::path::Path>,
-    sim: &SimConfig,
-) -> Result<Record, Error> {
-    let smc = SlidingModeSettings::table_6_2();
-    let network = network.map(NetworkSource::from);
-    run_plant_with(plant, road, suspension, passive, mr, target, &smc, network.as_ref(), sim)
-}
-
-/// [`run_plant`] with the sliding mode's settings `smc` and the inverse network from any
-/// [`NetworkSource`].
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant_with<P: Plant + Copy, R: Road, D: Damper>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    passive: LinearViscous,
-    mr: D,
-    target: Target,
-    smc: &SlidingModeSettings,
-    network: Option<&NetworkSource>,
-    sim: &SimConfig,
-) -> Result<Record, Error> {
-    let mut record = Record::default();
-    let gains = ControllerSettings::default();
-    run_plant_into(plant, road, suspension, passive, mr, target, smc, &gains, network, sim, &mut record)?;
-    Ok(record)
-}
-
-/// [`run_plant_with`] with every other controller's settings from `gains` (a scenario's
-/// `controllers`) and every sample pushed into `sink` as the run goes.
-///
-/// # Errors
-/// As [`run_plant_with`], and the sink's own.
-#[allow(clippy::too_many_arguments)]
-pub fn run_plant_into<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
-    plant: P,
-    road: R,
-    suspension: Suspension,
-    passive: LinearViscous,
-    mr: D,
-    target: Target,
-    smc: &SlidingModeSettings,
-    gains: &ControllerSettings,
-    network: Option<&NetworkSource>,
-    sim: &SimConfig,
-    sink: &mut K,
-) -> Result<(), Error> {
-    if suspension == Suspension::Passive {
-        let mut lp = ClosedLoop {
-            plant,
-            damper: passive,
-            road,
-            sensors: mrdamp_core::IdealSensors,
-            system: NoController,
-            controller: ConstantVoltage(0.0),
-        };
-        return simulate_into(&mut lp, sim, sink);
-    }
-    let (system, controller) = controllers_from(suspension, target, smc, gains, network)?;
-    simulate_into(
-        &mut ClosedLoop { plant, damper: mr, road, sensors: mrdamp_core::IdealSensors, system, controller },
-        sim,
-        sink,
-    )
-}
-
 /// Where a run's samples go: the plant's own rows (all columns, or the reported signals only)
 /// and, for the seat, the rows of the quarter car beneath it.
 pub(crate) struct Sinks<'a> {
@@ -375,24 +301,13 @@ pub fn run_streaming(scenario: &Scenario, rows: &mut dyn Sink) -> Result<RunSumm
     run_into(scenario, Sinks { rows, forward: Forward::Reported, vehicle: &mut Discard })
 }
 
-pub(crate) fn run_into(scenario: &Scenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+pub(crate) fn run_into(scenario: &Scenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     scenario.sim.validate()?;
     let model = scenario
         .mr_damper
         .map_or(ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()), |d| d.model());
-    match model {
-        // The thesis's damper keeps its own (monomorphised) type in the loop.
-        ParametricModel::ModifiedBoucWen(p) => run_with(scenario, ModifiedBoucWen::new(p)?, sinks),
-        other => run_with(scenario, other.damper()?, sinks),
-    }
-}
-
-fn run_with<D: Damper + Copy + Send>(
-    scenario: &Scenario,
-    mr: D,
-    mut sinks: Sinks<'_>,
-) -> Result<RunSummary, Error> {
-    if matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar) {
+    let mr = model.damper()?;
+    if scenario.plant.is_car() {
         if !scenario.faults.is_empty() {
             return Err(Error::invalid(
                 "fault",
@@ -429,47 +344,11 @@ fn run_with<D: Damper + Copy + Send>(
         _ => {
             let comfort = &["body_acceleration", "seat_acceleration"];
             let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
-            let passive = gains.passive_damper(false);
-            let report = own_loop(scenario, quarter, road, passive, mr, Target::Vehicle, &mut sum)?;
+            let hardware = Hardware { plant: quarter, road, mr, passive: gains.passive_damper(false) };
+            let report = ControllerSpec::of(scenario, Target::Vehicle).run(hardware, sim, &mut sum)?;
             Ok(summary_of(scenario, sum, None, report))
         }
     }
-}
-
-/// The plant's own loop with the scenario's suspension, every sample into `sink`: plain, or
-/// through the fault stage ([`run_plant_faulted_into`]) when the scenario has faults — the one
-/// difference between the two (the quarter car beneath a seat always runs fault-free).
-pub(crate) fn own_loop<P: Plant + Copy, R: Road, D: Damper, K: Sink + ?Sized>(
-    scenario: &Scenario,
-    plant: P,
-    road: R,
-    passive: LinearViscous,
-    mr: D,
-    target: Target,
-    sink: &mut K,
-) -> Result<Option<FaultReport>, Error> {
-    let (suspension, smc, gains) = (scenario.suspension, &scenario.sliding_mode, &scenario.controllers);
-    let (net, sim) = (scenario.network.as_ref(), &scenario.sim);
-    if scenario.faults.is_empty() {
-        return run_plant_into(plant, road, suspension, passive, mr, target, smc, gains, net, sim, sink)
-            .map(|()| None);
-    }
-    let monitor = MonitorSettings::default();
-    let faults = &scenario.faults;
-    run_plant_faulted_into(
-        plant,
-        road,
-        suspension,
-        mr,
-        target,
-        (smc, gains),
-        net,
-        sim,
-        faults,
-        &monitor,
-        sink,
-    )
-    .map(Some)
 }
 
 /// The summary of a finished run: the metrics and comfort `sum` kept (the body's comfort from

@@ -17,19 +17,12 @@ use mrdamp_plants::VehicleParams;
 use mrdamp_sim::SimConfig;
 
 use crate::{
-    MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, road_speed, shipped,
+    MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, shipped,
 };
 
 mod road;
 
 pub use road::{check_iso8608_drive, resolve_road};
-
-/// The default `--seed` of the random, band-limited and ISO 8608 roads.
-pub const DEFAULT_SEED: u64 = 1;
-/// The default `--dt`, the controller sample interval (s).
-pub const DEFAULT_DT: f64 = 1e-3;
-/// The default `--substeps`, RK4 sub-steps per sample.
-pub const DEFAULT_SUBSTEPS: usize = 10;
 
 /// The settings of one run by the names of `mrdamp simulate`'s flags, before resolution;
 /// `None` is a flag left out (its default, or the base scenario's value). `Default` leaves
@@ -47,7 +40,8 @@ pub struct SimulateArgs {
     /// random and iso8608 (default 20); for the
     /// half and full car on other roads, the forward speed that delays the rear wheels.
     pub speed: Option<f64>,
-    /// Seed of the random, band-limited and iso8608 roads (default [`DEFAULT_SEED`]).
+    /// Seed of the random, band-limited and iso8608 roads (default
+    /// [`mrdamp_road::RoadSpec::DEFAULT_SEED`]).
     pub seed: Option<u64>,
     /// `passive`, `mr-passive` or `SYSTEM+DAMPER` (see [`Suspension`]; required without a base).
     pub suspension: Option<String>,
@@ -58,9 +52,9 @@ pub struct SimulateArgs {
     /// Simulated time (s); default 5 (bump), 10 (random, band-limited, iso8608), the
     /// profile's length (csv).
     pub duration: Option<f64>,
-    /// Controller sample interval (s), default [`DEFAULT_DT`].
+    /// Controller sample interval (s), default [`SimConfig::default`]'s.
     pub dt: Option<f64>,
-    /// RK4 sub-steps per sample, default [`DEFAULT_SUBSTEPS`].
+    /// RK4 sub-steps per sample, default [`SimConfig::default`]'s.
     pub substeps: Option<usize>,
     /// A parameter file (`{"model", "parameters"}`) for the MR damper instead of Table 4.1.
     pub damper_params: Option<PathBuf>,
@@ -185,11 +179,6 @@ pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(flag: &str, s: &str) -> R
     })
 }
 
-/// True for the plants with corners (half and full car).
-pub fn is_car(plant: PlantKind) -> bool {
-    matches!(plant, PlantKind::HalfCar | PlantKind::FullCar)
-}
-
 /// The scenario of `mrdamp simulate`'s settings `a`, with the flags' defaults.
 ///
 /// # Errors
@@ -238,11 +227,11 @@ fn resolve_with(a: &SimulateArgs, base: Option<&Scenario>) -> Result<Scenario, E
     {
         return Err(Error::invalid("--base", b, "applies only to --plant seat"));
     }
-    let (road, duration) = road::road_and_duration(a, plant, base)?;
+    let (road, duration) = road::road_and_duration(a, Some(plant), base)?;
     let start = base.map_or_else(SimConfig::default, |b| b.sim);
     let sim = SimConfig {
-        dt: a.dt.unwrap_or(base.map_or(DEFAULT_DT, |b| b.sim.dt)),
-        substeps: a.substeps.unwrap_or(base.map_or(DEFAULT_SUBSTEPS, |b| b.sim.substeps)),
+        dt: a.dt.unwrap_or(start.dt),
+        substeps: a.substeps.unwrap_or(start.substeps),
         duration,
         ..start
     };
@@ -318,9 +307,9 @@ fn sliding_mode(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
 
 /// The flags that apply only to some plants, and the vehicle of a car: its parameters from
 /// `--vehicle-params` (or the base's) and, on a road without a speed of its own, the forward
-/// speed from `--speed` (or the base's, default [`crate::DEFAULT_SPEED`]).
+/// speed from `--speed` (or the base's, default [`mrdamp_road::RoadSpec::DEFAULT_SPEED`]).
 fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Result<(), Error> {
-    if !is_car(s.plant) {
+    if !s.plant.is_car() {
         if let Some(p) = &a.vehicle_params {
             return Err(Error::invalid(
                 "--vehicle-params",
@@ -353,7 +342,7 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
         }
         other => other,
     })?;
-    let own_speed = road_speed(&s.road).is_some();
+    let own_speed = s.road.speed().is_some();
     let Some(vehicle) = s.vehicle.as_mut() else { return Ok(()) };
     if let Some(p) = &a.vehicle_params {
         vehicle.params = VehicleParams::load(p).map_err(|e| file_error("--vehicle-params", p, e))?;

@@ -12,14 +12,15 @@
 
 use std::sync::mpsc::{SyncSender, sync_channel};
 
+use mrdamp_bouc_wen::ParametricDamper;
 use mrdamp_comfort::WeightedSummary;
-use mrdamp_core::{Damper, Error, Excitation, PlantOutputs};
+use mrdamp_core::{Error, Excitation, PlantOutputs};
 use mrdamp_plants::{QuarterCar, Seat, SeatParams};
 use mrdamp_road::{AnyRoad, BaseMotion, StreamedBaseMotion};
 use mrdamp_sim::{Record, Sink};
 
 use crate::summary::{Forward, Summarise};
-use crate::{RunSummary, Scenario, Sinks, Suspension, Target, own_loop, run_plant_into, summary_of};
+use crate::{ControllerSpec, Hardware, RunSummary, Scenario, Sinks, Suspension, Target, summary_of};
 
 /// The columns of the quarter car's rows that drive a seat: displacement, velocity and
 /// acceleration of its body.
@@ -107,30 +108,25 @@ type BodyComfort = Result<Option<WeightedSummary>, Error>;
 
 /// The quarter car beneath a seat, run with the base suspension: every row into `vehicle`,
 /// its body motion to the seat through `to_seat`; returns the comfort of its body.
-fn quarter_car_below<D: Damper + Copy>(
+fn quarter_car_below(
     scenario: &Scenario,
     (quarter, road): (QuarterCar, AnyRoad),
-    mr: D,
+    mr: ParametricDamper,
     vehicle: &mut (dyn Sink + Send),
     to_seat: SyncSender<Vec<Excitation>>,
 ) -> Result<BodyComfort, Error> {
     let mut base = BaseRows::new(to_seat);
     let mut tee = (&mut base, vehicle);
     let mut below = Summarise::new(Vec::new(), &["body_acceleration"], Forward::All, &mut tee);
-    let run = run_plant_into(
-        quarter,
-        road,
-        scenario.base.unwrap_or(Suspension::Passive),
-        scenario.controllers.passive_damper(false),
-        mr,
-        Target::Vehicle,
-        &scenario.sliding_mode,
-        &scenario.controllers,
-        scenario.network.as_ref(),
-        &scenario.sim,
-        &mut below,
-    );
-    let body = run.map(|()| below.comfort("body_acceleration"));
+    // The quarter car beneath the seat runs fault-free: the faults are the seat's own.
+    let spec = ControllerSpec {
+        suspension: scenario.base.unwrap_or(Suspension::Passive),
+        faults: Vec::new(),
+        ..ControllerSpec::of(scenario, Target::Vehicle)
+    };
+    let hardware = Hardware { plant: quarter, road, mr, passive: scenario.controllers.passive_damper(false) };
+    let run = spec.run(hardware, &scenario.sim, &mut below);
+    let body = run.map(|_| below.comfort("body_acceleration"));
     drop(below);
     // Every sample computed goes to the seat, also of a run that failed: the seat then stops
     // exactly where the quarter car did (unless it failed before, on its own).
@@ -143,10 +139,10 @@ fn quarter_car_below<D: Damper + Copy>(
 /// Runs the seat of `scenario` on the quarter car `below` (the body's rows into
 /// `sinks.vehicle`, the seat's into `sinks.rows`); `reported` names the signals of the seat's
 /// outputs it reports.
-pub(crate) fn run_seat<D: Damper + Copy + Send>(
+pub(crate) fn run_seat(
     scenario: &Scenario,
     below: (QuarterCar, AnyRoad),
-    mr: D,
+    mr: ParametricDamper,
     sinks: Sinks<'_>,
     reported: &dyn Fn(&[&str]) -> Vec<String>,
 ) -> Result<RunSummary, Error> {
@@ -164,7 +160,8 @@ pub(crate) fn run_seat<D: Damper + Copy + Send>(
             let mut sum =
                 Summarise::new(reported(seat.output_names()), &["seat_acceleration"], forward, rows);
             let passive = scenario.controllers.passive_damper(true);
-            let report = own_loop(scenario, seat, &base, passive, mr, Target::Seat, &mut sum)?;
+            let hardware = Hardware { plant: seat, road: &base, mr, passive };
+            let report = ControllerSpec::of(scenario, Target::Seat).run(hardware, sim, &mut sum)?;
             Ok::<_, Error>((sum, report))
         });
         let (starved, base_error) = (!started || base.starved(), base.error());
@@ -232,9 +229,9 @@ mod tests {
         let mut whole = Record::default();
         let seat = Seat::new(SeatParams::section_7_2()).unwrap();
         let passive = s.controllers.passive_damper(true);
-        let mr = mrdamp_bouc_wen::ModifiedBoucWen::new(mrdamp_bouc_wen::ModifiedBoucWenParams::table_4_1())
-            .unwrap();
-        own_loop(&s, seat, base, passive, mr, Target::Seat, &mut whole).unwrap();
+        let mr = mrdamp_bouc_wen::ModifiedBoucWen::table_4_1();
+        let hardware = Hardware { plant: seat, road: base, mr, passive };
+        ControllerSpec::of(&s, Target::Seat).run(hardware, &s.sim, &mut whole).unwrap();
         for name in ["seat_acceleration", "seat_travel", "voltage"] {
             let (a, b) = (r.record.column(name).unwrap(), whole.column(name).unwrap());
             assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()) && a.len() == b.len(), "{name}");

@@ -2,26 +2,18 @@
 //! vehicle in the scenario ([`CarSetup`]), the road under each wheel, the per-corner and
 //! modal controllers, and the run through `mrdamp_sim::simulate_vehicle`.
 
-use mrdamp_bouc_wen::LinearViscous;
-use mrdamp_core::{
-    ConstantVoltage, Damper, DamperController, Error, NoController, VehicleController, VehicleDynamics,
-    VehicleOutputs, WheelRoad,
-};
+use mrdamp_bouc_wen::{LinearViscous, ParametricDamper};
+use mrdamp_core::{ConstantVoltage, Error, NoController, VehicleDynamics, VehicleOutputs, WheelRoad};
 use mrdamp_plants::{Car, FullCar, HalfCar, VehicleParams};
 use mrdamp_road::{AnyRoad, Iso8608Road, RoadSpec, Side, SingleTrack, TwoTracks, wheelbase_delay};
-use mrdamp_sim::{SimConfig, VehicleLoop, simulate_vehicle_into};
+use mrdamp_sim::{VehicleLoop, simulate_vehicle_into};
 use mrdamp_system_control::{
     CornerProperties, Groundhook, GroundhookParams, Hybrid, HybridParams, ModalSkyhook, ModalSkyhookParams,
     PerCorner, Skyhook, SkyhookParams, SlidingMode, SlidingModeParams,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::summary::Summarise;
 use crate::{AnyDamperController, AnySystem, PlantKind, RunSummary, Scenario, Sinks, Suspension, SystemKind};
-
-/// The forward speed (m/s) assumed for the rear wheels' delay on a road that carries no
-/// speed of its own (band-limited, csv) unless one is given: 20 m/s (72 km/h).
-pub const DEFAULT_SPEED: f64 = 20.0;
 
 /// The vehicle of a half- or full-car scenario, listed in the scenario's JSON.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,10 +29,10 @@ pub struct CarSetup {
 }
 
 impl CarSetup {
-    /// The default vehicle on `road`: the sedan, with [`DEFAULT_SPEED`] where the road has
-    /// no speed of its own.
+    /// The default vehicle on `road`: the sedan, driven at [`RoadSpec::DEFAULT_SPEED`] (the
+    /// speed that sets the rear wheels' delay) where the road has no speed of its own.
     pub fn new(road: &RoadSpec) -> Self {
-        Self { params: VehicleParams::SEDAN, speed: road_speed(road).is_none().then_some(DEFAULT_SPEED) }
+        Self { params: VehicleParams::SEDAN, speed: road.speed().is_none().then_some(RoadSpec::DEFAULT_SPEED) }
     }
 
     /// The forward speed (m/s) on `road`: the road's own, or [`CarSetup::speed`].
@@ -48,7 +40,7 @@ impl CarSetup {
     /// # Errors
     /// A speed given for a road that has its own, or none for one that has not.
     pub fn forward_speed(&self, road: &RoadSpec) -> Result<f64, Error> {
-        match (road_speed(road), self.speed) {
+        match (road.speed(), self.speed) {
             (Some(s), None) => Ok(s),
             (None, Some(s)) => mrdamp_road::ensure_speed("vehicle.speed", s).map(|()| s),
             (Some(own), Some(s)) => Err(Error::invalid(
@@ -62,16 +54,6 @@ impl CarSetup {
                 "a forward speed > 0 (m/s) for the rear wheels' delay on a road without its own speed",
             )),
         }
-    }
-}
-
-/// The speed (m/s) a road description carries, if any (bump and random roads).
-pub fn road_speed(road: &RoadSpec) -> Option<f64> {
-    match road {
-        RoadSpec::Bump { speed } | RoadSpec::Random { speed, .. } | RoadSpec::Iso8608 { speed, .. } => {
-            Some(*speed)
-        }
-        _ => None,
     }
 }
 
@@ -160,9 +142,9 @@ pub fn modal_skyhook<const N: usize, const D: usize>(car: &Car<N, D>) -> Result<
 
 /// Runs a half- or full-car scenario with the MR damper `mr` at every corner (the
 /// conventional dampers `c_s` of the vehicle's parameters for `passive`).
-pub(crate) fn run_car<M: Damper + Copy>(
+pub(crate) fn run_car(
     scenario: &Scenario,
-    mr: M,
+    mr: ParametricDamper,
     sinks: Sinks<'_>,
 ) -> Result<RunSummary, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
@@ -185,16 +167,14 @@ pub(crate) fn run_car<M: Damper + Copy>(
     }
 }
 
-fn run_on<const N: usize, const D: usize, R: WheelRoad<N>, M: Damper + Copy>(
+fn run_on<const N: usize, const D: usize, R: WheelRoad<N>>(
     scenario: &Scenario,
     car: Car<N, D>,
     road: R,
-    mr: M,
+    mr: ParametricDamper,
     mut sinks: Sinks<'_>,
 ) -> Result<RunSummary, Error> {
     let sim = &scenario.sim;
-    let network = scenario.network.as_ref();
-    let constant = || std::array::from_fn(|_| ConstantVoltage(0.0));
     let mut names: Vec<String> = car.output_names().iter().map(|s| (*s).to_string()).collect();
     if scenario.suspension.uses_mr_damper() {
         for prefix in ["voltage", "desired_force"] {
@@ -202,46 +182,31 @@ fn run_on<const N: usize, const D: usize, R: WheelRoad<N>, M: Damper + Copy>(
         }
     }
     let mut sum = sinks.summarise(names, &["body_acceleration", "seat_acceleration"]);
-    let sink = &mut sum;
+    let constant = || std::array::from_fn(|_| ConstantVoltage(0.0));
+    let none = || PerCorner::new([NoController; N]);
+    let every_corner = |damper| -> Result<[AnyDamperController; N], Error> {
+        let controller = AnyDamperController::new(damper, &scenario.controllers, scenario.network.as_ref())?;
+        Ok(std::array::from_fn(|_| controller.clone()))
+    };
+    let dampers = [mr; N];
     match scenario.suspension {
         Suspension::Passive => {
             let dampers = car.passive_damping().map(|c| LinearViscous { c });
-            let none = PerCorner::new([NoController; N]);
-            run_loop(sim, car, dampers, road, none, constant(), sink)?;
+            let mut lp = VehicleLoop { plant: car, dampers, road, system: none(), controllers: constant() };
+            simulate_vehicle_into(&mut lp, sim, &mut sum)?;
         }
         Suspension::MrPassive => {
-            run_loop(sim, car, [mr; N], road, PerCorner::new([NoController; N]), constant(), sink)?;
+            let mut lp = VehicleLoop { plant: car, dampers, road, system: none(), controllers: constant() };
+            simulate_vehicle_into(&mut lp, sim, &mut sum)?;
         }
         Suspension::Controlled(kind, damper) => {
-            let controller = AnyDamperController::build_from(damper, &scenario.controllers, network)?;
-            let controllers = std::array::from_fn(|_| controller.clone());
-            run_loop(sim, car, [mr; N], road, per_corner(kind, &car)?, controllers, sink)?;
+            let (system, controllers) = (per_corner(kind, &car)?, every_corner(damper)?);
+            simulate_vehicle_into(&mut VehicleLoop { plant: car, dampers, road, system, controllers }, sim, &mut sum)?;
         }
         Suspension::ModalSkyhook(damper) => {
-            let controller = AnyDamperController::build_from(damper, &scenario.controllers, network)?;
-            let controllers = std::array::from_fn(|_| controller.clone());
-            run_loop(sim, car, [mr; N], road, modal_skyhook(&car)?, controllers, sink)?;
+            let (system, controllers) = (modal_skyhook(&car)?, every_corner(damper)?);
+            simulate_vehicle_into(&mut VehicleLoop { plant: car, dampers, road, system, controllers }, sim, &mut sum)?;
         }
     }
     Ok(crate::summary_of(scenario, sum, None, None))
-}
-
-#[allow(clippy::too_many_arguments)]
-fn run_loop<P, D, R, S, C, const N: usize>(
-    sim: &SimConfig,
-    plant: P,
-    dampers: [D; N],
-    road: R,
-    system: S,
-    controllers: [C; N],
-    sink: &mut Summarise<'_>,
-) -> Result<(), Error>
-where
-    P: VehicleDynamics<N> + VehicleOutputs<N>,
-    D: Damper,
-    R: WheelRoad<N>,
-    S: VehicleController<N>,
-    C: DamperController,
-{
-    simulate_vehicle_into(&mut VehicleLoop { plant, dampers, road, system, controllers }, sim, sink)
 }

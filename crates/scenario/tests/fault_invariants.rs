@@ -71,7 +71,7 @@ proptest! {
         let mut scenario = Scenario::new(PlantKind::QuarterCar, road, suspension, None, sim);
         scenario.faults = faults.iter().map(|f| f.parse().unwrap()).collect();
         let Suspension::Controlled(_, damper) = suspension else { unreachable!() };
-        let v_max = AnyDamperController::build(damper, None).unwrap().v_max();
+        let v_max = AnyDamperController::new(damper, &Default::default(), None).unwrap().v_max();
         let result = run(&scenario);
         prop_assert!(result.is_ok(), "{faults:?} on {suspension}: {:?}", result.err());
         let result = result.unwrap();

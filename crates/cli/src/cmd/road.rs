@@ -4,8 +4,8 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use mrdamp_core::Road;
-use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, Side};
+use mrdamp_core::{Error, Road};
+use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, RoadName, Side};
 
 use crate::error::CliError;
 use crate::output::{OutFile, print_json};
@@ -39,22 +39,30 @@ pub struct Args {
     pub format: String,
 }
 
-/// The profile of `--road`/`--profile` text after `iso8608:`, errors naming `flag`.
-fn profile(flag: &str, text: &str) -> Result<Iso8608Profile, CliError> {
-    text.parse().map_err(|e| CliError::usage(flag, format!("iso8608:{text}"), e))
+/// The ISO 8608 profile of `--profile` (a road name, [`RoadName`], of the `iso8608:…` kind).
+fn profile(text: &str) -> Result<Iso8608Profile, CliError> {
+    let not_iso8608 = || {
+        CliError::usage(
+            "--profile",
+            text,
+            "must be iso8608:CLASS (A–H) or iso8608:gd=G,w=W[,n_min=…,n_max=…,length=…,tracks=…]",
+        )
+    };
+    match text.parse::<RoadName>() {
+        Ok(RoadName::Iso8608(p)) => Ok(p),
+        Ok(_) => Err(not_iso8608()),
+        // An `iso8608:…` name whose profile is wrong says what is wrong with the profile.
+        Err(Error::InvalidParameter { expected, .. }) if !expected.starts_with("must be one of") => {
+            Err(CliError::usage("--profile", text, expected))
+        }
+        Err(_) => Err(not_iso8608()),
+    }
 }
 
 /// Runs `mrdamp road`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
-    let Some(text) = a.profile.strip_prefix("iso8608:") else {
-        return Err(CliError::usage(
-            "--profile",
-            &a.profile,
-            "must be iso8608:CLASS (A–H) or iso8608:gd=G,w=W[,n_min=…,n_max=…,length=…,tracks=…]",
-        ));
-    };
-    let p = profile("--profile", text)?;
+    let p = profile(&a.profile)?;
     mrdamp_scenario::check_iso8608_drive(&p, a.speed, a.duration).map_err(|e| CliError::from_core(e, &[]))?;
     if !(a.dt.is_finite() && a.dt > 0.0) {
         return Err(CliError::usage("--dt", a.dt, "must be finite and > 0 (s)"));

@@ -1,14 +1,12 @@
 //! The structural parameters that choose the controllers (`system`, `damper_controller`),
 //! their enumeration types built from the library's own names, and the controllers they
-//! build (`mrdamp_scenario::controllers_with`, the presets `mrdamp simulate` uses).
+//! build (`mrdamp_scenario::ControllerSpec`, the presets `mrdamp simulate` uses).
 
 use std::path::Path;
 
 use mrdamp_core::Error;
-use mrdamp_scenario::{
-    AnyDamperController, AnySystem, DamperKind, NetworkSource, SlidingModeSettings, Suspension, SystemKind,
-    Target, controllers_with,
-};
+use mrdamp_scenario::{ControllerSpec, DamperKind, NetworkSource, Suspension, SystemKind, Target};
+use mrdamp_sim::fault::Fault;
 
 use crate::io::Io;
 use crate::variables::{Causality, EnumType, Kind, Variable};
@@ -90,13 +88,14 @@ pub fn suspension(io: &Io, vr_system: usize, vr_damper: usize) -> Result<Suspens
     ))
 }
 
-/// The quarter car's controllers of `suspension` at the sample interval `dt` (s); the inverse
-/// network is read from `resources/` and must have been trained at `dt`.
-pub fn build(
+/// The quarter car's controllers of `suspension` with `faults` at the sample interval `dt`
+/// (s); the inverse network is read from `resources/` and must have been trained at `dt`.
+pub fn spec(
     suspension: Suspension,
+    faults: Vec<Fault>,
     resources: Option<&Path>,
     dt: f64,
-) -> Result<(AnySystem, AnyDamperController), Error> {
+) -> Result<ControllerSpec, Error> {
     let network = match (suspension.uses_network(), resources) {
         (false, _) => None,
         (true, None) => return Err(Error::invalid("resourcePath", "none", "the FMU's resources/ folder")),
@@ -106,5 +105,5 @@ pub fn build(
             Some(source)
         }
     };
-    controllers_with(suspension, Target::Vehicle, &SlidingModeSettings::table_6_2(), network.as_ref())
+    Ok(ControllerSpec { network, faults, ..ControllerSpec::new(suspension, Target::Vehicle) })
 }

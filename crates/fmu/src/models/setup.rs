@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use mrdamp_core::{DamperController, Error, IdealSensors, Observation, VoltageCommand};
-use mrdamp_scenario::{AnyDamperController, AnySystem, FaultStage, Supervised};
+use mrdamp_scenario::{AnyDamperController, AnySystem, ControllerStage, FaultStage, Supervised};
 use mrdamp_sim::SimConfig;
 use mrdamp_sim::fault::{Fault, FaultySensors, MonitorSettings, SystemGuard};
 
@@ -83,14 +83,19 @@ pub fn setup(io: &Io, info: &ModelInfo, resources: Option<&Path>) -> Result<Setu
         other => other,
     })?;
     let suspension = choice::suspension(io, vr_of(info, "system"), vr_of(info, "damper_controller"))?;
-    let (system, controller) = choice::build(suspension, resources, dt)?;
-    let monitor = MonitorSettings::default();
-    let (sensors, system, controller) = if faults.is_empty() {
-        let ideal = FaultySensors::new(IdealSensors, &[], &monitor.ranges, dt, 0)?;
-        (ideal, SystemGuard(system), Commander::Plain(controller))
-    } else {
-        let stage = FaultStage::new(system, controller, &faults, &monitor, dt)?;
-        (stage.sensors, stage.system, Commander::Supervised(Box::new(stage.controller)))
+    let (sensors, system, controller) = match choice::spec(suspension, faults, resources, dt)?.build(dt)? {
+        ControllerStage::Ideal { system, controller } => {
+            let ranges = MonitorSettings::default().ranges;
+            let ideal = FaultySensors::new(IdealSensors, &[], &ranges, dt, 0)?;
+            (ideal, SystemGuard(system), Commander::Plain(controller))
+        }
+        ControllerStage::Faulted(stage) => {
+            let FaultStage { sensors, system, controller } = *stage;
+            (sensors, system, Commander::Supervised(Box::new(controller)))
+        }
+        ControllerStage::Passive => {
+            return Err(Error::invalid("system", "passive", "a controlled suspension"));
+        }
     };
     Ok(Setup { cfg, sensors, system, controller })
 }

@@ -5,19 +5,12 @@
 use serde_json::{Map, Value};
 
 use mrdamp_core::Error;
-use mrdamp_road::{RoadSpec, SampledProfile};
+use mrdamp_road::{RoadName, RoadSpec, SampledProfile};
 use mrdamp_sim::SimConfig;
 
 use super::{ExpandOptions, SweepGrid};
 use crate::value_tree::{merge, to_object};
 use crate::{NetworkSource, PlantKind, Scenario, Suspension};
-
-/// The seed of a generated road when none is given (`mrdamp simulate --seed`'s default).
-const DEFAULT_SEED: u64 = 1;
-/// The duration (s) of a bump run when none is given (`mrdamp simulate`'s default).
-const BUMP_DURATION: f64 = 5.0;
-/// The duration (s) of a random, band-limited or ISO 8608 run when none is given.
-const ROAD_DURATION: f64 = 10.0;
 
 /// The fields a scenario must be given (in `[base]` or as an axis), as `simulate`'s flags.
 const REQUIRED: [(&str, &str); 3] = [
@@ -66,8 +59,7 @@ pub(super) fn check(scenario: &Scenario) -> Result<(), Error> {
     scenario.sim.validate().map_err(|e| prefixed(e, "sim"))?;
     scenario.sliding_mode.validate().map_err(|e| prefixed(e, "sliding_mode"))?;
     scenario.controllers.validate().map_err(|e| prefixed(e, "controllers"))?;
-    let car = matches!(scenario.plant, PlantKind::HalfCar | PlantKind::FullCar);
-    if car && scenario.sliding_mode != crate::SlidingModeSettings::table_6_2() {
+    if scenario.plant.is_car() && scenario.sliding_mode != crate::SlidingModeSettings::table_6_2() {
         return Err(Error::invalid(
             "sliding_mode",
             "(changed)",
@@ -95,17 +87,23 @@ fn prefixed(e: Error, table: &str) -> Error {
     }
 }
 
-/// A road given by its kind alone (`"random"`, `"iso8608:C"`, `"csv:PATH"`) as its table.
+/// A road given by its name alone (`"random"`, `"iso8608:C"`, `"csv:PATH"`, [`RoadName`]) as
+/// its table, holding only what the name says (the defaults are filled in later).
 fn road_shorthand(tree: &mut Map<String, Value>) -> Result<(), Error> {
-    let Some(Value::String(name)) = tree.get("road") else { return Ok(()) };
-    let table = if let Some(profile) = name.strip_prefix("iso8608:") {
-        serde_json::json!({ "kind": "iso8608", "profile": profile })
-    } else if let Some(path) = name.strip_prefix("csv:") {
-        serde_json::json!({ "kind": "csv", "path": path })
-    } else {
-        serde_json::json!({ "kind": name })
-    };
-    tree.insert("road".into(), table);
+    let Some(Value::String(text)) = tree.get("road") else { return Ok(()) };
+    let name: RoadName = text.parse()?;
+    let mut table = Map::new();
+    table.insert("kind".into(), Value::from(name.kind()));
+    match name {
+        RoadName::Csv(path) => {
+            table.insert("path".into(), Value::from(path.to_string_lossy().into_owned()));
+        }
+        RoadName::Iso8608(profile) => {
+            table.insert("profile".into(), Value::from(profile.to_string()));
+        }
+        RoadName::Bump | RoadName::Random | RoadName::BandLimited => {}
+    }
+    tree.insert("road".into(), Value::Object(table));
     Ok(())
 }
 
@@ -174,18 +172,18 @@ fn fill_defaults(tree: &mut Map<String, Value>) -> Result<(), Error> {
     };
     let kind = road.get("kind").and_then(Value::as_str).unwrap_or_default().to_string();
     if matches!(kind.as_str(), "random" | "band-limited" | "iso8608") && !road.contains_key("seed") {
-        road.insert("seed".into(), Value::from(DEFAULT_SEED));
+        road.insert("seed".into(), Value::from(RoadSpec::DEFAULT_SEED));
     }
     if matches!(kind.as_str(), "random" | "band-limited") && !road.contains_key("duration") {
-        road.insert("duration".into(), sim_duration.clone().unwrap_or(Value::from(ROAD_DURATION)));
+        road.insert("duration".into(), sim_duration.clone().unwrap_or(Value::from(RoadSpec::DEFAULT_DURATION)));
     }
     if sim_duration.is_some() {
         return Ok(());
     }
     let duration = match kind.as_str() {
         "random" | "band-limited" => road.get("duration").cloned(),
-        "bump" => Some(Value::from(BUMP_DURATION)),
-        "iso8608" => Some(Value::from(ROAD_DURATION)),
+        "bump" => Some(Value::from(RoadSpec::BUMP_DURATION)),
+        "iso8608" => Some(Value::from(RoadSpec::DEFAULT_DURATION)),
         "csv" => match road.get("path").and_then(Value::as_str) {
             Some(path) => {
                 let profile = SampledProfile::from_csv(path).map_err(|e| prefixed(e, "road"))?;

@@ -5,17 +5,10 @@
 use std::path::Path;
 
 use mrdamp_core::Error;
-use mrdamp_road::{BumpParams, Iso8608Profile, RoadSpec, SampledProfile, ensure_speed};
+use mrdamp_road::{Iso8608Profile, RoadSpec, SampledProfile, ensure_speed};
 
-use super::{DEFAULT_SEED, SimulateArgs, flagged, is_car};
+use super::{SimulateArgs, flagged, parse};
 use crate::{PlantKind, Scenario};
-
-/// The default speed (m/s) of the random and ISO 8608 roads.
-const ROAD_SPEED: f64 = 20.0;
-/// The default duration (s) of the roads without a length of their own but the bump's.
-const DURATION: f64 = 10.0;
-/// The default duration (s) of the bump.
-const BUMP_DURATION: f64 = 5.0;
 
 fn check_duration(d: f64) -> Result<f64, Error> {
     if d.is_finite() && d > 0.0 {
@@ -29,7 +22,7 @@ fn check_duration(d: f64) -> Result<f64, Error> {
 /// (whose forward speed it then is).
 fn speed_only_for(speed: Option<f64>, plant: Option<PlantKind>, kind: &str) -> Result<(), Error> {
     match speed {
-        Some(s) if !plant.is_some_and(is_car) => Err(Error::invalid(
+        Some(s) if !plant.is_some_and(PlantKind::is_car) => Err(Error::invalid(
             "--speed",
             s,
             format!("applies only to --road bump|random|iso8608:…, not {kind}"),
@@ -38,22 +31,18 @@ fn speed_only_for(speed: Option<f64>, plant: Option<PlantKind>, kind: &str) -> R
     }
 }
 
-/// `duration` (s) checked against a road profile's length, read from `path`.
-fn csv_duration(path: &Path, duration: Option<f64>) -> Result<f64, Error> {
+/// `duration` (s) checked against the length of the road profile read from `path`.
+fn check_csv_duration(path: &Path, duration: f64) -> Result<(), Error> {
     let profile = SampledProfile::from_csv(path).map_err(flagged)?;
     let length = profile.times().last().copied().unwrap_or(0.0);
-    let d = match duration {
-        Some(d) => check_duration(d)?,
-        None => length,
-    };
-    if d > length + 1e-12 {
+    if duration > length + 1e-12 {
         return Err(Error::invalid(
             "--duration",
-            d,
+            duration,
             format!("must be within (0, {length}] s, the profile's length"),
         ));
     }
-    Ok(d)
+    Ok(())
 }
 
 /// `--speed` if given (checked), else `default` (m/s).
@@ -86,56 +75,22 @@ pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) 
 /// As [`super::resolve`], for those settings; `--road` is required.
 pub fn resolve_road(a: &SimulateArgs) -> Result<(RoadSpec, f64), Error> {
     let plant = a.plant.as_deref().and_then(|p| p.parse().ok());
-    let text = a.road.as_deref().ok_or_else(|| Error::invalid("--road", "(none)", "is required"))?;
-    from_text(text, a, plant)
+    if a.road.is_none() {
+        return Err(Error::invalid("--road", "(none)", "is required"));
+    }
+    road_and_duration(a, plant, None)
 }
 
-fn from_text(text: &str, a: &SimulateArgs, plant: Option<PlantKind>) -> Result<(RoadSpec, f64), Error> {
-    let seed = a.seed.unwrap_or(DEFAULT_SEED);
-    if let Some(path) = text.strip_prefix("csv:") {
-        speed_only_for(a.speed, plant, "csv")?;
-        let d = csv_duration(Path::new(path), a.duration)?;
-        return Ok((RoadSpec::Csv { path: path.into() }, d));
-    }
-    if let Some(spec) = text.strip_prefix("iso8608:") {
-        let profile: Iso8608Profile = spec
-            .parse()
-            .map_err(|e: Error| Error::invalid("--road", format!("iso8608:{spec}"), e.to_string()))?;
-        let (speed, duration) = (a.speed.unwrap_or(ROAD_SPEED), a.duration.unwrap_or(DURATION));
-        check_iso8608_drive(&profile, speed, duration)?;
-        return Ok((RoadSpec::Iso8608 { profile, seed, speed }, duration));
-    }
-    match text {
-        "bump" => Ok((
-            RoadSpec::Bump { speed: speed_or(a, BumpParams::THESIS_SPEED)? },
-            check_duration(a.duration.unwrap_or(BUMP_DURATION))?,
-        )),
-        "random" => {
-            let d = check_duration(a.duration.unwrap_or(DURATION))?;
-            Ok((RoadSpec::Random { seed, speed: speed_or(a, ROAD_SPEED)?, duration: d }, d))
-        }
-        "band-limited" => {
-            speed_only_for(a.speed, plant, "band-limited")?;
-            let d = check_duration(a.duration.unwrap_or(DURATION))?;
-            Ok((RoadSpec::BandLimited { seed, f_max: 3.0, peak: 0.02, duration: d }, d))
-        }
-        other => Err(Error::invalid(
-            "--road",
-            other,
-            "must be one of bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…",
-        )),
-    }
-}
-
-/// The road and duration of a run of `plant`: `--road` (from the settings alone), else the
-/// base's road with `--seed`, `--speed` and `--duration` where given.
+/// The road and duration of a run of `plant`: `--road` (its name with the road's defaults),
+/// else the base's road, with `--seed`, `--speed` and `--duration` where given.
 pub(super) fn road_and_duration(
     a: &SimulateArgs,
-    plant: PlantKind,
+    plant: Option<PlantKind>,
     base: Option<&Scenario>,
 ) -> Result<(RoadSpec, f64), Error> {
-    let base = match (a.road.as_deref(), base) {
-        (Some(text), _) => return from_text(text, a, Some(plant)),
+    let (mut road, base_duration) = match (a.road.as_deref(), base) {
+        (Some(text), _) => (parse::<RoadSpec>("--road", text)?, None),
+        (None, Some(b)) => (b.road.clone(), Some(b.sim.duration)),
         (None, None) => {
             return Err(Error::invalid(
                 "--road",
@@ -143,12 +98,15 @@ pub(super) fn road_and_duration(
                 "is required (or a base scenario, --scenario FILE)",
             ));
         }
-        (None, Some(b)) => b,
     };
-    let mut road = base.road.clone();
-    let duration = match a.duration {
-        Some(d) => check_duration(d)?,
-        None => base.sim.duration,
+    if let RoadSpec::BandLimited { .. } | RoadSpec::Csv { .. } = road {
+        let kind = if matches!(road, RoadSpec::Csv { .. }) { "csv" } else { "band-limited" };
+        speed_only_for(a.speed, plant, kind)?;
+    }
+    let duration = match (a.duration, base_duration) {
+        (Some(d), _) => check_duration(d)?,
+        (None, Some(d)) => d,
+        (None, None) => road.default_duration().map_err(flagged)?,
     };
     match &mut road {
         RoadSpec::Bump { speed } => *speed = speed_or(a, *speed)?,
@@ -160,16 +118,14 @@ pub(super) fn road_and_duration(
             }
         }
         RoadSpec::BandLimited { seed, duration: length, .. } => {
-            speed_only_for(a.speed, Some(plant), "band-limited")?;
             *seed = a.seed.unwrap_or(*seed);
             if a.duration.is_some() {
                 *length = duration;
             }
         }
         RoadSpec::Csv { path } => {
-            speed_only_for(a.speed, Some(plant), "csv")?;
             if a.duration.is_some() {
-                csv_duration(path, Some(duration))?;
+                check_csv_duration(path, duration)?;
             }
         }
         RoadSpec::Iso8608 { profile, seed, speed } => {

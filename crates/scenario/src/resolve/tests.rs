@@ -21,7 +21,7 @@ fn defaults_are_the_flags_defaults() {
     assert_eq!(s.base, Some(Suspension::Passive));
     assert_eq!(s.sim.duration, 5.0);
     let s = resolve(&SimulateArgs::new("full-car", "band-limited", "skyhook+cs")).unwrap();
-    assert_eq!(s.vehicle.and_then(|v| v.speed), Some(crate::DEFAULT_SPEED));
+    assert_eq!(s.vehicle.and_then(|v| v.speed), Some(mrdamp_road::RoadSpec::DEFAULT_SPEED));
 }
 
 #[test]

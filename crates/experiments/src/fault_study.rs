@@ -162,7 +162,9 @@ pub fn fault_study(cfg: &FaultStudyConfig) -> Result<FaultStudy, Error> {
             let scenario = Scenario::new(PlantKind::QuarterCar, road, *suspension, None, sim)
                 .with_network(network.clone());
             let v_max = match suspension {
-                Suspension::Controlled(_, d) => AnyDamperController::new(*d, &scenario.controllers, Some(&network))?.v_max(),
+                Suspension::Controlled(_, d) => {
+                    AnyDamperController::new(*d, &scenario.controllers, Some(&network))?.v_max()
+                }
                 _ => 0.0,
             };
             let base = run(&scenario)?;

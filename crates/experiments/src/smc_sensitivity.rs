@@ -11,9 +11,7 @@ use std::path::PathBuf;
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::Error;
 use mrdamp_road::{Bump, BumpParams, RandomRoad, RandomRoadConfig, RoadSpec};
-use mrdamp_scenario::{
-    ControllerSpec, PlantKind, Scenario, SlidingModeSettings, Suspension, Target, run,
-};
+use mrdamp_scenario::{ControllerSpec, PlantKind, Scenario, SlidingModeSettings, Suspension, Target, run};
 use mrdamp_signal::{peak_to_peak, rms};
 use mrdamp_sim::{Record, SimConfig};
 use serde::{Deserialize, Serialize};

@@ -291,8 +291,8 @@ pub fn fig_6_11(cfg: &VehicleConfig) -> Result<(Fig611, Record, Record), Error> 
     let sim = SimConfig { duration: cfg.hils_duration, ..cfg.sim };
     let hils = hils_run(cfg, Suspension::SMC_RNN)?;
     let neural = NeuralDamper::new(Narx::load(&cfg.direct_network)?);
-    let spec = ControllerSpec::new(Suspension::SMC_RNN, Target::Vehicle)
-        .with_network(cfg.inverse_network.as_path());
+    let spec =
+        ControllerSpec::new(Suspension::SMC_RNN, Target::Vehicle).with_network(cfg.inverse_network.as_path());
     let nn = thesis_quarter_car(&spec, hils_road(cfg)?, neural, &sim)?;
     let (a, b) = match (hils.column("body_displacement"), nn.column("body_displacement")) {
         (Some(a), Some(b)) => (a, b),

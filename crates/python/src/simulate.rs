@@ -1,12 +1,13 @@
 //! `mrdamp.simulate` and `mrdamp.road`: `mrdamp simulate`'s settings, resolved by the same
 //! function as the CLI's flags (`mrdamp_scenario::resolve`, onto a base scenario with
-//! `resolve_onto`), so that both take the same names and defaults and fail with the same
-//! messages.
+//! `resolve_onto`), so that both take the same settings and defaults and fail for the same
+//! reasons, each naming the setting in its own words (`smc_m0` here, `--smc-m0` there).
 
 use std::path::{Path, PathBuf};
 
 use mrdamp_core::{Error, Road};
 use mrdamp_road::RoadName;
+use mrdamp_scenario::setting_names::{FrontEnd, in_words};
 use mrdamp_scenario::{
     Scenario, SimulateArgs, SmcArgs, read_scenario, resolve, resolve_onto, resolve_road, scenario_from_toml,
 };
@@ -116,9 +117,10 @@ pub fn simulate<'py>(
     let (base_scenario, base_file) = base_of(scenario)?;
     let outcome = py.detach(|| {
         let resolved = match &base_scenario {
-            Some(b) => resolve_onto(b, &args)?,
-            None => resolve(&args)?,
-        };
+            Some(b) => resolve_onto(b, &args),
+            None => resolve(&args),
+        }
+        .map_err(|e| in_words(e, FrontEnd::Python))?;
         let result = mrdamp_scenario::run(&resolved)?;
         let comfort = result.comfort();
         Ok::<_, Error>((result, comfort))
@@ -179,8 +181,8 @@ pub fn road<'py>(
     let files = files_of(&args, None);
     let files: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     let sampled = py.detach(|| -> Result<_, Error> {
-        mrdamp_core::ensure_positive("--dt", dt, "s")?;
-        let (spec, duration) = resolve_road(&args)?;
+        mrdamp_core::ensure_positive("dt", dt, "s")?;
+        let (spec, duration) = resolve_road(&args).map_err(|e| in_words(e, FrontEnd::Python))?;
         let built = spec.build(dt)?;
         let samples = (duration / dt).round() as usize + 1;
         let mut columns = [(); 4].map(|_| Vec::with_capacity(samples));

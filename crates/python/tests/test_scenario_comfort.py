@@ -62,7 +62,7 @@ def test_iso8608_roads_are_seeded_and_have_their_class_rms():
     # Class D has 4x the displacement PSD of class C: twice the RMS (within sampling noise).
     ratio = np.std(d["displacement"]) / np.std(a["displacement"])
     assert 1.6 < ratio < 2.5, ratio
-    with pytest.raises(ValueError, match="--road = iso8608:Z"):
+    with pytest.raises(ValueError, match="^road = iso8608:Z"):
         mrdamp.road("iso8608:Z")
 
 

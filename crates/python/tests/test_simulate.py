@@ -3,6 +3,7 @@
 import csv
 import io
 import json
+import re
 
 import numpy as np
 import pytest
@@ -85,6 +86,12 @@ def cli_error(cli, kwargs):
     return err.strip().removeprefix("error: ")
 
 
+def in_keywords(cli_message):
+    """The CLI's message with the setting it names as a keyword (`--smc-m0` -> `smc_m0`)."""
+    flag, rest = re.match(r"--([a-z0-9-]+)(.*)", cli_message, re.S).groups()
+    return flag.replace("-", "_") + rest
+
+
 @pytest.mark.parametrize(
     "bad",
     [
@@ -98,13 +105,14 @@ def cli_error(cli, kwargs):
         dict(damper_params=ROOT / "fixtures/networks/summary.json", suspension="mr-passive"),
     ],
 )
-def test_bad_input_raises_value_error_with_the_cli_message(bad, cli):
+def test_bad_input_raises_value_error_with_the_cli_message_in_keywords(bad, cli):
     kwargs = dict(plant="quarter-car", road="bump", suspension="passive", **{})
     kwargs.update(bad)
     message = cli_error(cli, kwargs)
     with pytest.raises(ValueError) as info:
         mrdamp.simulate(**kwargs)
-    assert str(info.value) == message
+    assert str(info.value) == in_keywords(message)
+    assert not str(info.value).startswith("--")
 
 
 @pytest.mark.parametrize(
@@ -149,9 +157,11 @@ def test_roads():
     # The bump's velocity is its displacement's derivative (central differences, 1 ms).
     v = np.gradient(bump["displacement"], 1e-3)
     assert np.abs(v - bump["velocity"])[1:-1].max() < 0.01 * np.abs(bump["velocity"]).max()
-    with pytest.raises(ValueError, match="--plant = bus"):
+    with pytest.raises(ValueError, match="^plant = bus: must be one of"):
         mrdamp.simulate(plant="bus", road="bump", suspension="passive")
-    with pytest.raises(ValueError, match="--speed"):
+    with pytest.raises(ValueError, match="^smc_m0 = -1"):
+        mrdamp.simulate(plant="quarter-car", road="bump", suspension="smc+cs", smc_m0=-1.0)
+    with pytest.raises(ValueError, match="^speed = 1: applies only to the bump"):
         mrdamp.road("band-limited", speed=1.0)
-    with pytest.raises(ValueError, match="--dt"):
+    with pytest.raises(ValueError, match="^dt = 0"):
         mrdamp.road("bump", dt=0.0)

@@ -168,7 +168,8 @@ impl RoadName {
     /// ([`BumpParams::THESIS_SPEED`], [`RoadSpec::DEFAULT_SPEED`]), [`RoadSpec::DEFAULT_SEED`],
     /// [`RoadSpec::DEFAULT_DURATION`], the band-limited road's 3 Hz and 0.02 m (§6.5.2).
     pub fn with_defaults(self) -> RoadSpec {
-        let (seed, speed, duration) = (RoadSpec::DEFAULT_SEED, RoadSpec::DEFAULT_SPEED, RoadSpec::DEFAULT_DURATION);
+        let (seed, speed, duration) =
+            (RoadSpec::DEFAULT_SEED, RoadSpec::DEFAULT_SPEED, RoadSpec::DEFAULT_DURATION);
         match self {
             Self::Bump => RoadSpec::Bump { speed: bump_speed() },
             Self::Random => RoadSpec::Random { seed, speed, duration },
@@ -283,15 +284,20 @@ mod tests {
         let parsed = |t: &str| t.parse::<RoadSpec>().unwrap();
         assert_eq!(parsed("bump"), RoadSpec::Bump { speed: 0.856 });
         assert_eq!(parsed("random"), RoadSpec::Random { seed: 1, speed: 20.0, duration: 10.0 });
-        assert_eq!(parsed("band-limited"), RoadSpec::BandLimited { seed: 1, f_max: 3.0, peak: 0.02, duration: 10.0 });
+        assert_eq!(
+            parsed("band-limited"),
+            RoadSpec::BandLimited { seed: 1, f_max: 3.0, peak: 0.02, duration: 10.0 }
+        );
         assert_eq!(parsed("csv:a/b.csv"), RoadSpec::Csv { path: "a/b.csv".into() });
         assert_eq!(
             parsed("iso8608:gd=6.4e-5,w=2"),
             RoadSpec::Iso8608 { profile: "gd=6.4e-5,w=2".parse().unwrap(), seed: 1, speed: 20.0 }
         );
-        for (bad, needle) in
-            [("iso8608:Q", "road = iso8608:Q: iso8608 class = Q"), ("csv:", "road = csv:"), ("bus", "road = bus: must be one of bump")]
-        {
+        for (bad, needle) in [
+            ("iso8608:Q", "road = iso8608:Q: iso8608 class = Q"),
+            ("csv:", "road = csv:"),
+            ("bus", "road = bus: must be one of bump"),
+        ] {
             let e = bad.parse::<RoadSpec>().unwrap_err().to_string();
             assert!(e.starts_with(needle), "{bad}: {e}");
         }

@@ -169,11 +169,13 @@ impl ControllerSpec {
         match self.build(sim.dt)? {
             ControllerStage::Passive => {
                 let (system, controller) = (NoController, ConstantVoltage(0.0));
-                let mut lp = ClosedLoop { plant, damper: passive, road, sensors: IdealSensors, system, controller };
+                let mut lp =
+                    ClosedLoop { plant, damper: passive, road, sensors: IdealSensors, system, controller };
                 simulate_into(&mut lp, sim, sink).map(|()| None)
             }
             ControllerStage::Ideal { system, controller } => {
-                let mut lp = ClosedLoop { plant, damper: mr, road, sensors: IdealSensors, system, controller };
+                let mut lp =
+                    ClosedLoop { plant, damper: mr, road, sensors: IdealSensors, system, controller };
                 simulate_into(&mut lp, sim, sink).map(|()| None)
             }
             ControllerStage::Faulted(stage) => {

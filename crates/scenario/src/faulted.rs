@@ -3,7 +3,9 @@
 //! the run reports each fault's detection and fallback times.
 
 use mrdamp_core::{Error, IdealSensors};
-use mrdamp_sim::fault::{FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard};
+use mrdamp_sim::fault::{
+    FailSafe, Fault, FaultReport, FaultySensors, MonitorSettings, PowerCut, SystemGuard,
+};
 
 use crate::{AnyDamperController, AnySystem};
 

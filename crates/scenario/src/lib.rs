@@ -12,6 +12,7 @@ mod network;
 mod resolve;
 mod scenario_file;
 mod seat;
+pub mod setting_names;
 pub mod shipped;
 mod summary;
 mod suspension;

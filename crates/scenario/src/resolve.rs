@@ -1,7 +1,10 @@
-//! The settings of `mrdamp simulate` by flag name, and their resolution into a [`Scenario`]:
-//! written once here for the CLI and the Python package, so that both accept the same names,
-//! apply the same defaults and reject bad input with the same message (the field of every
-//! [`Error::InvalidParameter`] is the flag, `--road`, `--duration`, …).
+//! The settings of `mrdamp simulate` and `mrdamp.simulate`, and their resolution into a
+//! [`Scenario`]: written once here for the CLI and the Python package, so that both accept
+//! the same settings, apply the same defaults and reject bad input for the same reason. The
+//! field of every [`Error::InvalidParameter`] is the setting's path in the scenario
+//! (`road`, `sim.duration`, `sliding_mode.m_0`, …), which each front end puts in its own
+//! words ([`crate::setting_names::in_words`]: `--duration` on the command line, `duration`
+//! in Python).
 //!
 //! A run is resolved from the settings alone ([`resolve`]) or onto a base scenario
 //! ([`resolve_onto`], `mrdamp simulate --scenario FILE.toml`): every setting left out keeps
@@ -16,9 +19,7 @@ use mrdamp_core::Error;
 use mrdamp_plants::VehicleParams;
 use mrdamp_sim::SimConfig;
 
-use crate::{
-    MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, shipped,
-};
+use crate::{MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, shipped};
 
 mod road;
 
@@ -109,24 +110,24 @@ impl SmcArgs {
         self.fields().iter().any(|(_, v)| v.is_some())
     }
 
-    /// The flag and value of each setting, in the order of [`SlidingModeSettings`].
+    /// The field and value of each setting, in the order of [`SlidingModeSettings`].
     fn fields(&self) -> [(&'static str, Option<f64>); 8] {
         [
-            ("--smc-lambda", self.lambda),
-            ("--smc-mu", self.mu),
-            ("--smc-phi", self.phi),
-            ("--smc-boundary", self.boundary),
-            ("--smc-c-ref", self.c_ref),
-            ("--smc-k-ref", self.k_ref),
-            ("--smc-m0", self.m_0),
-            ("--smc-m-ref", self.m_ref),
+            ("lambda", self.lambda),
+            ("mu", self.mu),
+            ("phi", self.phi),
+            ("boundary", self.boundary),
+            ("c_ref", self.c_ref),
+            ("k_ref", self.k_ref),
+            ("m_0", self.m_0),
+            ("m_ref", self.m_ref),
         ]
     }
 
     /// `start` with the given settings replaced, validated.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] naming the `--smc-*` flag and its range.
+    /// [`Error::InvalidParameter`] naming the setting (`sliding_mode.m_0`) and its range.
     pub fn apply(&self, start: SlidingModeSettings) -> Result<SlidingModeSettings, Error> {
         let mut s = start;
         let slots = [
@@ -144,47 +145,40 @@ impl SmcArgs {
                 *slot = v;
             }
         }
-        s.validate().map_err(|e| match e {
-            Error::InvalidParameter { field, value, expected } => {
-                let flag = match field.as_str() {
-                    "m_0" => "--smc-m0".to_string(),
-                    other => format!("--smc-{}", other.replace('_', "-")),
-                };
-                Error::InvalidParameter { field: flag, value, expected }
-            }
-            other => other,
-        })?;
+        s.validate().map_err(|e| under("sliding_mode", e))?;
         Ok(s)
     }
 }
 
-/// The settings whose library errors name a flag of the same name (`dt` → `--dt`).
+/// The fields that errors of a run (not of its settings) name by the setting's leaf, which the
+/// command line names by a flag of the same name (`dt` → `--dt`).
 pub const SIMULATE_FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
 
-/// An error of the library with its field renamed to the flag (`dt` → `--dt`).
-pub(crate) fn flagged(e: Error) -> Error {
+/// An error of a part of the scenario with its field under that part's path (`dt` → `sim.dt`).
+pub(crate) fn under(part: &str, e: Error) -> Error {
     match e {
-        Error::InvalidParameter { field, value, expected } if SIMULATE_FLAGS.contains(&field.as_str()) => {
-            Error::InvalidParameter { field: format!("--{field}"), value, expected }
+        Error::InvalidParameter { field, value, expected } => {
+            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
         }
         other => other,
     }
 }
 
-/// `s` parsed, a bad value reported under `flag`.
-pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(flag: &str, s: &str) -> Result<T, Error> {
+/// `s` parsed, a bad value reported under the setting `path`.
+pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(path: &str, s: &str) -> Result<T, Error> {
     s.parse().map_err(|e: Error| match e {
-        Error::InvalidParameter { value, expected, .. } => Error::invalid(flag, value, expected),
-        other => flagged(other),
+        Error::InvalidParameter { value, expected, .. } => Error::invalid(path, value, expected),
+        other => other,
     })
 }
 
 /// The scenario of `mrdamp simulate`'s settings `a`, with the flags' defaults.
 ///
 /// # Errors
-/// [`Error::InvalidParameter`] whose field is the flag (`--road`, `--duration`, …) for a bad
-/// or missing value; [`Error::Data`] for an unreadable or malformed file (`csv:PATH`,
-/// `--damper-params`, `--vehicle-params`, the message starting with the flag).
+/// [`Error::InvalidParameter`] whose field is the setting's path (`road`, `sim.duration`, …)
+/// for a bad or missing value; [`Error::Data`] for an unreadable or malformed file (`csv:PATH`,
+/// `damper_params`, `vehicle_params`, the source starting with the setting's path, `mr_damper
+/// FILE`).
 pub fn resolve(a: &SimulateArgs) -> Result<Scenario, Error> {
     resolve_with(a, None)
 }
@@ -199,33 +193,31 @@ pub fn resolve_onto(base: &Scenario, a: &SimulateArgs) -> Result<Scenario, Error
     resolve_with(a, Some(base))
 }
 
-/// A required setting: given, else the base's, else an error naming the flag.
-fn required<T>(flag: &str, given: Option<Result<T, Error>>, base: Option<T>) -> Result<T, Error> {
+/// A required setting: given, else the base's, else an error naming its path.
+fn required<T>(path: &str, given: Option<Result<T, Error>>, base: Option<T>) -> Result<T, Error> {
     match (given, base) {
         (Some(v), _) => v,
         (None, Some(b)) => Ok(b),
-        (None, None) => {
-            Err(Error::invalid(flag, "(none)", "is required (or a base scenario, --scenario FILE)"))
-        }
+        (None, None) => Err(Error::invalid(path, "(none)", "is required (or a base scenario)")),
     }
 }
 
 fn resolve_with(a: &SimulateArgs, base: Option<&Scenario>) -> Result<Scenario, Error> {
     let plant: PlantKind =
-        required("--plant", a.plant.as_deref().map(|p| parse("--plant", p)), base.map(|b| b.plant))?;
+        required("plant", a.plant.as_deref().map(|p| parse("plant", p)), base.map(|b| b.plant))?;
     let suspension: Suspension = required(
-        "--suspension",
-        a.suspension.as_deref().map(|s| parse("--suspension", s)),
+        "suspension",
+        a.suspension.as_deref().map(|s| parse("suspension", s)),
         base.map(|b| b.suspension),
     )?;
     let seat_base: Option<Suspension> = match &a.base {
-        Some(b) => Some(parse("--base", b)?),
+        Some(b) => Some(parse("base", b)?),
         None => base.and_then(|b| b.base),
     };
     if plant != PlantKind::Seat
         && let Some(b) = &a.base
     {
-        return Err(Error::invalid("--base", b, "applies only to --plant seat"));
+        return Err(Error::invalid("base", b, "applies only to the seat plant"));
     }
     let (road, duration) = road::road_and_duration(a, Some(plant), base)?;
     let start = base.map_or_else(SimConfig::default, |b| b.sim);
@@ -235,7 +227,7 @@ fn resolve_with(a: &SimulateArgs, base: Option<&Scenario>) -> Result<Scenario, E
         duration,
         ..start
     };
-    sim.validate().map_err(flagged)?;
+    sim.validate().map_err(|e| under("sim", e))?;
     let mut scenario = Scenario::new(plant, road, suspension, seat_base, sim);
     if let Some(b) = base {
         inherit(&mut scenario, b);
@@ -271,11 +263,11 @@ fn network(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     if s.uses_network() {
         let (source, _) = match (&a.network, base.and_then(|b| b.network.clone())) {
             (None, Some(from_base)) => shipped::checked_inverse("network", from_base, s.sim.dt)?,
-            (path, _) => shipped::inverse_network("--network", path.as_deref(), s.sim.dt)?,
+            (path, _) => shipped::inverse_network("network", path.as_deref(), s.sim.dt)?,
         };
         s.network = Some(source);
     } else if let Some(p) = &a.network {
-        return Err(Error::invalid("--network", p.display(), "applies only to a …+inverse-rnn suspension"));
+        return Err(Error::invalid("network", p.display(), "applies only to a …+inverse-rnn suspension"));
     }
     Ok(())
 }
@@ -285,7 +277,7 @@ fn network(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
 fn controller_params(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
     let Some(p) = &a.controller_params else { return Ok(()) };
     crate::load_controller_params(p, &mut s.controllers, &mut s.sliding_mode).map_err(|e| match e {
-        Error::Data { message, .. } => Error::data(format!("--controller-params {}", p.display()), message),
+        Error::Data { message, .. } => Error::data(format!("controllers {}", p.display()), message),
         other => other,
     })
 }
@@ -296,9 +288,9 @@ fn sliding_mode(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
     let smc = |x: Suspension| matches!(x, Suspension::Controlled(SystemKind::Smc, _));
     if a.smc.any() && !(smc(s.suspension) || s.base.is_some_and(smc)) {
         return Err(Error::invalid(
-            "--smc-*",
+            "sliding_mode",
             s.suspension,
-            "applies only when --suspension or --base is smc+DAMPER",
+            "applies only when the suspension or the seat's base is smc+DAMPER",
         ));
     }
     s.sliding_mode = a.smc.apply(s.sliding_mode)?;
@@ -312,16 +304,16 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     if !s.plant.is_car() {
         if let Some(p) = &a.vehicle_params {
             return Err(Error::invalid(
-                "--vehicle-params",
+                "vehicle.params",
                 p.display(),
-                "applies only to --plant half-car|full-car",
+                "applies only to the half-car and full-car plants",
             ));
         }
         if let Suspension::ModalSkyhook(_) = s.suspension {
             return Err(Error::invalid(
-                "--suspension",
+                "suspension",
                 s.suspension,
-                "modal-skyhook applies only to --plant half-car|full-car",
+                "modal-skyhook applies only to the half-car and full-car plants",
             ));
         }
         return Ok(());
@@ -329,27 +321,22 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     if s.sliding_mode != SlidingModeSettings::table_6_2() {
         // The cars' corners take the quarter-car presets scaled to each corner
         // (`SlidingModeParams::corner`), not these settings: refuse rather than ignore them.
-        let flag = if a.smc.any() { "--smc-*" } else { "--controller-params sliding_mode" };
+        let path = if a.smc.any() { "sliding_mode" } else { "controllers.sliding_mode" };
         return Err(Error::invalid(
-            flag,
+            path,
             s.plant.name(),
-            "applies only to --plant quarter-car|seat; a car's sliding mode uses each corner's scaled preset",
+            "applies only to the quarter-car and seat plants; a car's sliding mode uses each corner's scaled preset",
         ));
     }
-    s.controllers.check_plant(s.plant).map_err(|e| match e {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("--controller-params {field}"), value, expected }
-        }
-        other => other,
-    })?;
+    s.controllers.check_plant(s.plant).map_err(|e| under("controllers", e))?;
     let own_speed = s.road.speed().is_some();
     let Some(vehicle) = s.vehicle.as_mut() else { return Ok(()) };
     if let Some(p) = &a.vehicle_params {
-        vehicle.params = VehicleParams::load(p).map_err(|e| file_error("--vehicle-params", p, e))?;
+        vehicle.params = VehicleParams::load(p).map_err(|e| file_error("vehicle.params", p, e))?;
     }
     if !own_speed {
         if let Some(speed) = a.speed {
-            mrdamp_road::ensure_speed("--speed", speed)?;
+            mrdamp_road::ensure_speed("vehicle.speed", speed)?;
             vehicle.speed = Some(speed);
         } else if let Some(from_base) = base.and_then(|b| b.vehicle.as_ref()).and_then(|v| v.speed) {
             vehicle.speed = Some(from_base);
@@ -358,10 +345,10 @@ fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Resul
     Ok(())
 }
 
-/// The error of the file `p` given by `flag`, named by both: an I/O failure stays one
-/// ([`Error::Io`]), anything else is the file's content ([`Error::Data`]).
-fn file_error(flag: &str, p: &std::path::Path, e: Error) -> Error {
-    let source = format!("{flag} {}", p.display());
+/// The error of the file `p` given for the setting `path`, named by both: an I/O failure
+/// stays one ([`Error::Io`]), anything else is the file's content ([`Error::Data`]).
+fn file_error(path: &str, p: &std::path::Path, e: Error) -> Error {
+    let source = format!("{path} {}", p.display());
     match e {
         Error::Io { message, .. } => Error::Io { path: source, message },
         e => Error::data(source, e.to_string()),
@@ -371,10 +358,10 @@ fn file_error(flag: &str, p: &std::path::Path, e: Error) -> Error {
 /// `--damper-params`: the MR damper's model and parameters from a file.
 fn damper_params(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
     let Some(p) = &a.damper_params else { return Ok(()) };
-    let model = mrdamp_bouc_wen::ParametricModel::load(p).map_err(|e| file_error("--damper-params", p, e))?;
+    let model = mrdamp_bouc_wen::ParametricModel::load(p).map_err(|e| file_error("mr_damper", p, e))?;
     if s.mr_damper.is_none() {
         return Err(Error::invalid(
-            "--damper-params",
+            "mr_damper",
             p.display(),
             "applies only to a suspension with an MR damper (not passive)",
         ));

@@ -32,7 +32,10 @@ impl CarSetup {
     /// The default vehicle on `road`: the sedan, driven at [`RoadSpec::DEFAULT_SPEED`] (the
     /// speed that sets the rear wheels' delay) where the road has no speed of its own.
     pub fn new(road: &RoadSpec) -> Self {
-        Self { params: VehicleParams::SEDAN, speed: road.speed().is_none().then_some(RoadSpec::DEFAULT_SPEED) }
+        Self {
+            params: VehicleParams::SEDAN,
+            speed: road.speed().is_none().then_some(RoadSpec::DEFAULT_SPEED),
+        }
     }
 
     /// The forward speed (m/s) on `road`: the road's own, or [`CarSetup::speed`].
@@ -201,11 +204,19 @@ fn run_on<const N: usize, const D: usize, R: WheelRoad<N>>(
         }
         Suspension::Controlled(kind, damper) => {
             let (system, controllers) = (per_corner(kind, &car)?, every_corner(damper)?);
-            simulate_vehicle_into(&mut VehicleLoop { plant: car, dampers, road, system, controllers }, sim, &mut sum)?;
+            simulate_vehicle_into(
+                &mut VehicleLoop { plant: car, dampers, road, system, controllers },
+                sim,
+                &mut sum,
+            )?;
         }
         Suspension::ModalSkyhook(damper) => {
             let (system, controllers) = (modal_skyhook(&car)?, every_corner(damper)?);
-            simulate_vehicle_into(&mut VehicleLoop { plant: car, dampers, road, system, controllers }, sim, &mut sum)?;
+            simulate_vehicle_into(
+                &mut VehicleLoop { plant: car, dampers, road, system, controllers },
+                sim,
+                &mut sum,
+            )?;
         }
     }
     Ok(crate::summary_of(scenario, sum, None, None))

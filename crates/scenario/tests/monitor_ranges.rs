@@ -97,7 +97,8 @@ fn the_load_cell_reads_the_damper_force_at_the_stroke_velocity_full_scale() {
     use mrdamp_sim::prescribed::{Analytic, DriveSettings, drive};
     let ranges = SensorRanges::quarter_car();
     let speed = ranges.of(Sensor::StrokeVelocity);
-    let v_max = AnyDamperController::new(mrdamp_scenario::DamperKind::Cs, &Default::default(), None).unwrap().v_max();
+    let v_max =
+        AnyDamperController::new(mrdamp_scenario::DamperKind::Cs, &Default::default(), None).unwrap().v_max();
     let d = ModifiedBoucWen::table_4_1();
     let n = 50; // 50 ms from mid-stroke: the hysteretic part saturates within it
     let x0 = -0.5 * speed * n as f64 * 1e-3;

@@ -7,6 +7,8 @@ use std::path::PathBuf;
 use mrdamp_core::{Error, Road};
 use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, RoadName, Side};
 
+use mrdamp_scenario::setting_names::{FrontEnd, in_words};
+
 use crate::error::CliError;
 use crate::output::{OutFile, print_json};
 
@@ -63,7 +65,8 @@ fn profile(text: &str) -> Result<Iso8608Profile, CliError> {
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
     let p = profile(&a.profile)?;
-    mrdamp_scenario::check_iso8608_drive(&p, a.speed, a.duration).map_err(|e| CliError::from_core(e, &[]))?;
+    mrdamp_scenario::check_iso8608_drive(&p, a.speed, a.duration)
+        .map_err(|e| CliError::from_core(in_words(e, FrontEnd::Cli), &[]))?;
     if !(a.dt.is_finite() && a.dt > 0.0) {
         return Err(CliError::usage("--dt", a.dt, "must be finite and > 0 (s)"));
     }

@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use comfy_table::Table;
+use mrdamp_scenario::setting_names::{FrontEnd, in_words};
 use mrdamp_scenario::{self as scenario, PlantKind, SimulateArgs};
 
 use crate::error::CliError;
@@ -140,7 +141,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         None => scenario::resolve(&settings),
     }
-    .map_err(|e| CliError::from_core(e, scenario::SIMULATE_FLAGS))?;
+    .map_err(|e| CliError::from_core(in_words(e, FrontEnd::Cli), &[]))?;
     let mut scenario = scenario;
     if !a.fault.is_empty() {
         scenario.faults = a.fault.iter().map(|f| parse_fault(f)).collect::<Result<_, _>>()?;

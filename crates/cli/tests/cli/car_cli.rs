@@ -55,7 +55,7 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         &car(&["--vehicle-params", bad.to_str().unwrap()]),
         &["--vehicle-params", "front.k_t = -1", "> 0"],
     );
-    assert_usage_line(&car(&["--base", "passive"]), &["--base", "--plant seat"]);
+    assert_usage_line(&car(&["--base", "passive"]), &["--base", "the seat plant"]);
     let smc = mrdamp(&[
         "simulate",
         "--plant",
@@ -67,10 +67,10 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--smc-lambda",
         "3",
     ]);
-    assert_usage_line(&smc, &["--smc-*", "full-car", "quarter-car|seat"]);
+    assert_usage_line(&smc, &["--smc-*", "full-car", "the quarter-car and seat plants"]);
     let qc =
         mrdamp(&["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "modal-skyhook+cs"]);
-    assert_usage_line(&qc, &["--suspension", "modal-skyhook+cs", "half-car|full-car"]);
+    assert_usage_line(&qc, &["--suspension", "modal-skyhook+cs", "the half-car and full-car plants"]);
     let qc = mrdamp(&[
         "simulate",
         "--plant",
@@ -82,7 +82,7 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--vehicle-params",
         sedan,
     ]);
-    assert_usage_line(&qc, &["--vehicle-params", "half-car|full-car"]);
+    assert_usage_line(&qc, &["--vehicle-params", "the half-car and full-car plants"]);
     let modal =
         mrdamp(&["simulate", "--plant", "full-car", "--road", "bump", "--suspension", "modal-skyhook+x"]);
     assert_usage_line(&modal, &["--suspension", "modal-skyhook+x"]);

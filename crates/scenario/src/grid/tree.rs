@@ -175,7 +175,10 @@ fn fill_defaults(tree: &mut Map<String, Value>) -> Result<(), Error> {
         road.insert("seed".into(), Value::from(RoadSpec::DEFAULT_SEED));
     }
     if matches!(kind.as_str(), "random" | "band-limited") && !road.contains_key("duration") {
-        road.insert("duration".into(), sim_duration.clone().unwrap_or(Value::from(RoadSpec::DEFAULT_DURATION)));
+        road.insert(
+            "duration".into(),
+            sim_duration.clone().unwrap_or(Value::from(RoadSpec::DEFAULT_DURATION)),
+        );
     }
     if sim_duration.is_some() {
         return Ok(());

@@ -7,14 +7,14 @@ use std::path::Path;
 use mrdamp_core::Error;
 use mrdamp_road::{Iso8608Profile, RoadSpec, SampledProfile, ensure_speed};
 
-use super::{SimulateArgs, flagged, parse};
+use super::{SimulateArgs, parse};
 use crate::{PlantKind, Scenario};
 
 fn check_duration(d: f64) -> Result<f64, Error> {
     if d.is_finite() && d > 0.0 {
         Ok(d)
     } else {
-        Err(Error::invalid("--duration", d, "must be finite and > 0 (s)"))
+        Err(Error::invalid("sim.duration", d, "must be finite and > 0 (s)"))
     }
 }
 
@@ -23,9 +23,9 @@ fn check_duration(d: f64) -> Result<f64, Error> {
 fn speed_only_for(speed: Option<f64>, plant: Option<PlantKind>, kind: &str) -> Result<(), Error> {
     match speed {
         Some(s) if !plant.is_some_and(PlantKind::is_car) => Err(Error::invalid(
-            "--speed",
+            "road.speed",
             s,
-            format!("applies only to --road bump|random|iso8608:…, not {kind}"),
+            format!("applies only to the bump, random and iso8608 roads, not {kind}"),
         )),
         _ => Ok(()),
     }
@@ -33,11 +33,11 @@ fn speed_only_for(speed: Option<f64>, plant: Option<PlantKind>, kind: &str) -> R
 
 /// `duration` (s) checked against the length of the road profile read from `path`.
 fn check_csv_duration(path: &Path, duration: f64) -> Result<(), Error> {
-    let profile = SampledProfile::from_csv(path).map_err(flagged)?;
+    let profile = SampledProfile::from_csv(path)?;
     let length = profile.times().last().copied().unwrap_or(0.0);
     if duration > length + 1e-12 {
         return Err(Error::invalid(
-            "--duration",
+            "sim.duration",
             duration,
             format!("must be within (0, {length}] s, the profile's length"),
         ));
@@ -48,7 +48,7 @@ fn check_csv_duration(path: &Path, duration: f64) -> Result<(), Error> {
 /// `--speed` if given (checked), else `default` (m/s).
 fn speed_or(a: &SimulateArgs, default: f64) -> Result<f64, Error> {
     let speed = a.speed.unwrap_or(default);
-    ensure_speed("--speed", speed)?;
+    ensure_speed("road.speed", speed)?;
     Ok(speed)
 }
 
@@ -58,13 +58,13 @@ fn speed_or(a: &SimulateArgs, default: f64) -> Result<f64, Error> {
 /// # Errors
 /// [`Error::InvalidParameter`] naming the flag.
 pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) -> Result<(), Error> {
-    ensure_speed("--speed", speed)?;
+    ensure_speed("road.speed", speed)?;
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(Error::invalid("--duration", duration, "must be finite and > 0 (s)"));
+        return Err(Error::invalid("sim.duration", duration, "must be finite and > 0 (s)"));
     }
     profile
         .check_distance(speed * duration)
-        .map_err(|e| Error::invalid("--duration", duration, format!("with --speed {speed} m/s: {e}")))
+        .map_err(|e| Error::invalid("sim.duration", duration, format!("at the speed {speed} m/s: {e}")))
 }
 
 /// The road and the duration (s) of the settings `road`, `speed`, `seed` and `duration` with
@@ -76,7 +76,7 @@ pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) 
 pub fn resolve_road(a: &SimulateArgs) -> Result<(RoadSpec, f64), Error> {
     let plant = a.plant.as_deref().and_then(|p| p.parse().ok());
     if a.road.is_none() {
-        return Err(Error::invalid("--road", "(none)", "is required"));
+        return Err(Error::invalid("road", "(none)", "is required"));
     }
     road_and_duration(a, plant, None)
 }
@@ -89,14 +89,10 @@ pub(super) fn road_and_duration(
     base: Option<&Scenario>,
 ) -> Result<(RoadSpec, f64), Error> {
     let (mut road, base_duration) = match (a.road.as_deref(), base) {
-        (Some(text), _) => (parse::<RoadSpec>("--road", text)?, None),
+        (Some(text), _) => (parse::<RoadSpec>("road", text)?, None),
         (None, Some(b)) => (b.road.clone(), Some(b.sim.duration)),
         (None, None) => {
-            return Err(Error::invalid(
-                "--road",
-                "(none)",
-                "is required (or a base scenario, --scenario FILE)",
-            ));
+            return Err(Error::invalid("road", "(none)", "is required (or a base scenario)"));
         }
     };
     if let RoadSpec::BandLimited { .. } | RoadSpec::Csv { .. } = road {
@@ -106,7 +102,7 @@ pub(super) fn road_and_duration(
     let duration = match (a.duration, base_duration) {
         (Some(d), _) => check_duration(d)?,
         (None, Some(d)) => d,
-        (None, None) => road.default_duration().map_err(flagged)?,
+        (None, None) => road.default_duration()?,
     };
     match &mut road {
         RoadSpec::Bump { speed } => *speed = speed_or(a, *speed)?,

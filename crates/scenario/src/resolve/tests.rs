@@ -25,29 +25,44 @@ fn defaults_are_the_flags_defaults() {
 }
 
 #[test]
-fn bad_input_names_the_flag() {
+fn bad_input_names_the_setting_by_its_path() {
     let a = SimulateArgs::new("quarter-car", "bump", "passive");
     assert!(
         message(&SimulateArgs { suspension: Some("sky".into()), ..a.clone() })
-            .starts_with("--suspension = sky:")
+            .starts_with("suspension = sky:")
     );
-    assert!(message(&SimulateArgs { plant: Some("bus".into()), ..a.clone() }).starts_with("--plant = bus:"));
+    assert!(message(&SimulateArgs { plant: Some("bus".into()), ..a.clone() }).starts_with("plant = bus:"));
     assert_eq!(
         message(&SimulateArgs { duration: Some(-1.0), ..a.clone() }),
-        "--duration = -1: must be finite and > 0 (s)"
+        "sim.duration = -1: must be finite and > 0 (s)"
     );
-    assert!(message(&SimulateArgs { dt: Some(0.0), ..a.clone() }).starts_with("--dt = 0:"));
-    assert!(message(&SimulateArgs { base: Some("passive".into()), ..a.clone() }).starts_with("--base"));
-    assert!(message(&SimulateArgs { plant: None, ..a.clone() }).starts_with("--plant = (none): is required"));
+    assert!(message(&SimulateArgs { dt: Some(0.0), ..a.clone() }).starts_with("sim.dt = 0:"));
+    assert!(message(&SimulateArgs { base: Some("passive".into()), ..a.clone() }).starts_with("base"));
+    assert!(message(&SimulateArgs { plant: None, ..a.clone() }).starts_with("plant = (none): is required"));
     let smc = SmcArgs { mu: Some(0.5), ..SmcArgs::default() };
     let m = message(&SimulateArgs { smc, suspension: Some("smc+cs".into()), ..a.clone() });
-    assert!(m.starts_with("--smc-mu = 0.5:"), "{m}");
+    assert!(m.starts_with("sliding_mode.mu = 0.5:"), "{m}");
     let m = message(&SimulateArgs { road: Some("iso8608:Q".into()), ..a.clone() });
-    assert!(m.starts_with("--road = iso8608:Q:"), "{m}");
+    assert!(m.starts_with("road = iso8608:Q:"), "{m}");
+    let m = message(&SimulateArgs { speed: Some(-3.0), ..a.clone() });
+    assert!(m.starts_with("road.speed = -3:"), "{m}");
     let missing = PathBuf::from("/nonexistent/params.json");
     let m =
         message(&SimulateArgs { damper_params: Some(missing), suspension: Some("mr-passive".into()), ..a });
-    assert!(m.starts_with("--damper-params /nonexistent/params.json: "), "{m}");
+    assert!(m.starts_with("mr_damper /nonexistent/params.json: "), "{m}");
+}
+
+#[test]
+fn each_front_end_renders_the_path_in_its_words() {
+    use crate::setting_names::{FrontEnd, in_words};
+    let a = SimulateArgs::new("quarter-car", "bump", "smc+cs");
+    let smc = SmcArgs { m_0: Some(-1.0), ..SmcArgs::default() };
+    let e = resolve(&SimulateArgs { smc, ..a.clone() }).unwrap_err();
+    assert!(in_words(e.clone(), FrontEnd::Cli).to_string().starts_with("--smc-m0 = -1:"), "{e}");
+    assert!(in_words(e, FrontEnd::Python).to_string().starts_with("smc_m0 = -1:"));
+    let e = resolve(&SimulateArgs { plant: Some("bus".into()), ..a }).unwrap_err();
+    assert!(in_words(e.clone(), FrontEnd::Cli).to_string().starts_with("--plant = bus:"));
+    assert!(in_words(e, FrontEnd::Python).to_string().starts_with("plant = bus:"));
 }
 
 #[test]
@@ -76,5 +91,5 @@ fn flags_override_a_base_and_the_rest_is_kept() {
     )
     .unwrap_err()
     .to_string();
-    assert!(e.starts_with("--network = n.json: applies only"), "{e}");
+    assert!(e.starts_with("network = n.json: applies only"), "{e}");
 }

@@ -1,4 +1,5 @@
-//! One force-and-derivative evaluation of each damper model.
+//! One force-and-derivative evaluation of each damper model. Run with
+//! `cargo bench -p mrdamp-bouc-wen --bench models`.
 use criterion::{Criterion, criterion_group, criterion_main};
 use mrdamp_bouc_wen::{ModifiedBoucWen, ModifiedBoucWenParams};
 use mrdamp_core::{Damper, DamperKinematics};

@@ -1,5 +1,5 @@
-//! 3-D evaluation of a 20 × 20 × 10 series (the thesis's set-3 fit size, 4000 coefficients):
-//! the target is ≥ 1 000 000 evaluations per second on one core.
+//! 3-D evaluation of a 20 × 20 × 10 series (the thesis's set-3 fit size, 4000 coefficients),
+//! in evaluations per second. Run with `cargo bench -p mrdamp-chebyshev --bench eval`.
 #![allow(clippy::panic)]
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};

@@ -1,5 +1,6 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
-//! One control step of each damper controller.
+//! One control step of each damper controller. Run with
+//! `cargo bench -p mrdamp-damper-control --bench control_step`.
 
 use std::hint::black_box;
 

@@ -1,6 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 //! One control step of the ECU's continuous-state and inverse-RNN controllers, and the
-//! memory the inverse RNN takes (printed: weights read-only, state read-write).
+//! memory the inverse RNN takes (printed: weights read-only, state read-write). Run with
+//! `cargo bench -p mrdamp-embedded-control --bench ecu_step`.
 
 use std::hint::black_box;
 use std::mem::size_of;

@@ -1,8 +1,8 @@
-//! Issue-6 targets: the closed-loop quarter car with `smc+inverse-rnn` on the modified
-//! Bouc-Wen damper, 10 s simulated, at ≥ 300 000 control steps per second on one core; and a
-//! 64-seed random-road sweep that scales ≥ 1.8× from one to two threads (compare the two
-//! `sweep_64_seeds` timings). The inverse network is the shipped one when present, otherwise a
-//! zero-weight network of the thesis's size (the same cost per step).
+//! The closed-loop quarter car with `smc+inverse-rnn` on the modified Bouc-Wen damper, 10 s
+//! simulated, in control steps per second, and a 64-seed random-road sweep on one and on two
+//! threads (`sweep_64_seeds`). The inverse network is the shipped one when present, otherwise
+//! a zero-weight network of the thesis's size (the same cost per step). Run with
+//! `cargo bench -p mrdamp-experiments --bench closed_loop`.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_experiments::vehicle::{VehicleConfig, random_sweep, run_quarter_car};
 use mrdamp_nn::{Narx, NarxSpec, NetworkKind, Normalisation};

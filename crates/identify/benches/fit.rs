@@ -1,6 +1,6 @@
 //! A full-size identification: the modified Bouc-Wen model (Table 4.1) fitted to a 20 s
 //! record at 1 kHz, with `n` free (13 fitted parameters of 14; `A` is the gauge), and one
-//! replay of that record. Run with `cargo bench -p mrdamp-identify`.
+//! replay of that record. Run with `cargo bench -p mrdamp-identify --bench fit`.
 use criterion::{Criterion, criterion_group, criterion_main};
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_identify::replay::replay;

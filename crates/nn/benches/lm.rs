@@ -1,4 +1,4 @@
-//! LM iteration and free-run step benchmarks (issue 4 item 8).
+//! LM iteration and free-run step benchmarks.
 //!
 //! `cargo bench -p mrdamp-nn --bench lm`. The record is a 50 s Table 5.1-like record of the
 //! clean modified Bouc-Wen model (≈ 50 000 samples); the network is the thesis RNN (595

@@ -1,4 +1,5 @@
-//! Timing of the rig: the whole Table 5.1 record, and one online step.
+//! Timing of the rig: the whole Table 5.1 record, and one online step. Run with
+//! `cargo bench -p mrdamp-rig --bench rig`.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -1,6 +1,5 @@
-//! Issue target: a 5 s MR-passive quarter car over the bump, 10 RK4 sub-steps per 1 ms sample,
-//! at ≥ 500 000 control steps per second on one core. Criterion reports the throughput in
-//! control steps (elements) per second.
+//! A 5 s MR-passive quarter car over the bump with the default `SimConfig`, in control steps
+//! (criterion's elements) per second. Run with `cargo bench -p mrdamp-sim --bench quarter_car`.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_bouc_wen::ModifiedBoucWen;
 use mrdamp_core::{ConstantVoltage, IdealSensors, NoController};

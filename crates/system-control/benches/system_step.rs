@@ -1,5 +1,6 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
 //! One desired-force evaluation (and one reference-model derivative) of each system controller.
+//! Run with `cargo bench -p mrdamp-system-control --bench system_step`.
 
 use std::hint::black_box;
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Peer timing for the LM iteration benchmark (issue 4, item 8): scipy's MINPACK
+"""Peer timing for the LM iteration benchmark: scipy's MINPACK
 Levenberg-Marquardt (`least_squares(method="lm")`, i.e. lmder with an analytic Jacobian) on
 the same problem size as `cargo bench -p mrdamp-nn --bench lm`: a 12-18-18-1 tanh MLP
 (595 weights) fitted series-parallel to N samples.

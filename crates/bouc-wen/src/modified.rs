@@ -179,8 +179,8 @@ pub struct ModifiedBoucWen {
 /// The parts of [`Damper::max_rate`] that do not depend on the speed, computed once from the
 /// parameters: the engines ask for the bound at every corner at every sample, and the
 /// `powf` calls in it cost more than the rest of the sample's damper bookkeeping. The bound is
-/// `max(η, max over u ∈ VOLTAGE_RANGE of (A·α/c_s + slope·speed + k0/c_s))`, evaluated in the
-/// same order as before, so it is bit for bit the same number.
+/// `max(η, max over u ∈ VOLTAGE_RANGE of (A·α/c_s + slope·speed + k0/c_s))`, its terms
+/// evaluated in that order, so it is bit for bit the number the formula gives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct RateBound {
     /// `(A·α/c_s, k0/c_s)` (s⁻¹) at the two ends of [`VOLTAGE_RANGE`].

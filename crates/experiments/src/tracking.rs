@@ -48,7 +48,7 @@ use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use mrdamp_system_control::{SlidingMode, SlidingModeParams};
 use serde::{Deserialize, Serialize};
 
-/// The RD-1005-3 coil resistance (Ω), issue 5 ("≈ 5 Ω").
+/// The RD-1005-3 coil resistance (Ω), its nominal ≈ 5 Ω.
 pub const COIL_RESISTANCE: f64 = 5.0;
 
 /// Reads and validates a network file.

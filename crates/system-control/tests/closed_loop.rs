@@ -147,10 +147,9 @@ fn digest(r: &Record) -> u64 {
 }
 
 /// The engine's output bit for bit: the SMC + CS quarter car over the bump (every column,
-/// 3 s) hashes to the value recorded before the plant split and the sensor stage were
-/// introduced (commit 7057c31). Any change to the arithmetic of the plant, the damper, the
-/// controllers or the integrator moves it; a refactoring that claims to be bit-identical must
-/// keep it.
+/// 3 s) hashes to the recorded digest `GOLDEN_SMC_CS`. Any change to the arithmetic of the
+/// plant, the damper, the controllers or the integrator moves it; a refactoring that claims
+/// to be bit-identical must keep it.
 #[test]
 fn smc_cs_record_is_bit_identical_to_the_recorded_digest() {
     let d = digest(&run_smc_cs());

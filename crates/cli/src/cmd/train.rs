@@ -56,7 +56,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let data =
         format!("{} ({:?} units, columns {})", a.record.data.display(), a.record.units, cols.join(","));
     let mut bar = StageBar::default();
-    // A clean record trains exactly as without a mask (the same bytes as before).
+    // A clean record passes no mask, so it trains to the same bytes as without one.
     let mask = scored.iter().any(|s| !s).then_some(&scored[..]);
     let mut net =
         mrdamp_nn::train_scored(spec, &rec, mask, &data, &cfg, &mut |p| bar.update(p)).map_err(core)?;

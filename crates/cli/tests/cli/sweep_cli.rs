@@ -217,7 +217,8 @@ fn sigint_leaves_whole_lines_that_a_rerun_completes_to_the_same_bytes() {
 
 /// SIGTERM before the first run has finished leaves no results file (the file is opened at
 /// its first line): nothing half-made where there was nothing. The one run takes ≈ 5 s on
-/// an idle machine; the file used to appear within 0.1 s.
+/// an idle machine and the signal comes after 1 s; a file opened at the start would be
+/// there by then.
 #[test]
 fn a_signal_before_the_first_result_leaves_no_file() {
     let dir = tempdir();

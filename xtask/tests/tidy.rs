@@ -10,7 +10,10 @@
 //!   checkout (a fresh clone does not have it);
 //! - a package built alone (`cargo run -p mrdamp-cli`, `cargo xtask`, maturin, `cargo xtask
 //!   fmu`) resolves the same features as `cargo test --workspace`, so it reuses the tests'
-//!   artifacts (`crates/workspace-hack`).
+//!   artifacts (`crates/workspace-hack`);
+//! - comments and docs describe the code as it is: no issue numbers, branch names, figures
+//!   of the machine's load, commit hashes or was/now histories (those belong in commit
+//!   messages and issue notes).
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // test helpers outside #[test] functions
 
@@ -367,4 +370,295 @@ fn feature_union() {
          would recompile the tree; add the features to crates/workspace-hack/Cargo.toml:\n{}",
         differences.join("\n")
     );
+}
+
+/// The generated report: `cargo xtask reproduce-tables` writes it from `crates/report` (its
+/// fixed text is `crates/report/src/discussion.md`), so the rule reads those sources instead.
+const GENERATED: &[&str] = &["docs/reproduction.md"];
+
+/// Lines the comment rule lets through, as `(path, text the line contains)`: none today.
+const HISTORY_EXCEPTIONS: &[(&str, &str)] = &[];
+
+/// The files of the repository (relative paths) whose comments and prose the comment rule
+/// reads: every tracked Rust source (benches, tests and examples included), Markdown doc,
+/// TOML manifest, Python file and `.ci/run`; not fixture data, lock files, `target/` or the
+/// [`GENERATED`] report. Tracked means listed by `git ls-files`; without git, every file of
+/// the checkout.
+fn prose_files() -> Vec<String> {
+    let root = root();
+    let listed = std::process::Command::new("git")
+        .current_dir(&root)
+        .args(["ls-files", "-z"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).split('\0').map(str::to_string).collect::<Vec<_>>());
+    let files = listed.unwrap_or_else(|| {
+        let mut all = Vec::new();
+        checkout_files(&root, &mut all);
+        all.iter()
+            .filter_map(|f| f.strip_prefix(&root).ok())
+            .map(|f| f.to_string_lossy().replace('\\', "/"))
+            .collect()
+    });
+    files
+        .into_iter()
+        .filter(|f| {
+            let prose =
+                f == ".ci/run" || [".rs", ".md", ".toml", ".py", ".pyi"].iter().any(|e| f.ends_with(e));
+            prose
+                && !f.starts_with("fixtures/")
+                && !f.split('/').any(|c| c == "target")
+                && !GENERATED.contains(&f.as_str())
+        })
+        .collect()
+}
+
+/// Whether `c` continues a word (so a match next to it is no match).
+fn is_word_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+/// The byte offsets of `word` in `line` where it stands as a word of its own (the characters
+/// around it are no letters, digits or `_`). `line` and `word` in lower case.
+fn word_starts<'a>(line: &'a str, word: &'a str) -> impl Iterator<Item = usize> + 'a {
+    line.match_indices(word).map(|(i, _)| i).filter(move |&i| {
+        let before = line[..i].chars().next_back().is_none_or(|c| !is_word_char(c));
+        let after = line[i + word.len()..].chars().next().is_none_or(|c| !is_word_char(c));
+        before && after
+    })
+}
+
+/// The word that ends right before byte offset `i` of `line`, spaces skipped; none when
+/// punctuation stands between.
+fn previous_word(line: &str, i: usize) -> Option<&str> {
+    let head = line[..i].trim_end();
+    let start =
+        head.char_indices().rev().find(|(_, c)| !is_word_char(*c)).map_or(0, |(j, c)| j + c.len_utf8());
+    (start < head.len()).then(|| &head[start..])
+}
+
+/// The runs of ASCII letters and digits of `line`, with their byte offsets.
+fn ascii_words(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, c) in line.char_indices().chain([(line.len(), ' ')]) {
+        match (start, c.is_ascii_alphanumeric()) {
+            (None, true) => start = Some(i),
+            (Some(s), false) => {
+                out.push((s, &line[s..i]));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Words after which `used to` is the passive participle, not a past habit (`is used to cut`).
+const NOT_HABIT: &[&str] = &[
+    "is", "are", "was", "were", "be", "been", "being", "get", "gets", "got", "and", "or", "also", "only",
+    "not",
+];
+
+/// Words beside which a hex number names a commit.
+const COMMIT_WORDS: &[&str] =
+    &["main", "master", "commit", "commits", "committed", "rev", "revision", "head"];
+
+/// Which form of history the line holds, if any: the rule of
+/// [`comments_describe_the_code_as_it_is`]. Written out by hand (the workspace has no regex
+/// dependency); as case-insensitive regular expressions, with `\b` a word boundary:
+///
+/// | form | pattern |
+/// |---|---|
+/// | issue reference | `\bissues?[ \t-]*#?\s*[0-9]`, `\bissue[ \t-]+targets?\b` |
+/// | branch name | `\bon\s+branch\b`, `\bbranch(es)?\s+[`'"]`, `[(,]\s*branch\s+[a-z0-9][a-z0-9_./-]*\s*\)` |
+/// | machine load | `\bload\s+average`, `\bload\s*[≈~=]\s*[0-9]`, `\bat\s+load\s+[0-9]`, `[,(;]\s*load\s+[0-9]` |
+/// | commit hash | `\b(main\|master\|commits?\|committed\|rev\|revision\|head)[\s:@(`]*[0-9a-f]{7,40}\b`, the hex with a digit |
+/// | was/now history | `\((?:was\|were\|formerly)\b`, `\bpreviously\b`, `\b(?:was\|were\|before)\b[^;]{0,80},\s*now\b` (no `. ` between), `\bearlier\s+(figures?\|versions?\|measurements?)\b`, `\bused\s+to\b` after a word not in [`NOT_HABIT`] |
+///
+/// A hex number beside no such word is no commit (`0x9e37…`, a digest, `1.41e-2`), and the
+/// physics is spared: `the seat was on the body`, `the pre-yield branch makes`, `load-cell
+/// noise`, `, used to choose`.
+fn history_form(line: &str) -> Option<&'static str> {
+    let l = line.to_lowercase();
+    let starts_digit = |s: &str| s.chars().next().is_some_and(|c| c.is_ascii_digit());
+
+    for word in ["issue", "issues"] {
+        for i in word_starts(&l, word) {
+            let r = l[i + word.len()..].trim_start_matches([' ', '\t', '-']);
+            if starts_digit(r.strip_prefix('#').unwrap_or(r).trim_start()) {
+                return Some("an issue reference");
+            }
+            if word == "issue" && word_starts(r, "target").chain(word_starts(r, "targets")).next() == Some(0)
+            {
+                return Some("an issue reference");
+            }
+        }
+    }
+
+    for word in ["branch", "branches"] {
+        for i in word_starts(&l, word) {
+            if word == "branch" && previous_word(&l, i) == Some("on") {
+                return Some("a branch name");
+            }
+            let r = &l[i + word.len()..];
+            let name = r.trim_start();
+            if name.len() == r.len() {
+                continue;
+            }
+            if name.starts_with(['`', '\'', '"']) {
+                return Some("a branch name");
+            }
+            let n =
+                name.find(|c: char| !(c.is_ascii_alphanumeric() || "_./-".contains(c))).unwrap_or(name.len());
+            let in_brackets =
+                l[..i].trim_end().ends_with(['(', ',']) && name[n..].trim_start().starts_with(')');
+            if word == "branch" && n > 0 && in_brackets {
+                return Some("a branch name");
+            }
+        }
+    }
+
+    for i in word_starts(&l, "load") {
+        let r = &l[i + "load".len()..];
+        let after = r.trim_start();
+        let spaced = after.len() < r.len();
+        if spaced && after.starts_with("average") {
+            return Some("a machine load");
+        }
+        if let Some(v) = after.strip_prefix(['≈', '~', '='])
+            && starts_digit(v.trim_start())
+        {
+            return Some("a machine load");
+        }
+        let after_at = previous_word(&l, i) == Some("at");
+        let after_mark = l[..i].trim_end().ends_with([',', '(', ';']);
+        if spaced && starts_digit(after) && (after_at || after_mark) {
+            return Some("a machine load");
+        }
+    }
+
+    for (i, token) in ascii_words(&l) {
+        let hex = (7..=40).contains(&token.len())
+            && token.chars().all(|c| c.is_ascii_hexdigit())
+            && token.chars().any(|c| c.is_ascii_digit());
+        let head = l[..i].trim_end_matches([' ', '\t', ':', '@', '(', '`']);
+        let word = head.rsplit(|c: char| !is_word_char(c)).next().unwrap_or("");
+        if hex && COMMIT_WORDS.contains(&word) {
+            return Some("a commit hash");
+        }
+    }
+
+    for word in ["was", "were", "formerly"] {
+        if word_starts(&l, word).any(|i| l[..i].ends_with('(')) {
+            return Some("a was/now history");
+        }
+    }
+    // Spelled in two, so that this line passes the rule.
+    if word_starts(&l, concat!("previous", "ly")).next().is_some() {
+        return Some("a was/now history");
+    }
+    for now in word_starts(&l, "now") {
+        let Some(head) = l[..now].trim_end().strip_suffix(',') else { continue };
+        let from = (head.len().saturating_sub(80)..).find(|&j| head.is_char_boundary(j)).unwrap_or(0);
+        let window = &head[from..];
+        let window = window.rfind(';').map_or(window, |j| &window[j + 1..]);
+        let window = window.rfind(". ").map_or(window, |j| &window[j + 2..]);
+        if ["was", "were", "before"].iter().any(|w| word_starts(window, w).next().is_some()) {
+            return Some("a was/now history");
+        }
+    }
+    for what in ["figure", "figures", "version", "versions", "measurement", "measurements"] {
+        if word_starts(&l, what).any(|i| previous_word(&l, i) == Some("earlier")) {
+            return Some("a was/now history");
+        }
+    }
+    for i in word_starts(&l, "used") {
+        let then_to = l[i + "used".len()..].trim_start();
+        let habit =
+            then_to.len() < l.len() - i - "used".len() && word_starts(then_to, "to").next() == Some(0);
+        if habit && previous_word(&l, i).is_some_and(|w| !NOT_HABIT.contains(&w)) {
+            return Some("a was/now history");
+        }
+    }
+    None
+}
+
+/// The project's standard for comments and docs: they explain the code as it is. History —
+/// issue numbers, branch names, the machine's load, commit hashes, "was … now …" — belongs
+/// in commit messages and issue notes; a measured figure is stated with the command that
+/// gives it (`docs/architecture.md`, section Performance). The forms looked for are those
+/// of [`history_form`]; each hit is listed as `path:line: text`.
+#[test]
+fn comments_describe_the_code_as_it_is() {
+    let files = prose_files();
+    assert!(files.len() > 100, "{} files: the listing missed the checkout", files.len());
+    let mut hits = Vec::new();
+    for rel in &files {
+        let Ok(text) = fs::read_to_string(root().join(rel)) else { continue };
+        for (n, line) in text.lines().enumerate() {
+            let excepted = HISTORY_EXCEPTIONS.iter().any(|(p, t)| p == rel && line.contains(t));
+            if !excepted && history_form(line).is_some() {
+                hits.push(format!("{rel}:{}: {}", n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(
+        hits.is_empty(),
+        "comments and docs describe the code as it is; these lines name an issue, a branch, \
+         the machine's load, a commit or a was/now history (history belongs in commit messages):\n{}",
+        hits.join("\n")
+    );
+}
+
+/// The rule finds each form and spares the physics and the numbers around it. The planted
+/// lines are written with `¦` inside so that this file does not trip the rule itself.
+#[test]
+fn the_history_rule_finds_each_form() {
+    let planted = [
+        ("//! LM benchmarks (iss¦ue 4 item 8).", "an issue reference"),
+        ("// Is¦sue 5 (\"≈ 5 Ω\").", "an issue reference"),
+        ("see iss¦ue #14", "an issue reference"),
+        ("//! Iss¦ue-6 targets", "an issue reference"),
+        ("(see iss¦ues 4 and 5)", "an issue reference"),
+        ("//! Iss¦ue target: a 5 s quarter car", "an issue reference"),
+        ("FMUs (bra¦nch fmu): self-contained", "a branch name"),
+        ("the changes on bra¦nch `fullcar`", "a branch name"),
+        ("measured o¦n branch main", "a branch name"),
+        ("measured at lo¦ad 1.7 with nothing else running", "a machine load"),
+        ("taken while others compiled, at lo¦ad ≈ 5", "a machine load"),
+        ("upper bounds, lo¦ad average 4–7", "a machine load"),
+        ("both on an idle machine, lo¦ad 1.5)", "a machine load"),
+        ("| before (ma¦in 56d6599) | 107.5 k |", "a commit hash"),
+        ("recorded at com¦mit 7057c31", "a commit hash"),
+        ("at most 100 000 runs (wa¦s 10⁷)", "a was/now history"),
+        ("≈ 24 B a sample were kept before: 314 MB at 10 000 s, n¦ow 9 MB", "a was/now history"),
+        ("the step was 2.5 µs, n¦ow 1.1 µs", "a was/now history"),
+        ("it previ¦ously allocated", "a was/now history"),
+        ("the file us¦ed to appear within 0.1 s", "a was/now history"),
+        ("(earl¦ier figures, 70.9 k)", "a was/now history"),
+    ];
+    for (line, form) in planted {
+        let line = line.replace('¦', "");
+        assert_eq!(history_form(&line), Some(form), "{line}");
+    }
+    let spared = [
+        "the seat was on the body when the quarter car ran",
+        "the damper's stiff pre-yield branch make the wheel ring",
+        "so that the branches alternate; the hysteresis branches exactly",
+        "no issue numbers, branch names, commit hashes",
+        "load-cell noise 0.5 % of 2500 N; a stuck load cell; the load 2 kN",
+        "| sws | 6.763329e-2 | 1.075427e-2 | 3.413947e-2 |",
+        "const GOLDEN: u64 = 0x9e37_79b9_7f4a_7c15; // main loop",
+        "sha256 3f5a9c0e1b7d2468ace13579bdf02468ace13579bdf02468ace13579bdf0246 of the main file",
+        "seed 20240517 of the main stream, 1234567 samples",
+        "(m/s), used to choose a stable sub-step; the bound is used to cut",
+        "Zero initial conditions, as before a new run; now the record starts",
+        "the issue's targets; reissue 5 commands",
+        "the header was read. Each row, now that the columns are known, is checked",
+    ];
+    for line in spared {
+        assert_eq!(history_form(line), None, "{line}");
+    }
 }

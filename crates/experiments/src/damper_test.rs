@@ -6,7 +6,7 @@ use mrdamp_bouc_wen::{BinghamParams, BoucWenParams, MODEL_NAMES, ModifiedBoucWen
 use mrdamp_core::{Damper, Error, ensure_non_negative, ensure_positive};
 use mrdamp_signal::{Metrics, RunningMetrics};
 pub use mrdamp_sim::Sine;
-use mrdamp_sim::integrate::stable_substeps;
+use mrdamp_sim::integrate;
 use mrdamp_sim::prescribed::{Analytic, DriveSettings, PrescribedMotion, drive_streamed};
 use mrdamp_sim::{SimConfig, Sink};
 use serde::{Deserialize, Serialize};
@@ -48,9 +48,6 @@ pub struct DamperTestResult {
 /// voltage (V), force (N) — the names of `mrdamp_records::Channel`.
 pub const COLUMNS: [&str; 4] = ["x", "xdot", "voltage", "force"];
 
-/// The most sub-steps one sample is cut into.
-const MAX_SUBSTEPS: usize = 10_000;
-
 /// Runs the test: drives the damper along the sine ([`mrdamp_sim::prescribed::drive_streamed`])
 /// from rest at `x(0)` with the coil unpowered, the voltage applied from `t = 0`, sub-stepped
 /// by the stability rule at twice the peak speed (at least `test.sim.substeps`). Each sample
@@ -70,8 +67,9 @@ pub fn run(test: &DamperTest, rows: &mut dyn Sink) -> Result<DamperTestResult, E
     let dt = test.sim.dt;
     let n = test.sim.samples() + 1;
     let motion = Analytic { trajectory: test.motion, t0: 0.0, dt };
-    let rate = damper.max_rate(2.0 * test.motion.peak_velocity() + 0.1);
-    let substeps = stable_substeps(dt, rate, test.sim.substeps, MAX_SUBSTEPS);
+    // The closed loop's rule at the motion's peak speed, for every sample of the test.
+    let damper_rate = damper.max_rate(integrate::loop_speed(test.motion.peak_velocity()));
+    let substeps = integrate::sample_substeps(dt, 0.0, damper_rate, test.sim.substeps);
     let settings = DriveSettings { t0: 0.0, dt, substeps, divergence_limit: test.sim.divergence_limit };
     let names: Vec<String> = std::iter::once("t").chain(COLUMNS).map(String::from).collect();
     rows.begin(dt, &names, n)?;

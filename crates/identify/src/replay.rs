@@ -21,7 +21,7 @@ pub const DIVERGENCE_LIMIT: f64 = 1e6;
 /// ([`integrate::substeps`], with `h_lambda` as the accuracy target).
 pub fn substeps_for<D: Damper>(d: &D, rec: &DamperRecord, h_lambda: f64, min: usize, max: usize) -> usize {
     let (_, vs, _, _) = rec.scales();
-    integrate::substeps(rec.dt, d.max_rate(1.2 * vs), h_lambda, min, max)
+    integrate::substeps(rec.dt, d.max_rate(integrate::replay_speed(vs)), h_lambda, min, max)
 }
 
 /// The model's force at every sample of `rec`, from the state `s0` at the first sample;

@@ -123,7 +123,7 @@ def test_bad_input_raises_value_error_with_the_cli_message_in_keywords(bad, cli)
         dict(suspension="smc+inverse-rnn", network="/nonexistent/net.json"),
     ],
 )
-def test_a_missing_file_raises_os_error_with_the_cli_message(missing, cli):
+def test_a_missing_file_raises_os_error_with_the_cli_message_in_keywords(missing, cli):
     kwargs = dict(plant="quarter-car", road="bump", suspension="passive", duration=0.1)
     kwargs.update(missing)
     code, _, err = cli("simulate", *flags(kwargs))
@@ -131,7 +131,8 @@ def test_a_missing_file_raises_os_error_with_the_cli_message(missing, cli):
     with pytest.raises(FileNotFoundError) as info:
         mrdamp.simulate(**kwargs)
     assert isinstance(info.value, OSError) and info.value.filename.startswith("/nonexistent/")
-    assert info.value.strerror == err.strip().removeprefix("error: ")
+    message = err.strip().removeprefix("error: ")
+    assert info.value.strerror == (in_keywords(message) if message.startswith("--") else message)
 
 
 def test_csv_road_runs_from_a_profile(tmp_path, cli_json):

@@ -1,9 +1,8 @@
-//! Issue target (product-grade, finding 9): the cost of a control step does not grow with the
-//! length of the run. The sliding mode + continuous-state controller over the bump, 5 s and
-//! 200 s: after the car settles its states decay towards zero, and without the integrator's
-//! subnormal flush (`StateVector::flush_subnormal`) the long run's steps were ≈ 10× dearer.
-//! Criterion reports both in control steps (elements) per second; the long run's rate should
-//! be within 20 % of the short one's.
+//! The cost of a control step against the length of the run: the sliding mode +
+//! continuous-state controller over the bump, 5 s and 200 s, in control steps (elements) per
+//! second; after the car settles its states decay towards subnormal numbers, which the
+//! integrator flushes (`StateVector::flush_subnormal`), so both rates should agree within 20 %.
+//! Run with `cargo bench -p mrdamp-scenario --bench run_length`.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_road::{BumpParams, RoadSpec};
 use mrdamp_scenario::{PlantKind, Scenario, Suspension, run};

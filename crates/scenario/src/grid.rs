@@ -37,8 +37,8 @@ pub const SEEDS: &str = "seeds";
 
 /// The most runs one grid may expand into. Every run is resolved before the first starts
 /// (its scenario checked, so a bad point is refused before any work), ≈ 3 KB and 0.1–0.2 ms
-/// each: 99 100 runs took 275 MB and 17 s (two busy cores) before the first result, where
-/// 10⁷, the bound before, would have asked for ≈ 28 GB.
+/// each: 99 100 runs take ≈ 275 MB and ≈ 17 s on two cores before the first result, and
+/// 10⁷ would ask for ≈ 28 GB.
 pub const MAX_RUNS: usize = 100_000;
 
 /// A sweep: a partial base scenario and the axes swept over it.

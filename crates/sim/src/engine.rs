@@ -8,9 +8,6 @@ use mrdamp_core::{
 use crate::integrate::{self, Node};
 use crate::{Record, SimConfig, Sink};
 
-/// The most sub-steps one sample is ever cut into.
-const MAX_SUBSTEPS: usize = 10_000;
-
 /// The parts of one closed-loop run: a plant excited by a road, a damper between its masses,
 /// the sensors through which the controllers see the plant, a system controller asking for a
 /// force and a damper controller commanding the voltage.
@@ -203,9 +200,8 @@ where
         // `substeps` is a floor: where the damper is locally stiffer than at the nominal
         // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4
         // stays stable. The choice depends only on the state, so runs stay deterministic.
-        let speed = 2.0 * kin.xdot.abs() + 0.1;
-        let rate = run.plant_rate.max(self.damper.max_rate(speed));
-        let m = integrate::stable_substeps(dt, rate, cfg.substeps, MAX_SUBSTEPS);
+        let damper_rate = self.damper.max_rate(integrate::loop_speed(kin.xdot));
+        let m = integrate::sample_substeps(dt, run.plant_rate, damper_rate, cfg.substeps);
         let hm = dt / m as f64;
         for j in 0..m {
             run.y = self.rk4(&run.y, t + j as f64 * hm, hm, run.held_voltage);

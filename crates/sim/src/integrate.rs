@@ -48,6 +48,35 @@ pub fn substeps(dt: f64, rate: f64, h_lambda: f64, min: usize, max: usize) -> us
     n.min(max).max(min)
 }
 
+/// The most sub-steps one sample is ever cut into.
+pub const MAX_SUBSTEPS: usize = 10_000;
+
+/// The stroke speed (m/s) at which a closed loop takes its damper's stiffness over a sample
+/// that starts at the stroke speed `xdot` (m/s): `2·|ẋ| + 0.1`, a margin for the speed
+/// reached within the sample (the 0.1 m/s counts a damper at rest at a small speed).
+#[inline]
+pub fn loop_speed(xdot: f64) -> f64 {
+    2.0 * xdot.abs() + 0.1
+}
+
+/// The stroke speed (m/s) at which a replay along a known motion takes its damper's stiffness
+/// over an interval whose largest stroke speed is `speed` (m/s): `1.2·speed`, a margin on a
+/// speed that is known rather than foreseen.
+#[inline]
+pub fn replay_speed(speed: f64) -> f64 {
+    1.2 * speed
+}
+
+/// The sub-steps of one closed-loop sample of length `dt` (s): the stability rule
+/// ([`stable_substeps`]) for the fastest of the plant's rate `plant_rate` (1/s) and the
+/// dampers' `damper_rate` (1/s, each at [`loop_speed`]), at least `min` and at most
+/// [`MAX_SUBSTEPS`]. The engine, the vehicle engine, the damper FMU and the damper tests take
+/// their sub-steps from it.
+#[inline]
+pub fn sample_substeps(dt: f64, plant_rate: f64, damper_rate: f64, min: usize) -> usize {
+    stable_substeps(dt, plant_rate.max(damper_rate), min, MAX_SUBSTEPS)
+}
+
 /// [`substeps`] with the stability rule `h·rate ≤` [`RK4_STABILITY`].
 pub fn stable_substeps(dt: f64, rate: f64, min: usize, max: usize) -> usize {
     substeps(dt, rate, RK4_STABILITY, min, max)

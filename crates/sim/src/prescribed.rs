@@ -368,7 +368,7 @@ pub fn record_substeps<D: Damper + ?Sized>(
                 Motion::Hermite => rec.xdot[k - 1].abs().max(rec.xdot[k].abs()),
                 Motion::Linear => (rec.x[k] - rec.x[k - 1]).abs() / rec.dt,
             };
-            integrate::substeps(rec.dt, d.max_rate(1.2 * speed), h_lambda, min, max)
+            integrate::substeps(rec.dt, d.max_rate(integrate::replay_speed(speed)), h_lambda, min, max)
         })
         .collect()
 }

@@ -9,9 +9,6 @@ use mrdamp_core::{
 use crate::integrate::{self, Node};
 use crate::{Record, SimConfig, Sink};
 
-/// The most sub-steps one sample is ever cut into (as in [`crate::simulate`]).
-const MAX_SUBSTEPS: usize = 10_000;
-
 /// The parts of one vehicle run: a vehicle with `N` corners on a road (one input per wheel),
 /// a damper at every corner, one system controller for the whole vehicle (per corner or
 /// modal) and a damper controller at every corner. The controllers see the true observation
@@ -234,9 +231,9 @@ where
         let mut fastest = 0.0_f64;
         for i in 0..N {
             lp.dampers[i].on_sample(&mut y.1.0[i], kin[i], held[i]);
-            fastest = fastest.max(lp.dampers[i].max_rate(2.0 * kin[i].xdot.abs() + 0.1));
+            fastest = fastest.max(lp.dampers[i].max_rate(integrate::loop_speed(kin[i].xdot)));
         }
-        let m = integrate::stable_substeps(dt, plant_rate.max(fastest), cfg.substeps, MAX_SUBSTEPS);
+        let m = integrate::sample_substeps(dt, plant_rate, fastest, cfg.substeps);
         let hm = dt / m as f64;
         let mut road = e;
         for j in 0..m {

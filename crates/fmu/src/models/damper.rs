@@ -7,15 +7,12 @@ use std::rc::Rc;
 use mrdamp_bouc_wen::{ModifiedBoucWen, ModifiedBoucWenParams};
 use mrdamp_core::{Damper, DamperKinematics, Error};
 use mrdamp_sim::SimConfig;
-use mrdamp_sim::integrate::stable_substeps;
+use mrdamp_sim::integrate::{self, MAX_SUBSTEPS};
 use mrdamp_sim::prescribed::{advance, check_state};
 
 use super::{FmuModel, vr_of};
 use crate::io::Io;
 use crate::variables::{Causality, Kind, ModelInfo, Variability, Variable};
-
-/// The most sub-steps one communication step is cut into.
-const MAX_SUBSTEPS: usize = 10_000;
 
 /// Unit and meaning of each Table 4.1 parameter, by its name in
 /// [`ModifiedBoucWenParams::named`].
@@ -171,8 +168,8 @@ impl FmuModel for DamperFmu {
         mrdamp_core::ensure_range("voltage", voltage, 0.0, 10.0, "V")?;
         let start = Self::kinematics(io, &vr);
         // The engine's sub-step rule at the stroke speed of the step's start.
-        let rate = self.damper.max_rate(2.0 * start.xdot.abs() + 0.1);
-        let m = stable_substeps(step, rate, substeps(io, &vr)?, MAX_SUBSTEPS);
+        let damper_rate = self.damper.max_rate(integrate::loop_speed(start.xdot));
+        let m = integrate::sample_substeps(step, 0.0, damper_rate, substeps(io, &vr)?);
         let at = |theta: f64| {
             if theta > 0.0 && io.intermediate(time + theta) {
                 Self::kinematics(io, &vr)

@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::PlantKind;
+use crate::resolve::under;
 use crate::value_tree::{merge_known, to_object};
 
 /// The conventional dampers of the `passive` suspension on the quarter car and the seat.
@@ -84,26 +85,6 @@ impl Default for ControllerSettings {
     }
 }
 
-/// A controller's parameter error with its field under `part` (`c_sky` → `skyhook.c_sky`).
-fn within<E: Into<Error>>(part: &'static str) -> impl Fn(E) -> Error {
-    move |e| match e.into() {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
-        }
-        other => other,
-    }
-}
-
-/// A scenario's error with its field under `controllers` (`skyhook` → `controllers.skyhook`).
-pub(crate) fn within_controllers(e: Error) -> Error {
-    match e {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("controllers.{field}"), value, expected }
-        }
-        other => other,
-    }
-}
-
 impl ControllerSettings {
     /// Checks every field against the range in its controller's doc comment.
     ///
@@ -113,13 +94,13 @@ impl ControllerSettings {
     pub fn validate(&self) -> Result<(), Error> {
         ensure_non_negative("passive.quarter_car", self.passive.quarter_car, "N·s/m")?;
         ensure_non_negative("passive.seat", self.passive.seat, "N·s/m")?;
-        self.skyhook.validate().map_err(within("skyhook"))?;
-        self.groundhook.validate().map_err(within("groundhook"))?;
-        self.hybrid.validate().map_err(within("hybrid"))?;
-        self.hsf.validate().map_err(within("hsf"))?;
-        self.sfm.validate().map_err(within("sfm"))?;
-        self.cs.validate().map_err(within("cs"))?;
-        self.inverse_rnn.validate().map_err(within("inverse_rnn"))
+        self.skyhook.validate().map_err(|e| under("skyhook", e.into()))?;
+        self.groundhook.validate().map_err(|e| under("groundhook", e.into()))?;
+        self.hybrid.validate().map_err(|e| under("hybrid", e.into()))?;
+        self.hsf.validate().map_err(|e| under("hsf", e.into()))?;
+        self.sfm.validate().map_err(|e| under("sfm", e.into()))?;
+        self.cs.validate().map_err(|e| under("cs", e.into()))?;
+        self.inverse_rnn.validate().map_err(|e| under("inverse_rnn", e.into()))
     }
 
     /// Checks that the settings a plant does not use keep their presets: on the half and

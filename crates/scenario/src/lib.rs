@@ -16,6 +16,7 @@ pub mod setting_names;
 pub mod shipped;
 mod summary;
 mod suspension;
+mod validate;
 mod value_tree;
 mod vehicle;
 

@@ -6,10 +6,8 @@
 use std::path::Path;
 
 use mrdamp_core::Error;
-use mrdamp_plants::{QuarterCar, Seat};
-use mrdamp_road::RoadSpec;
 
-use crate::{Scenario, shipped};
+use crate::Scenario;
 
 /// The scenario as TOML text (rerun by [`scenario_from_toml`] to the same scenario).
 ///
@@ -39,7 +37,7 @@ pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
             Error::data(name, format!("{at}: {}", e.message().trim()))
         })?
     };
-    check(&scenario).map_err(|e| match e {
+    scenario.validate().map_err(|e| match e {
         Error::InvalidParameter { field, value, expected } => {
             Error::data(name, format!("{field} = {value}: {expected}"))
         }
@@ -87,56 +85,6 @@ fn locate(text: &str, offset: usize) -> (usize, String) {
         (None, None) => String::new(),
     };
     (line, field)
-}
-
-/// A library error with its field prefixed by `part` (`dt` → `sim.dt`).
-fn within(part: &str) -> impl Fn(Error) -> Error + '_ {
-    move |e| match e {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
-        }
-        other => other,
-    }
-}
-
-/// Checks every part of a scenario read from a file, each error naming its field.
-fn check(s: &Scenario) -> Result<(), Error> {
-    s.sim.validate().map_err(within("sim"))?;
-    QuarterCar::new(s.quarter_car).map_err(within("quarter_car"))?;
-    if let Some(seat) = s.seat {
-        Seat::new(seat).map_err(within("seat"))?;
-    }
-    if let Some(d) = s.mr_damper {
-        d.model().damper().map_err(within("mr_damper"))?;
-    }
-    s.sliding_mode.validate().map_err(within("sliding_mode"))?;
-    s.controllers.validate().map_err(within("controllers"))?;
-    s.controllers.check_plant(s.plant).map_err(within("controllers"))?;
-    if let Some(v) = &s.vehicle {
-        v.params.validate().map_err(within("vehicle.params"))?;
-        v.forward_speed(&s.road)?;
-    }
-    match &s.road {
-        RoadSpec::Iso8608 { profile, speed, .. } => {
-            profile.check_distance(speed * s.sim.duration).map_err(|e| {
-                Error::invalid("road.speed", speed, format!("with sim.duration = {} s: {e}", s.sim.duration))
-            })?
-        }
-        road => {
-            road.build(s.sim.dt).map_err(within("road"))?;
-        }
-    }
-    if s.uses_network() {
-        let source = s.network.clone().ok_or_else(|| {
-            Error::invalid(
-                "network",
-                "(none)",
-                "an inverse network file (or `inverse-rnn (shipped)`) for …+inverse-rnn",
-            )
-        })?;
-        shipped::checked_inverse("network", source, s.sim.dt)?;
-    }
-    Ok(())
 }
 
 #[cfg(test)]

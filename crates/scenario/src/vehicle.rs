@@ -152,10 +152,7 @@ pub(crate) fn run_car(
 ) -> Result<RunSummary, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
     setup.params.validate()?;
-    scenario
-        .controllers
-        .check_plant(scenario.plant)
-        .map_err(crate::controller_settings::within_controllers)?;
+    scenario.controllers.check_plant(scenario.plant).map_err(|e| crate::resolve::under("controllers", e))?;
     let delay = wheelbase_delay(setup.params.wheelbase(), setup.forward_speed(&scenario.road)?)?;
     let (left, right) = left_right_tracks(&scenario.road, scenario.sim.dt)?;
     match scenario.plant {

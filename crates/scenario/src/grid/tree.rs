@@ -53,38 +53,13 @@ pub(super) fn scenario_at(
     Ok(scenario)
 }
 
-/// Checks a scenario before any run: its settings, then a dry run one sample long (which
-/// builds the road, the plant, the damper, the controllers and reads the network).
+/// Checks a scenario before any run: [`Scenario::validate`], then a dry run one sample long
+/// (which builds the plant, the damper and the controllers and finds their equilibrium).
 pub(super) fn check(scenario: &Scenario) -> Result<(), Error> {
-    scenario.sim.validate().map_err(|e| prefixed(e, "sim"))?;
-    scenario.sliding_mode.validate().map_err(|e| prefixed(e, "sliding_mode"))?;
-    scenario.controllers.validate().map_err(|e| prefixed(e, "controllers"))?;
-    if scenario.plant.is_car() && scenario.sliding_mode != crate::SlidingModeSettings::table_6_2() {
-        return Err(Error::invalid(
-            "sliding_mode",
-            "(changed)",
-            "applies only to the quarter-car and seat plants; a car's corners use each corner's scaled preset",
-        ));
-    }
-    if let Some(network) = scenario.network.as_ref().filter(|_| scenario.uses_network()) {
-        network.load_at(scenario.sim.dt).map_err(|e| match e {
-            Error::Data { source_name, message } => Error::invalid("network", source_name, message),
-            other => other,
-        })?;
-    }
+    scenario.validate()?;
     let mut probe = scenario.clone();
     probe.sim.duration = probe.sim.dt;
     crate::run(&probe).map(drop)
-}
-
-/// `e` with its field under `table` (`dt` → `sim.dt`).
-fn prefixed(e: Error, table: &str) -> Error {
-    match e {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("{table}.{field}"), value, expected }
-        }
-        other => other,
-    }
 }
 
 /// A road given by its name alone (`"random"`, `"iso8608:C"`, `"csv:PATH"`, [`RoadName`]) as
@@ -189,7 +164,7 @@ fn fill_defaults(tree: &mut Map<String, Value>) -> Result<(), Error> {
         "iso8608" => Some(Value::from(RoadSpec::DEFAULT_DURATION)),
         "csv" => match road.get("path").and_then(Value::as_str) {
             Some(path) => {
-                let profile = SampledProfile::from_csv(path).map_err(|e| prefixed(e, "road"))?;
+                let profile = SampledProfile::from_csv(path).map_err(|e| crate::resolve::under("road", e))?;
                 profile.times().last().copied().map(Value::from)
             }
             None => None,

@@ -1,0 +1,126 @@
+//! The one validator of a scenario: every part checked against its ranges and the rules
+//! between parts, each error naming its field by its path in the scenario (`sim.dt`,
+//! `seat.m_s`, `controllers.skyhook.c_sky`, `network`). Scenario files and sweep grids check
+//! their scenarios with it.
+
+use mrdamp_core::Error;
+use mrdamp_plants::{QuarterCar, Seat};
+use mrdamp_road::RoadSpec;
+
+use crate::resolve::under;
+use crate::{Scenario, SlidingModeSettings, Suspension, shipped};
+
+impl Scenario {
+    /// Checks every part of the scenario: the engine settings, the plants' and the damper's
+    /// parameters, the controllers' settings and the rules between them and the plant (a car
+    /// keeps the presets it scales to each corner; `modal-skyhook+…` only on a car; faults
+    /// only where there are sensors), the road and its drive, and the inverse network (read
+    /// and checked at the run's `dt`).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the first offending field by its path, its value and
+    /// its valid range; [`Error::Io`] when a file it names cannot be read.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.sim.validate().map_err(|e| under("sim", e))?;
+        QuarterCar::new(self.quarter_car).map_err(|e| under("quarter_car", e))?;
+        if let Some(seat) = self.seat {
+            Seat::new(seat).map_err(|e| under("seat", e))?;
+        }
+        if let Some(d) = self.mr_damper {
+            d.model().damper().map_err(|e| under("mr_damper", e))?;
+        }
+        self.sliding_mode.validate().map_err(|e| under("sliding_mode", e))?;
+        self.controllers.validate().map_err(|e| under("controllers", e))?;
+        self.check_plant()?;
+        if let Some(v) = &self.vehicle {
+            v.params.validate().map_err(|e| under("vehicle.params", e))?;
+            v.forward_speed(&self.road)?;
+        }
+        self.check_road()?;
+        if self.uses_network() {
+            let source = self.network.clone().ok_or_else(|| {
+                Error::invalid(
+                    "network",
+                    "(none)",
+                    "an inverse network file (or `inverse-rnn (shipped)`) for …+inverse-rnn",
+                )
+            })?;
+            shipped::checked_inverse("network", source, self.sim.dt)?;
+        }
+        Ok(())
+    }
+
+    /// The rules between the controllers and the plant.
+    fn check_plant(&self) -> Result<(), Error> {
+        self.controllers.check_plant(self.plant).map_err(|e| under("controllers", e))?;
+        if self.plant.is_car() {
+            if self.sliding_mode != SlidingModeSettings::table_6_2() {
+                return Err(Error::invalid(
+                    "sliding_mode",
+                    "(changed)",
+                    "applies only to the quarter-car and seat plants; a car's corners use each corner's scaled preset",
+                ));
+            }
+        } else if let s @ Suspension::ModalSkyhook(_) = self.suspension {
+            return Err(crate::vehicle::only_for_vehicles(s));
+        }
+        Ok(())
+    }
+
+    /// The road, built (a CSV profile read), and an ISO 8608 road's drive within one period.
+    fn check_road(&self) -> Result<(), Error> {
+        match &self.road {
+            RoadSpec::Iso8608 { profile, speed, .. } => {
+                profile.check_distance(speed * self.sim.duration).map_err(|e| {
+                    Error::invalid(
+                        "road.speed",
+                        speed,
+                        format!("with sim.duration = {} s: {e}", self.sim.duration),
+                    )
+                })
+            }
+            road => road.build(self.sim.dt).map(drop).map_err(|e| under("road", e)),
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use mrdamp_plants::SeatParams;
+
+    use crate::{SimulateArgs, resolve, scenario_from_toml, scenario_to_toml};
+
+    fn error_of(plant: &str, road: &str, suspension: &str, edit: impl Fn(&mut crate::Scenario)) -> String {
+        let mut s = resolve(&SimulateArgs::new(plant, road, suspension)).unwrap();
+        s.validate().unwrap();
+        edit(&mut s);
+        s.validate().unwrap_err().to_string()
+    }
+
+    #[test]
+    fn each_rule_names_its_field_by_path() {
+        let e = error_of("full-car", "bump", "smc+cs", |s| s.sliding_mode.lambda = 3.0);
+        assert!(e.starts_with("sliding_mode = (changed): applies only to the quarter-car and seat"), "{e}");
+        let e = error_of("quarter-car", "bump", "skyhook+cs", |s| {
+            s.suspension = "modal-skyhook+cs".parse().unwrap()
+        });
+        assert!(e.starts_with("suspension = modal-skyhook+cs"), "{e}");
+        let e = error_of("seat", "bump", "passive", |s| {
+            s.seat = Some(SeatParams { m_s: -1.0, ..SeatParams::section_7_2() })
+        });
+        assert!(e.starts_with("seat.m_s = -1"), "{e}");
+        let e = error_of("quarter-car", "random", "skyhook+cs", |s| s.controllers.skyhook.c_sky = -1.0);
+        assert!(e.starts_with("controllers.skyhook.c_sky = -1"), "{e}");
+        let e = error_of("quarter-car", "bump", "smc+inverse-rnn", |s| s.sim.dt = 2e-3);
+        assert!(e.starts_with("network = inverse-rnn (shipped): was trained at dt = 0.001 s"), "{e}");
+    }
+
+    #[test]
+    fn a_scenario_file_is_held_to_the_same_rules() {
+        let s = resolve(&SimulateArgs::new("full-car", "bump", "smc+cs")).unwrap();
+        let text = scenario_to_toml(&s).unwrap().replace("lambda = ", "lambda = 1");
+        let e = scenario_from_toml("s.toml", &text).unwrap_err().to_string();
+        assert!(e.starts_with("s.toml: sliding_mode = (changed)"), "{e}");
+    }
+}

@@ -152,7 +152,9 @@ impl Damper for ParametricDamper {
             Self::Bingham(d) => [d.rest_state(x, v)[0], 0.0, 0.0],
         }
     }
-    #[inline]
+    // Always inlined: in the engines' RK4 stages the match folds into the caller, as the
+    // concrete model's evaluation does.
+    #[inline(always)]
     fn evaluate(&self, s: &[f64; 3], k: DamperKinematics, v: f64) -> DamperEval<[f64; 3]> {
         match self {
             Self::ModifiedBoucWen(d) => d.evaluate(s, k, v),

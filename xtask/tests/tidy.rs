@@ -202,9 +202,10 @@ fn second_homes(text: &str) -> Vec<String> {
     let mut found = Vec::new();
     for line in library_code(text).lines() {
         let l = line.trim();
-        let parses_a_name = ["strip_prefix(", "starts_with(", "split_once(", "startswith("]
-            .iter()
-            .any(|call| ["\"csv:\"", "\"iso8608:\""].iter().any(|p| l.contains(&format!("{call}{p}"))));
+        let parses_a_name =
+            ["strip_prefix(", "starts_with(", "trim_start_matches(", "split_once(", "startswith("]
+                .iter()
+                .any(|call| ["\"csv:\"", "\"iso8608:\""].iter().any(|p| l.contains(&format!("{call}{p}"))));
         let road_from_str = l.contains("FromStr for Road") || l.contains("FromStr for mrdamp_road::Road");
         let defines_a_default = l.contains("const ")
             && DEFAULT_NAMES.iter().any(|n| l.contains(&format!("const {n}:")))

@@ -79,14 +79,14 @@ pub enum RoadSpec {
 impl RoadSpec {
     /// The default seed of the generated roads (random, band-limited, ISO 8608).
     pub const DEFAULT_SEED: u64 = 1;
-    /// The default speed (m/s) of the random and ISO 8608 roads: 20 m/s (72 km/h).
+    /// The default speed (m/s) of the random and ISO 8608 roads, and a car's forward speed on a
+    /// road without a speed of its own: 20 m/s (72 km/h).
     pub const DEFAULT_SPEED: f64 = 20.0;
     /// The default length (s) of a generated road, and of a run on an ISO 8608 road.
     pub const DEFAULT_DURATION: f64 = 10.0;
-    /// The default length (s) of a run over the bump.
+    /// The default length (s) of a run over the bump, that of the thesis's bump runs (Tables
+    /// 6.4, 6.5, 7.2): the bump is over by 1.43 s at V₀ and the body has settled by 5 s.
     pub const BUMP_DURATION: f64 = 5.0;
-    /// The road names [`RoadName`] takes, as an error lists them.
-    pub const GRAMMAR: &'static str = "bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…";
 
     /// The default length (s) of a run on this road: the bump's [`RoadSpec::BUMP_DURATION`],
     /// a generated road's own length, [`RoadSpec::DEFAULT_DURATION`] on an ISO 8608 road, a
@@ -153,6 +153,21 @@ pub enum RoadName {
 }
 
 impl RoadName {
+    /// The road names it takes, as an error lists them.
+    pub const GRAMMAR: &'static str = "bump, random, band-limited, csv:PATH, iso8608:CLASS, iso8608:gd=…,w=…";
+
+    /// The kind (`iso8608`, `csv`, …) a road name is written as, its parameters unchecked;
+    /// `None` for a text that names no kind.
+    pub fn kind_of(text: &str) -> Option<&'static str> {
+        if text.strip_prefix("csv:").is_some() {
+            return Some("csv");
+        }
+        if text.strip_prefix("iso8608:").is_some() {
+            return Some("iso8608");
+        }
+        ["bump", "random", "band-limited"].into_iter().find(|k| *k == text)
+    }
+
     /// The `kind` of its [`RoadSpec`] (`bump`, `random`, `band-limited`, `csv`, `iso8608`).
     pub fn kind(&self) -> &'static str {
         match self {
@@ -185,7 +200,11 @@ impl FromStr for RoadName {
     fn from_str(text: &str) -> Result<Self> {
         if let Some(path) = text.strip_prefix("csv:") {
             if path.is_empty() {
-                return Err(Error::invalid("road", text, "csv:PATH names a `t,x` profile file after `csv:`"));
+                return Err(Error::invalid(
+                    "road",
+                    text,
+                    "needs the path of a `t,x` profile file after `csv:`",
+                ));
             }
             return Ok(Self::Csv(path.into()));
         }
@@ -197,7 +216,7 @@ impl FromStr for RoadName {
             "bump" => Ok(Self::Bump),
             "random" => Ok(Self::Random),
             "band-limited" => Ok(Self::BandLimited),
-            other => Err(Error::invalid("road", other, format!("must be one of {}", RoadSpec::GRAMMAR))),
+            other => Err(Error::invalid("road", other, format!("must be one of {}", Self::GRAMMAR))),
         }
     }
 }
@@ -305,6 +324,9 @@ mod tests {
         assert_eq!(parsed("iso8608:C").default_duration().unwrap(), 10.0);
         assert_eq!(parsed("random").speed(), Some(20.0));
         assert_eq!(parsed("band-limited").speed(), None);
+        assert_eq!(RoadName::kind_of("iso8608:Q"), Some("iso8608"));
+        assert_eq!(RoadName::kind_of("csv:"), Some("csv"));
+        assert_eq!(RoadName::kind_of("bus"), None);
     }
 
     #[test]

@@ -107,21 +107,12 @@ pub struct SmcArgs {
 impl SmcArgs {
     /// Whether any setting is given.
     pub fn any(&self) -> bool {
-        self.fields().iter().any(|(_, v)| v.is_some())
+        self.values().iter().any(Option::is_some)
     }
 
-    /// The field and value of each setting, in the order of [`SlidingModeSettings`].
-    fn fields(&self) -> [(&'static str, Option<f64>); 8] {
-        [
-            ("lambda", self.lambda),
-            ("mu", self.mu),
-            ("phi", self.phi),
-            ("boundary", self.boundary),
-            ("c_ref", self.c_ref),
-            ("k_ref", self.k_ref),
-            ("m_0", self.m_0),
-            ("m_ref", self.m_ref),
-        ]
+    /// Each setting's value, in the order of [`SlidingModeSettings`].
+    fn values(&self) -> [Option<f64>; 8] {
+        [self.lambda, self.mu, self.phi, self.boundary, self.c_ref, self.k_ref, self.m_0, self.m_ref]
     }
 
     /// `start` with the given settings replaced, validated.
@@ -140,7 +131,7 @@ impl SmcArgs {
             &mut s.m_0,
             &mut s.m_ref,
         ];
-        for ((_, value), slot) in self.fields().into_iter().zip(slots) {
+        for (value, slot) in self.values().into_iter().zip(slots) {
             if let Some(v) = value {
                 *slot = v;
             }
@@ -176,9 +167,9 @@ pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(path: &str, s: &str) -> R
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] whose field is the setting's path (`road`, `sim.duration`, …)
-/// for a bad or missing value; [`Error::Data`] for an unreadable or malformed file (`csv:PATH`,
-/// `damper_params`, `vehicle_params`, the source starting with the setting's path, `mr_damper
-/// FILE`).
+/// for a bad or missing value; [`Error::Data`] for an unreadable or malformed file: a road
+/// profile by its path, a file setting by its path and the file (`mr_damper FILE`,
+/// `vehicle.params FILE`, `controllers FILE`).
 pub fn resolve(a: &SimulateArgs) -> Result<Scenario, Error> {
     resolve_with(a, None)
 }

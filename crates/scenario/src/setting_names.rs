@@ -26,7 +26,6 @@ pub const SETTINGS: &[SettingName] = &[
     setting("plant", "--plant", "plant"),
     setting("road", "--road", "road"),
     setting("road.speed", "--speed", "speed"),
-    setting("road.seed", "--seed", "seed"),
     setting("suspension", "--suspension", "suspension"),
     setting("base", "--base", "base"),
     setting("network", "--network", "network"),
@@ -46,7 +45,6 @@ pub const SETTINGS: &[SettingName] = &[
     setting("sliding_mode.k_ref", "--smc-k-ref", "smc_k_ref"),
     setting("sliding_mode.m_0", "--smc-m0", "smc_m0"),
     setting("sliding_mode.m_ref", "--smc-m-ref", "smc_m_ref"),
-    setting("faults", "--fault", "faults"),
 ];
 
 /// A front end, which names the settings in its own words.
@@ -77,12 +75,15 @@ pub fn name_of(path: &str, front: FrontEnd) -> String {
     }
 }
 
-/// A source `PATH FILE` (a setting's file: `mr_damper params.json`) in the front end's words.
+/// The settings that name a file, whose errors' source is `PATH FILE` (`mr_damper
+/// params.json`).
+const FILE_SETTINGS: [&str; 3] = ["mr_damper", "vehicle.params", "controllers"];
+
+/// A source `PATH FILE` of a file setting in the front end's words; any other source (a
+/// file's own path) as it is.
 fn source_in_words(source: String, front: FrontEnd) -> String {
     match source.split_once(' ') {
-        Some((path, file)) if SETTINGS.iter().any(|s| s.path == path) => {
-            format!("{} {file}", name_of(path, front))
-        }
+        Some((path, file)) if FILE_SETTINGS.contains(&path) => format!("{} {file}", name_of(path, front)),
         _ => source,
     }
 }
@@ -116,6 +117,8 @@ mod tests {
         assert_eq!(name_of("sim.divergence_limit", FrontEnd::Cli), "sim.divergence_limit");
         let e = in_words(Error::data("mr_damper p.json", "bad"), FrontEnd::Cli);
         assert_eq!(e.to_string(), Error::data("--damper-params p.json", "bad").to_string());
+        let own = in_words(Error::data("road 1.csv", "line 3: bad"), FrontEnd::Cli);
+        assert!(own.to_string().starts_with("road 1.csv: line 3"), "a file's own path stays: {own}");
         let e = in_words(Error::invalid("plant", "bus", "must be …"), FrontEnd::Python);
         assert!(e.to_string().starts_with("plant = bus"), "{e}");
     }

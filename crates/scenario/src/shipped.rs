@@ -119,7 +119,7 @@ pub fn checked_inverse(flag: &str, source: NetworkSource, dt: f64) -> Result<(Ne
     let trained = net.spec.dt;
     if (trained - dt).abs() > 1e-9 * dt.abs().max(trained.abs()) {
         return Err(bad(format!(
-            "was trained at dt = {trained} s; the run's controller interval is {dt} s (--dt): \
+            "was trained at dt = {trained} s; the run's controller sample interval is {dt} s: \
              a NARX network runs only at its own sample interval"
         )));
     }

@@ -13,9 +13,8 @@ use crate::{Scenario, SlidingModeSettings, Suspension, shipped};
 impl Scenario {
     /// Checks every part of the scenario: the engine settings, the plants' and the damper's
     /// parameters, the controllers' settings and the rules between them and the plant (a car
-    /// keeps the presets it scales to each corner; `modal-skyhook+…` only on a car; faults
-    /// only where there are sensors), the road and its drive, and the inverse network (read
-    /// and checked at the run's `dt`).
+    /// keeps the presets it scales to each corner; `modal-skyhook+…` only on a car), the road
+    /// and its drive, and the inverse network (read and checked at the run's `dt`).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] naming the first offending field by its path, its value and

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use mrdamp_core::{Error, Road};
-use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, RoadName, Side};
+use mrdamp_road::{Iso8608Profile, Iso8608Road, MAX_SAMPLES, RoadName, RoadSpec, Side};
 
 use mrdamp_scenario::setting_names::{FrontEnd, in_words};
 
@@ -21,13 +21,13 @@ pub struct Args {
     #[arg(long)]
     pub profile: String,
     /// Vehicle speed (m/s), > 0.
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_SPEED)]
     pub speed: f64,
     /// Duration (s), > 0; speed·duration must not exceed the road length.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_DURATION)]
     pub duration: f64,
     /// Seed of the road's random phases.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_SEED)]
     pub seed: u64,
     /// Sample interval (s).
     #[arg(long, default_value_t = 1e-3)]
@@ -50,14 +50,14 @@ fn profile(text: &str) -> Result<Iso8608Profile, CliError> {
             "must be iso8608:CLASS (A–H) or iso8608:gd=G,w=W[,n_min=…,n_max=…,length=…,tracks=…]",
         )
     };
+    if RoadName::kind_of(text) != Some("iso8608") {
+        return Err(not_iso8608());
+    }
+    // An `iso8608:…` name whose profile is wrong says what is wrong with the profile.
     match text.parse::<RoadName>() {
         Ok(RoadName::Iso8608(p)) => Ok(p),
-        Ok(_) => Err(not_iso8608()),
-        // An `iso8608:…` name whose profile is wrong says what is wrong with the profile.
-        Err(Error::InvalidParameter { expected, .. }) if !expected.starts_with("must be one of") => {
-            Err(CliError::usage("--profile", text, expected))
-        }
-        Err(_) => Err(not_iso8608()),
+        Err(Error::InvalidParameter { expected, .. }) => Err(CliError::usage("--profile", text, expected)),
+        _ => Err(not_iso8608()),
     }
 }
 

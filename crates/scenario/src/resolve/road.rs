@@ -53,10 +53,10 @@ fn speed_or(a: &SimulateArgs, default: f64) -> Result<f64, Error> {
 }
 
 /// Checks that `speed` (m/s) is within the vehicle speeds and `duration` (s) positive and that the drive stays within
-/// one period of the ISO 8608 road `profile` (errors name `--speed` and `--duration`).
+/// one period of the ISO 8608 road `profile`.
 ///
 /// # Errors
-/// [`Error::InvalidParameter`] naming the flag.
+/// [`Error::InvalidParameter`] naming `road.speed` or `sim.duration`.
 pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) -> Result<(), Error> {
     ensure_speed("road.speed", speed)?;
     if !(duration.is_finite() && duration > 0.0) {

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::PlantKind;
-use crate::resolve::under;
+use crate::setting_names::under;
 use crate::value_tree::{merge_known, to_object};
 
 /// The conventional dampers of the `passive` suspension on the quarter car and the seat.

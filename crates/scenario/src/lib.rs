@@ -320,9 +320,6 @@ pub(crate) fn run_into(scenario: &Scenario, mut sinks: Sinks<'_>) -> Result<RunS
         }
         return vehicle::run_car(scenario, mr, sinks);
     }
-    if let s @ Suspension::ModalSkyhook(_) = scenario.suspension {
-        return Err(vehicle::only_for_vehicles(s));
-    }
     let sim = &scenario.sim;
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;

@@ -19,6 +19,7 @@ use mrdamp_core::Error;
 use mrdamp_plants::VehicleParams;
 use mrdamp_sim::SimConfig;
 
+use crate::setting_names::under;
 use crate::{MrDamper, PlantKind, Scenario, SlidingModeSettings, Suspension, SystemKind, shipped};
 
 mod road;
@@ -144,16 +145,6 @@ impl SmcArgs {
 /// The fields that errors of a run (not of its settings) name by the setting's leaf, which the
 /// command line names by a flag of the same name (`dt` → `--dt`).
 pub const SIMULATE_FLAGS: &[&str] = &["speed", "seed", "duration", "dt", "substeps"];
-
-/// An error of a part of the scenario with its field under that part's path (`dt` → `sim.dt`).
-pub(crate) fn under(part: &str, e: Error) -> Error {
-    match e {
-        Error::InvalidParameter { field, value, expected } => {
-            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
-        }
-        other => other,
-    }
-}
 
 /// `s` parsed, a bad value reported under the setting `path`.
 pub(crate) fn parse<T: std::str::FromStr<Err = Error>>(path: &str, s: &str) -> Result<T, Error> {
@@ -292,32 +283,17 @@ fn sliding_mode(s: &mut Scenario, a: &SimulateArgs) -> Result<(), Error> {
 /// `--vehicle-params` (or the base's) and, on a road without a speed of its own, the forward
 /// speed from `--speed` (or the base's, default [`mrdamp_road::RoadSpec::DEFAULT_SPEED`]).
 fn vehicle(s: &mut Scenario, a: &SimulateArgs, base: Option<&Scenario>) -> Result<(), Error> {
-    if !s.plant.is_car() {
-        if let Some(p) = &a.vehicle_params {
-            return Err(Error::invalid(
-                "vehicle.params",
-                p.display(),
-                "applies only to the half-car and full-car plants",
-            ));
-        }
-        if let Suspension::ModalSkyhook(_) = s.suspension {
-            return Err(Error::invalid(
-                "suspension",
-                s.suspension,
-                "modal-skyhook applies only to the half-car and full-car plants",
-            ));
-        }
-        return Ok(());
-    }
-    if s.sliding_mode != SlidingModeSettings::table_6_2() {
-        // The cars' corners take the quarter-car presets scaled to each corner
-        // (`SlidingModeParams::corner`), not these settings: refuse rather than ignore them.
-        let path = if a.smc.any() { "sliding_mode" } else { "controllers.sliding_mode" };
+    if let Some(p) = a.vehicle_params.as_ref().filter(|_| !s.plant.is_car()) {
         return Err(Error::invalid(
-            path,
-            s.plant.name(),
-            "applies only to the quarter-car and seat plants; a car's sliding mode uses each corner's scaled preset",
+            "vehicle.params",
+            p.display(),
+            "applies only to the half-car and full-car plants",
         ));
+    }
+    let sliding_mode_path = if a.smc.any() { "sliding_mode" } else { "controllers.sliding_mode" };
+    crate::vehicle::check_plant_rules(s.plant, s.suspension, &s.sliding_mode, sliding_mode_path)?;
+    if !s.plant.is_car() {
+        return Ok(());
     }
     s.controllers.check_plant(s.plant).map_err(|e| under("controllers", e))?;
     let own_speed = s.road.speed().is_some();

@@ -47,6 +47,17 @@ pub const SETTINGS: &[SettingName] = &[
     setting("sliding_mode.m_ref", "--smc-m-ref", "smc_m_ref"),
 ];
 
+/// An error of a part of the scenario with its field under that part's path (`dt` → `sim.dt`),
+/// as the library names the field of every error of a scenario's settings.
+pub fn under(part: &str, e: Error) -> Error {
+    match e {
+        Error::InvalidParameter { field, value, expected } => {
+            Error::InvalidParameter { field: format!("{part}.{field}"), value, expected }
+        }
+        other => other,
+    }
+}
+
 /// A front end, which names the settings in its own words.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrontEnd {

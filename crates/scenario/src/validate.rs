@@ -7,8 +7,8 @@ use mrdamp_core::Error;
 use mrdamp_plants::{QuarterCar, Seat};
 use mrdamp_road::RoadSpec;
 
-use crate::resolve::under;
-use crate::{Scenario, SlidingModeSettings, Suspension, shipped};
+use crate::setting_names::under;
+use crate::{Scenario, shipped};
 
 impl Scenario {
     /// Checks every part of the scenario: the engine settings, the plants' and the damper's
@@ -52,18 +52,7 @@ impl Scenario {
     /// The rules between the controllers and the plant.
     fn check_plant(&self) -> Result<(), Error> {
         self.controllers.check_plant(self.plant).map_err(|e| under("controllers", e))?;
-        if self.plant.is_car() {
-            if self.sliding_mode != SlidingModeSettings::table_6_2() {
-                return Err(Error::invalid(
-                    "sliding_mode",
-                    "(changed)",
-                    "applies only to the quarter-car and seat plants; a car's corners use each corner's scaled preset",
-                ));
-            }
-        } else if let s @ Suspension::ModalSkyhook(_) = self.suspension {
-            return Err(crate::vehicle::only_for_vehicles(s));
-        }
-        Ok(())
+        crate::vehicle::check_plant_rules(self.plant, self.suspension, &self.sliding_mode, "sliding_mode")
     }
 
     /// The road, built (a CSV profile read), and an ISO 8608 road's drive within one period.
@@ -100,7 +89,7 @@ mod tests {
     #[test]
     fn each_rule_names_its_field_by_path() {
         let e = error_of("full-car", "bump", "smc+cs", |s| s.sliding_mode.lambda = 3.0);
-        assert!(e.starts_with("sliding_mode = (changed): applies only to the quarter-car and seat"), "{e}");
+        assert!(e.starts_with("sliding_mode = full-car: applies only to the quarter-car and seat"), "{e}");
         let e = error_of("quarter-car", "bump", "skyhook+cs", |s| {
             s.suspension = "modal-skyhook+cs".parse().unwrap()
         });
@@ -120,6 +109,6 @@ mod tests {
         let s = resolve(&SimulateArgs::new("full-car", "bump", "smc+cs")).unwrap();
         let text = scenario_to_toml(&s).unwrap().replace("lambda = ", "lambda = 1");
         let e = scenario_from_toml("s.toml", &text).unwrap_err().to_string();
-        assert!(e.starts_with("s.toml: sliding_mode = (changed)"), "{e}");
+        assert!(e.starts_with("s.toml: sliding_mode = full-car: applies only"), "{e}");
     }
 }

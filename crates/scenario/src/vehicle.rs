@@ -13,7 +13,10 @@ use mrdamp_system_control::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{AnyDamperController, AnySystem, PlantKind, RunSummary, Scenario, Sinks, Suspension, SystemKind};
+use crate::{
+    AnyDamperController, AnySystem, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension,
+    SystemKind,
+};
 
 /// The vehicle of a half- or full-car scenario, listed in the scenario's JSON.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -86,6 +89,35 @@ pub(crate) fn only_for_vehicles(s: Suspension) -> Error {
     Error::invalid("suspension", s, "modal-skyhook applies only to the half-car and full-car plants")
 }
 
+/// The rules between a plant and its controllers: `modal-skyhook+…` only on a car, and a car
+/// keeps Table 6.2's sliding mode (its corners take the quarter-car presets scaled to each
+/// corner, `SlidingModeParams::corner`: other settings would be ignored, so they are refused).
+/// `sliding_mode_path` names the setting the sliding mode came from.
+///
+/// # Errors
+/// [`Error::InvalidParameter`] naming `suspension` or `sliding_mode_path`.
+pub(crate) fn check_plant_rules(
+    plant: PlantKind,
+    suspension: Suspension,
+    sliding_mode: &SlidingModeSettings,
+    sliding_mode_path: &str,
+) -> Result<(), Error> {
+    if !plant.is_car() {
+        return match suspension {
+            Suspension::ModalSkyhook(_) => Err(only_for_vehicles(suspension)),
+            _ => Ok(()),
+        };
+    }
+    if *sliding_mode != SlidingModeSettings::table_6_2() {
+        return Err(Error::invalid(
+            sliding_mode_path,
+            plant.name(),
+            "applies only to the quarter-car and seat plants; a car's sliding mode uses each corner's scaled preset",
+        ));
+    }
+    Ok(())
+}
+
 /// Each corner of `car` as its controllers see it: the body's static share, the spring, the
 /// wheel and the tyre.
 pub fn corner_properties<const N: usize, const D: usize>(car: &Car<N, D>) -> [CornerProperties; N] {
@@ -152,7 +184,10 @@ pub(crate) fn run_car(
 ) -> Result<RunSummary, Error> {
     let setup = scenario.vehicle.clone().unwrap_or_else(|| CarSetup::new(&scenario.road));
     setup.params.validate()?;
-    scenario.controllers.check_plant(scenario.plant).map_err(|e| crate::resolve::under("controllers", e))?;
+    scenario
+        .controllers
+        .check_plant(scenario.plant)
+        .map_err(|e| crate::setting_names::under("controllers", e))?;
     let delay = wheelbase_delay(setup.params.wheelbase(), setup.forward_speed(&scenario.road)?)?;
     let (left, right) = left_right_tracks(&scenario.road, scenario.sim.dt)?;
     match scenario.plant {

@@ -164,7 +164,8 @@ fn fill_defaults(tree: &mut Map<String, Value>) -> Result<(), Error> {
         "iso8608" => Some(Value::from(RoadSpec::DEFAULT_DURATION)),
         "csv" => match road.get("path").and_then(Value::as_str) {
             Some(path) => {
-                let profile = SampledProfile::from_csv(path).map_err(|e| crate::resolve::under("road", e))?;
+                let profile =
+                    SampledProfile::from_csv(path).map_err(|e| crate::setting_names::under("road", e))?;
                 profile.times().last().copied().map(Value::from)
             }
             None => None,

@@ -95,7 +95,7 @@ pub(super) fn road_and_duration(
             return Err(Error::invalid("road", "(none)", "is required (or a base scenario)"));
         }
     };
-    if let RoadSpec::BandLimited { .. } | RoadSpec::Csv { .. } = road {
+    if road.speed().is_none() {
         let kind = if matches!(road, RoadSpec::Csv { .. }) { "csv" } else { "band-limited" };
         speed_only_for(a.speed, plant, kind)?;
     }

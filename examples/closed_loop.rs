@@ -23,11 +23,11 @@ fn run(
 ) -> Result<Record, mrdamp_core::Error> {
     let mut closed_loop = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1())?,
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road,
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system,
-        controller,
+        controllers: [controller],
     };
     simulate(&mut closed_loop, cfg)
 }

@@ -6,6 +6,7 @@ mod damper;
 mod error;
 mod input;
 mod laws;
+mod one_corner;
 mod plant;
 mod road;
 mod sensors;
@@ -19,6 +20,7 @@ pub use input::{SHOWN_CHARS, read_failure, read_text, shown, strip_bom};
 /// What a damper controller commands for one sample; defined with the controllers that run
 /// on an ECU (`mrdamp-embedded-control`).
 pub use mrdamp_embedded_control::VoltageCommand;
+pub use one_corner::ONE_CORNER;
 pub use plant::{Excitation, Observation, Plant, PlantDynamics, PlantOutputs};
 pub use road::Road;
 pub use sensors::{IdealSensors, Sensors};

@@ -196,7 +196,7 @@ mod tests {
             let road = RandomRoad::new(RandomRoadConfig::thesis(seed, dur), dt).unwrap();
             let plant = QuarterCar::new(models.quarter_car).unwrap();
             let damper = LinearViscous { c: models.c_s };
-            let hardware = Hardware { plant, road, mr: damper, passive: damper };
+            let hardware = Hardware::one_damper(plant, road, damper, damper);
             let mut r = mrdamp_sim::Record::default();
             let sim = SimConfig { duration: dur, ..SimConfig::default() };
             ControllerSpec::new(Suspension::Passive, Target::Vehicle).run(hardware, &sim, &mut r).unwrap();

@@ -278,11 +278,11 @@ pub fn signals(cfg: &TrackingConfig) -> Result<TrackingSignals, Error> {
 fn vehicle<R: mrdamp_core::Road>(cfg: &TrackingConfig, road: R, sim: &SimConfig) -> Result<Record, Error> {
     let mut lp = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1())?,
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road,
-        sensors: mrdamp_core::IdealSensors,
+        sensors: [mrdamp_core::IdealSensors],
         system: SlidingMode::new(cfg.smc)?,
-        controller: ContinuousState::new(cfg.vehicle_cs)?,
+        controllers: [ContinuousState::new(cfg.vehicle_cs)?],
     };
     simulate(&mut lp, sim)
 }

@@ -97,7 +97,7 @@ pub fn thesis_quarter_car<R: mrdamp_core::Road, D: Damper>(
     sim: &SimConfig,
 ) -> Result<Record, Error> {
     let mut record = Record::default();
-    let hardware = Hardware { plant: quarter()?, road, mr, passive: LinearViscous::table_6_1() };
+    let hardware = Hardware::one_damper(quarter()?, road, mr, LinearViscous::table_6_1());
     spec.run(hardware, sim, &mut record)?;
     Ok(record)
 }

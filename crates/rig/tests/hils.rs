@@ -30,15 +30,18 @@ impl Road for RampedSine {
 fn run<D: mrdamp_core::Damper>(
     damper: D,
     v: f64,
-) -> (mrdamp_sim::Record, ClosedLoop<QuarterCar, D, RampedSine, NoController, ConstantVoltage>) {
+) -> (
+    mrdamp_sim::Record,
+    ClosedLoop<QuarterCar, D, RampedSine, NoController, ConstantVoltage, mrdamp_core::IdealSensors, 1>,
+) {
     let plant = QuarterCar::new(QuarterCarParams::table_6_1()).unwrap();
     let mut lp = ClosedLoop {
         plant,
-        damper,
+        dampers: [damper],
         road: RampedSine(0.02, 1.5),
-        sensors: mrdamp_core::IdealSensors,
+        sensors: [mrdamp_core::IdealSensors],
         system: NoController,
-        controller: ConstantVoltage(v),
+        controllers: [ConstantVoltage(v)],
     };
     let rec = simulate(&mut lp, &SimConfig { duration: 4.0, ..Default::default() }).unwrap();
     (rec, lp)
@@ -55,7 +58,7 @@ fn ideal_rig_in_the_loop_matches_the_model_in_the_loop() {
     let (direct, _) = run(ModifiedBoucWen::table_4_1(), 1.0);
     let rig = Rig::new(RigConfig::ideal()).unwrap();
     let (hils, lp) = run(rig.hils_damper().unwrap(), 1.0);
-    assert!(lp.damper.fault().is_none() && lp.damper.adjusted_commands() == 0);
+    assert!(lp.dampers[0].fault().is_none() && lp.dampers[0].adjusted_commands() == 0);
     for col in ["sws", "damper_force", "body_acceleration"] {
         let (a, b) = (direct.column(col).unwrap(), hils.column(col).unwrap());
         let e: Vec<f64> = a.iter().zip(b).map(|(a, b)| a - b).collect();
@@ -63,10 +66,10 @@ fn ideal_rig_in_the_loop_matches_the_model_in_the_loop() {
         assert!(rel < 0.05, "{col}: relative RMS difference {rel}");
     }
     // The rig ran one sample per controller sample (4 s = 4000 intervals).
-    assert_eq!(lp.damper.last_sample().unwrap().index, 4000);
+    assert_eq!(lp.dampers[0].last_sample().unwrap().index, 4000);
     // The held force reported at t_{k+1} is the load cell's reading at the end of interval k.
     let f = hils.column("damper_force").unwrap();
-    assert_eq!(f[4000], lp.damper.last_sample().unwrap().force);
+    assert_eq!(f[4000], lp.dampers[0].last_sample().unwrap().force);
     assert!(peak_to_peak(hils.column("sws").unwrap()) > 0.005);
 }
 
@@ -74,7 +77,7 @@ fn ideal_rig_in_the_loop_matches_the_model_in_the_loop() {
 fn noisy_rig_feeds_its_load_cell_reading_into_the_loop() {
     let rig = Rig::new(RigConfig::default()).unwrap();
     let (rec, lp) = run(rig.hils_damper().unwrap().logging(4001), 1.0);
-    let log = lp.damper.samples();
+    let log = lp.dampers[0].samples();
     assert_eq!(log.len(), 4001);
     // The simulation's force at t_{k+1} is the load cell's reading at the end of rig
     // interval k (row 0 is the static force before the rig starts).
@@ -95,6 +98,6 @@ fn noisy_rig_feeds_its_load_cell_reading_into_the_loop() {
 fn out_of_range_voltages_are_clamped_and_counted() {
     let rig = Rig::new(RigConfig::ideal()).unwrap();
     let (_, lp) = run(rig.hils_damper().unwrap(), 7.0);
-    assert_eq!(lp.damper.adjusted_commands(), 4000);
-    assert_eq!(lp.damper.last_sample().unwrap().voltage, 5.0);
+    assert_eq!(lp.dampers[0].adjusted_commands(), 4000);
+    assert_eq!(lp.dampers[0].last_sample().unwrap().voltage, 5.0);
 }

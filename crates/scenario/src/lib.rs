@@ -9,6 +9,7 @@ mod faulted;
 mod grid;
 mod in_order;
 mod network;
+mod plant_system;
 mod resolve;
 mod scenario_file;
 mod seat;
@@ -37,13 +38,14 @@ pub use comfort::RunComfort;
 pub use controller_settings::{
     ControllerSettings, PassiveDamping, apply_controller_params, load_controller_params,
 };
-pub use controller_stage::{ControllerSpec, ControllerStage, Hardware, Target};
+pub use controller_stage::{CarPresets, ControllerSpec, ControllerStage, Corners, Hardware, Target};
 pub use dispatch::{AnyDamperController, AnySystem};
 pub use faulted::{FAULT_SEED, FaultStage, Supervised};
 pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGrid, expand};
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
+pub use plant_system::PlantSystem;
 pub use resolve::{
     SIMULATE_FLAGS, SimulateArgs, SmcArgs, check_iso8608_drive, resolve, resolve_onto, resolve_road,
 };
@@ -52,7 +54,7 @@ pub use seat::body_motion;
 pub use shipped::ShippedNetwork;
 use summary::{Forward, Summarise};
 pub use suspension::{DamperKind, Suspension, SystemKind};
-pub use vehicle::{CarSetup, corner_properties, corner_system, left_right_tracks, modal_skyhook, per_corner};
+pub use vehicle::{CarSetup, corner_properties, corner_system, left_right_tracks, modal_skyhook};
 
 /// Which plant to simulate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -310,14 +312,6 @@ pub(crate) fn run_into(scenario: &Scenario, mut sinks: Sinks<'_>) -> Result<RunS
         .map_or(ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()), |d| d.model());
     let mr = model.damper()?;
     if scenario.plant.is_car() {
-        if !scenario.faults.is_empty() {
-            return Err(Error::invalid(
-                "fault",
-                faulted::faults_text(&scenario.faults),
-                "apply to the quarter car and the seat only (not yet per corner of a car: \
-                 the half- and full-car engine has no sensor stage)",
-            ));
-        }
         return vehicle::run_car(scenario, mr, sinks);
     }
     let sim = &scenario.sim;
@@ -343,7 +337,7 @@ pub(crate) fn run_into(scenario: &Scenario, mut sinks: Sinks<'_>) -> Result<RunS
         _ => {
             let comfort = &["body_acceleration", "seat_acceleration"];
             let mut sum = sinks.summarise(reported(quarter.output_names()), comfort);
-            let hardware = Hardware { plant: quarter, road, mr, passive: gains.passive_damper(false) };
+            let hardware = Hardware::one_damper(quarter, road, mr, gains.passive_damper(false));
             let report = ControllerSpec::of(scenario, Target::Vehicle).run(hardware, sim, &mut sum)?;
             Ok(summary_of(scenario, sum, None, report))
         }

@@ -124,7 +124,7 @@ fn quarter_car_below(
         faults: Vec::new(),
         ..ControllerSpec::of(scenario, Target::Vehicle)
     };
-    let hardware = Hardware { plant: quarter, road, mr, passive: scenario.controllers.passive_damper(false) };
+    let hardware = Hardware::one_damper(quarter, road, mr, scenario.controllers.passive_damper(false));
     let run = spec.run(hardware, &scenario.sim, &mut below);
     let body = run.map(|_| below.comfort("body_acceleration"));
     drop(below);
@@ -160,7 +160,7 @@ pub(crate) fn run_seat(
             let mut sum =
                 Summarise::new(reported(seat.output_names()), &["seat_acceleration"], forward, rows);
             let passive = scenario.controllers.passive_damper(true);
-            let hardware = Hardware { plant: seat, road: &base, mr, passive };
+            let hardware = Hardware::one_damper(seat, &base, mr, passive);
             let report = ControllerSpec::of(scenario, Target::Seat).run(hardware, sim, &mut sum)?;
             Ok::<_, Error>((sum, report))
         });
@@ -230,7 +230,7 @@ mod tests {
         let seat = Seat::new(SeatParams::section_7_2()).unwrap();
         let passive = s.controllers.passive_damper(true);
         let mr = mrdamp_bouc_wen::ModifiedBoucWen::table_4_1();
-        let hardware = Hardware { plant: seat, road: base, mr, passive };
+        let hardware = Hardware::one_damper(seat, base, mr, passive);
         ControllerSpec::of(&s, Target::Seat).run(hardware, &s.sim, &mut whole).unwrap();
         for name in ["seat_acceleration", "seat_travel", "voltage"] {
             let (a, b) = (r.record.column(name).unwrap(), whole.column(name).unwrap());

@@ -1,21 +1,22 @@
 //! Half- and full-car scenarios ([`PlantKind::HalfCar`], [`PlantKind::FullCar`]): the
 //! vehicle in the scenario ([`CarSetup`]), the road under each wheel, the per-corner and
-//! modal controllers, and the run through `mrdamp_sim::simulate_vehicle`.
+//! modal controllers' presets, and the run through the one controller stage
+//! ([`crate::ControllerSpec::run`]).
 
 use mrdamp_bouc_wen::{LinearViscous, ParametricDamper};
-use mrdamp_core::{ConstantVoltage, Error, NoController, VehicleDynamics, VehicleOutputs, WheelRoad};
+use mrdamp_core::{Error, VehicleDynamics, VehicleOutputs, WheelRoad};
 use mrdamp_plants::{Car, FullCar, HalfCar, VehicleParams};
 use mrdamp_road::{AnyRoad, Iso8608Road, RoadSpec, Side, SingleTrack, TwoTracks, wheelbase_delay};
-use mrdamp_sim::{VehicleLoop, simulate_vehicle_into};
+use mrdamp_sim::{CORNER_COLUMNS, corner_column};
 use mrdamp_system_control::{
     CornerProperties, Groundhook, GroundhookParams, Hybrid, HybridParams, ModalSkyhook, ModalSkyhookParams,
-    PerCorner, Skyhook, SkyhookParams, SlidingMode, SlidingModeParams,
+    Skyhook, SkyhookParams, SlidingMode, SlidingModeParams,
 };
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    AnyDamperController, AnySystem, PlantKind, RunSummary, Scenario, Sinks, SlidingModeSettings, Suspension,
-    SystemKind,
+    AnySystem, CarPresets, ControllerSpec, Corners, Hardware, PlantKind, RunSummary, Scenario, Sinks,
+    SlidingModeSettings, Suspension, SystemKind, Target,
 };
 
 /// The vehicle of a half- or full-car scenario, listed in the scenario's JSON.
@@ -146,22 +147,6 @@ pub fn corner_system(kind: SystemKind, corner: &CornerProperties) -> Result<AnyS
     })
 }
 
-/// The preset system controller of `kind` at every corner of `car`, each scaled to its
-/// corner ([`corner_system`]).
-///
-/// # Errors
-/// Those of [`corner_system`].
-pub fn per_corner<const N: usize, const D: usize>(
-    kind: SystemKind,
-    car: &Car<N, D>,
-) -> Result<PerCorner<AnySystem, N>, Error> {
-    let systems: Vec<AnySystem> =
-        corner_properties(car).iter().map(|c| corner_system(kind, c)).collect::<Result<_, _>>()?;
-    let systems: [AnySystem; N] =
-        systems.try_into().map_err(|_| Error::invalid("corners", N, "one controller per corner"))?;
-    Ok(PerCorner::new(systems))
-}
-
 /// The modal skyhook of `car` with the preset gains (`ModalSkyhookParams::preset`).
 ///
 /// # Errors
@@ -209,47 +194,30 @@ fn run_on<const N: usize, const D: usize, R: WheelRoad<N>>(
     mr: ParametricDamper,
     mut sinks: Sinks<'_>,
 ) -> Result<RunSummary, Error> {
-    let sim = &scenario.sim;
     let mut names: Vec<String> = car.output_names().iter().map(|s| (*s).to_string()).collect();
     if scenario.suspension.uses_mr_damper() {
-        for prefix in ["voltage", "desired_force"] {
-            names.extend(car.corner_names().iter().map(|c| format!("{prefix}_{c}")));
+        for column in CORNER_COLUMNS {
+            names.extend(car.corner_names().iter().map(|c| corner_column(column, c)));
         }
+    }
+    if !scenario.faults.is_empty() {
+        names.push("fail_safe".into());
     }
     let mut sum = sinks.summarise(names, &["body_acceleration", "seat_acceleration"]);
-    let constant = || std::array::from_fn(|_| ConstantVoltage(0.0));
-    let none = || PerCorner::new([NoController; N]);
-    let every_corner = |damper| -> Result<[AnyDamperController; N], Error> {
-        let controller = AnyDamperController::new(damper, &scenario.controllers, scenario.network.as_ref())?;
-        Ok(std::array::from_fn(|_| controller.clone()))
-    };
-    let dampers = [mr; N];
-    match scenario.suspension {
-        Suspension::Passive => {
-            let dampers = car.passive_damping().map(|c| LinearViscous { c });
-            let mut lp = VehicleLoop { plant: car, dampers, road, system: none(), controllers: constant() };
-            simulate_vehicle_into(&mut lp, sim, &mut sum)?;
-        }
-        Suspension::MrPassive => {
-            let mut lp = VehicleLoop { plant: car, dampers, road, system: none(), controllers: constant() };
-            simulate_vehicle_into(&mut lp, sim, &mut sum)?;
-        }
-        Suspension::Controlled(kind, damper) => {
-            let (system, controllers) = (per_corner(kind, &car)?, every_corner(damper)?);
-            simulate_vehicle_into(
-                &mut VehicleLoop { plant: car, dampers, road, system, controllers },
-                sim,
-                &mut sum,
-            )?;
-        }
-        Suspension::ModalSkyhook(damper) => {
-            let (system, controllers) = (modal_skyhook(&car)?, every_corner(damper)?);
-            simulate_vehicle_into(
-                &mut VehicleLoop { plant: car, dampers, road, system, controllers },
-                sim,
-                &mut sum,
-            )?;
-        }
+    let corners = Corners { names: *car.corner_names(), car: Some(CarPresets::of(&car)?) };
+    let passive = car.passive_damping().map(|c| LinearViscous { c });
+    let hardware = Hardware { plant: car, road, mr: [mr; N], passive, corners };
+    let report = ControllerSpec::of(scenario, Target::Vehicle).run(hardware, &scenario.sim, &mut sum)?;
+    Ok(crate::summary_of(scenario, sum, None, report))
+}
+
+impl<const N: usize> CarPresets<N> {
+    /// The presets of `car`: each corner's properties ([`corner_properties`]) and its modal
+    /// skyhook ([`modal_skyhook`]).
+    ///
+    /// # Errors
+    /// Those of [`modal_skyhook`].
+    pub fn of<const D: usize>(car: &Car<N, D>) -> Result<Self, Error> {
+        Ok(Self { properties: corner_properties(car), modal: modal_skyhook(car)? })
     }
-    Ok(crate::summary_of(scenario, sum, None, None))
 }

@@ -57,8 +57,9 @@ fn fault_free_runs_of_every_suspension_on_bump_and_random_road_raise_no_alarm() 
             scenario.faults = vec!["all:nan@1000".parse().unwrap()];
             let result = run(&scenario).unwrap_or_else(|e| panic!("{suspension} on {road_name}: {e}"));
             let report = result.faults.as_ref().expect("a fault report");
-            for (sensor, time, check) in &report.unattributed {
-                alarms.push(format!("{suspension} on {road_name}: {} {check:?} at {time} s", sensor.name()));
+            for a in &report.unattributed {
+                let (sensor, check, time) = (a.sensor.name(), a.check, a.time);
+                alarms.push(format!("{suspension} on {road_name}: {sensor} {check:?} at {time} s"));
             }
             for (i, peak) in peaks(&result.record).into_iter().enumerate() {
                 if peak > worst[i].0 {

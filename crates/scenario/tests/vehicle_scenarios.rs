@@ -7,7 +7,9 @@ use std::path::PathBuf;
 
 use mrdamp_plants::{FullCar, SeatMount, VehicleParams};
 use mrdamp_road::RoadSpec;
-use mrdamp_scenario::{CarSetup, PlantKind, Scenario, Suspension, SystemKind, per_corner, run};
+use mrdamp_scenario::{
+    CarSetup, PlantKind, Scenario, Suspension, SystemKind, corner_properties, corner_system, run,
+};
 use mrdamp_sim::SimConfig;
 
 fn network() -> PathBuf {
@@ -44,11 +46,12 @@ fn every_suspension_name_runs_on_both_cars() {
 #[test]
 fn per_corner_presets_scale_with_each_corner() {
     let car = FullCar::new(&VehicleParams::SEDAN).unwrap();
-    let sky = per_corner(SystemKind::Skyhook, &car).unwrap();
+    let sky: Vec<_> =
+        corner_properties(&car).iter().map(|c| corner_system(SystemKind::Skyhook, c).unwrap()).collect();
     let masses = car.corner_mass();
     // The front corners carry more of the body (b > a) and have the stiffer springs.
     assert!(masses[0] > masses[2]);
-    let gains: Vec<String> = sky.controllers().iter().map(|c| format!("{c:?}")).collect();
+    let gains: Vec<String> = sky.iter().map(|c| format!("{c:?}")).collect();
     assert_eq!(gains[0], gains[1]);
     assert_ne!(gains[0], gains[2]);
     let sum: f64 = masses.iter().sum();

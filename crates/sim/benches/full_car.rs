@@ -5,11 +5,11 @@
 //! second. Run with `cargo bench -p mrdamp-sim --bench full_car`.
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mrdamp_bouc_wen::ModifiedBoucWen;
-use mrdamp_core::DamperController;
+use mrdamp_core::{DamperController, IdealSensors};
 use mrdamp_damper_control::{ContinuousState, ContinuousStateParams, InverseRnnParams, NarxInverse};
 use mrdamp_plants::{FullCar, VehicleParams};
 use mrdamp_road::{RandomRoad, RandomRoadConfig, TwoTracks};
-use mrdamp_sim::{SimConfig, VehicleLoop, simulate_vehicle};
+use mrdamp_sim::{ClosedLoop, SimConfig, simulate};
 use mrdamp_system_control::{PerCorner, Skyhook, SkyhookParams};
 
 fn run<C: DamperController + Clone>(
@@ -32,14 +32,15 @@ fn run<C: DamperController + Clone>(
     g.throughput(Throughput::Elements(cfg.samples() as u64));
     g.bench_function(name, |b| {
         b.iter(|| {
-            let mut lp = VehicleLoop {
+            let mut lp = ClosedLoop {
                 plant: car,
                 dampers: [ModifiedBoucWen::table_4_1(); 4],
                 road: road.clone(),
+                sensors: [IdealSensors; 4],
                 system: PerCorner::new(sky),
                 controllers: std::array::from_fn(|_| controller.clone()),
             };
-            simulate_vehicle(&mut lp, cfg).map(|r| r.len())
+            simulate(&mut lp, cfg).map(|r| r.len())
         })
     });
     g.finish();

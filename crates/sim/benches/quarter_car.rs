@@ -17,11 +17,11 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let mut lp = ClosedLoop {
                 plant,
-                damper: ModifiedBoucWen::table_4_1(),
+                dampers: [ModifiedBoucWen::table_4_1()],
                 road,
-                sensors: IdealSensors,
+                sensors: [IdealSensors],
                 system: NoController,
-                controller: ConstantVoltage(0.0),
+                controllers: [ConstantVoltage(0.0)],
             };
             simulate(&mut lp, &cfg).map(|r| r.len())
         })

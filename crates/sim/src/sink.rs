@@ -6,9 +6,8 @@ use std::io::Write;
 
 use mrdamp_core::Error;
 
-/// A receiver of a run's samples, one row per sample, pushed by [`crate::simulate_into`] and
-/// [`crate::simulate_vehicle_into`] as the run goes: [`Record`](crate::Record) keeps them
-/// all, a [`CsvRows`] writes them out, an online summary keeps only running sums.
+/// A receiver of a run's samples, one row per sample, pushed by [`crate::simulate_into`] as
+/// the run goes: [`Record`](crate::Record) keeps them all, a [`CsvRows`] writes them out, an online summary keeps only running sums.
 pub trait Sink {
     /// Called once before the first sample: the sample interval `dt` (s), the column names
     /// (`t` first, in row order) and the number of samples the run will push (a hint).

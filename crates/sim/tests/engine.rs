@@ -42,16 +42,16 @@ fn plant() -> QuarterCar {
 fn one_command_per_sample_and_recorded_as_held() {
     let mut lp = ClosedLoop {
         plant: plant(),
-        damper: LinearViscous::table_6_1(),
+        dampers: [LinearViscous::table_6_1()],
         road: Step(0.0),
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: NoController,
-        controller: Counter(0),
+        controllers: [Counter(0)],
     };
     let cfg = SimConfig { duration: 0.1, ..SimConfig::default() };
     let r = simulate(&mut lp, &cfg).unwrap();
     assert_eq!(r.len(), 101);
-    assert_eq!(lp.controller.0, 101);
+    assert_eq!(lp.controllers[0].0, 101);
     let v = r.column("voltage").unwrap();
     assert!((v[0] - 1e-3).abs() < 1e-15 && (v[100] - 0.101).abs() < 1e-12);
     // At rest on a level road nothing moves.
@@ -63,11 +63,11 @@ fn divergence_names_time_and_state() {
     // A negative damper coefficient pumps energy in: the run must stop with a named state.
     let mut lp = ClosedLoop {
         plant: plant(),
-        damper: LinearViscous { c: -20_000.0 },
+        dampers: [LinearViscous { c: -20_000.0 }],
         road: Step(0.01),
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: NoController,
-        controller: ConstantVoltage(0.0),
+        controllers: [ConstantVoltage(0.0)],
     };
     let cfg = SimConfig { duration: 20.0, ..SimConfig::default() };
     match simulate(&mut lp, &cfg) {
@@ -101,11 +101,11 @@ proptest! {
         let p = QuarterCarParams { m_b, m_w, k_s, k_t };
         let mut lp = ClosedLoop {
             plant: QuarterCar::new(p).unwrap(),
-            damper: LinearViscous::new(c).unwrap(),
+            dampers: [LinearViscous::new(c).unwrap()],
             road: Step(r0),
-            sensors: IdealSensors,
+            sensors: [IdealSensors],
             system: NoController,
-            controller: ConstantVoltage(0.0),
+            controllers: [ConstantVoltage(0.0)],
         };
         let r = simulate(&mut lp, &SimConfig { duration: 2.0, ..SimConfig::default() }).unwrap();
         let cols = ["x_b", "xdot_b", "x_w", "xdot_w"].map(|n| r.column(n).unwrap().to_vec());

@@ -55,14 +55,14 @@ impl Sensors for ForceBias {
 
 fn run<N: Sensors>(
     sensors: N,
-) -> (Record, ClosedLoop<QuarterCar, LinearViscous, Step, NoController, Witness, N>) {
+) -> (Record, ClosedLoop<QuarterCar, LinearViscous, Step, NoController, Witness, N, 1>) {
     let mut lp = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1()).unwrap(),
-        damper: LinearViscous::table_6_1(),
+        dampers: [LinearViscous::table_6_1()],
         road: Step,
-        sensors,
+        sensors: [sensors],
         system: NoController,
-        controller: Witness::default(),
+        controllers: [Witness::default()],
     };
     let r = simulate(&mut lp, &SimConfig { duration: 0.2, ..SimConfig::default() }).unwrap();
     (r, lp)
@@ -73,15 +73,15 @@ fn the_damper_controller_sees_the_sensed_force_and_the_record_keeps_the_true_one
     let (ideal, ideal_loop) = run(IdealSensors);
     let (biased, biased_loop) = run(ForceBias { bias: 10.0, samples: 0 });
     // Sampled once per sample, in time order, t = 0 included.
-    assert_eq!(biased_loop.sensors.samples, biased.len());
-    assert_eq!(biased_loop.controller.times, ideal.column("t").unwrap());
+    assert_eq!(biased_loop.sensors[0].samples, biased.len());
+    assert_eq!(biased_loop.controllers[0].times, ideal.column("t").unwrap());
     // The controller saw the true force plus the bias, exactly; the record holds the truth.
     let truth = biased.column("damper_force").unwrap();
     assert!(truth.iter().any(|f| f.abs() > 1.0), "the step must move the damper");
-    for (seen, true_force) in biased_loop.controller.forces.iter().zip(truth) {
+    for (seen, true_force) in biased_loop.controllers[0].forces.iter().zip(truth) {
         assert_eq!(*seen, true_force + 10.0);
     }
-    assert_eq!(ideal_loop.controller.forces, ideal.column("damper_force").unwrap());
+    assert_eq!(ideal_loop.controllers[0].forces, ideal.column("damper_force").unwrap());
     // With 0 V commanded either way the plant runs the same: the bias reached only the input.
     assert_eq!(biased, ideal);
 }

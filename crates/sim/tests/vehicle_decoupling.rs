@@ -7,7 +7,7 @@ use mrdamp_bouc_wen::{LinearViscous, ModifiedBoucWen};
 use mrdamp_core::{ConstantVoltage, Damper, IdealSensors, NoController, Road};
 use mrdamp_plants::{HalfCar, HalfCarParams, QuarterCar, QuarterCarParams, VehicleParams};
 use mrdamp_road::{Bump, Delayed, SingleTrack};
-use mrdamp_sim::{ClosedLoop, Record, SimConfig, VehicleLoop, simulate, simulate_vehicle};
+use mrdamp_sim::{ClosedLoop, Record, SimConfig, simulate};
 use mrdamp_system_control::PerCorner;
 
 fn quarter<D: Damper, R: Road>(
@@ -21,11 +21,11 @@ fn quarter<D: Damper, R: Road>(
         QuarterCar::new(QuarterCarParams { m_b, m_w: axle.m_w, k_s: axle.k_s, k_t: axle.k_t }).unwrap();
     let mut lp = ClosedLoop {
         plant,
-        damper,
+        dampers: [damper],
         road,
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: NoController,
-        controller: ConstantVoltage(0.0),
+        controllers: [ConstantVoltage(0.0)],
     };
     simulate(&mut lp, cfg).unwrap()
 }
@@ -44,14 +44,15 @@ fn check<D: Damper + Copy>(damper: impl Fn(usize) -> D, tolerance: f64) -> f64 {
     let bump = Bump::thesis(2.0 * 0.856).unwrap();
     let delay = (p.a + p.b) / bump.params().speed;
     let cfg = SimConfig { duration: 4.0, ..SimConfig::default() };
-    let mut lp = VehicleLoop {
+    let mut lp = ClosedLoop {
         plant: car,
         dampers: [damper(0), damper(1)],
         road: SingleTrack::new(bump, delay).unwrap(),
+        sensors: [IdealSensors; 2],
         system: PerCorner::new([NoController; 2]),
         controllers: [ConstantVoltage(0.0); 2],
     };
-    let half = simulate_vehicle(&mut lp, &cfg).unwrap();
+    let half = simulate(&mut lp, &cfg).unwrap();
     let (l, m) = (p.a + p.b, p.m);
     let front = quarter(m * p.b / l, p.front, damper(0), bump, &cfg);
     let rear = quarter(m * p.a / l, p.rear, damper(1), Delayed::new(bump, delay).unwrap(), &cfg);

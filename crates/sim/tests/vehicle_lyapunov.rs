@@ -8,11 +8,11 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use mrdamp_bouc_wen::LinearViscous;
 use mrdamp_core::{
-    ConstantVoltage, Excitation, NoController, Road, VehicleDynamics, VehicleOutputs, WheelRoad,
+    ConstantVoltage, Excitation, IdealSensors, NoController, Road, VehicleDynamics, VehicleOutputs, WheelRoad,
 };
 use mrdamp_plants::{FullCar, VehicleParams};
 use mrdamp_road::{RandomRoad, RandomRoadConfig};
-use mrdamp_sim::{SimConfig, VehicleLoop, simulate_vehicle};
+use mrdamp_sim::{ClosedLoop, SimConfig, simulate};
 use mrdamp_system_control::PerCorner;
 
 /// Four independent tracks, one per wheel (no wheelbase delay, so the road is four states).
@@ -119,14 +119,15 @@ fn stationary_rms_matches_the_lyapunov_equation() {
         let roads = std::array::from_fn(|i| {
             RandomRoad::new(RandomRoadConfig::thesis(100 + 4 * run + i as u64, cfg.duration), cfg.dt).unwrap()
         });
-        let mut lp = VehicleLoop {
+        let mut lp = ClosedLoop {
             plant: car,
             dampers: c.map(|ci| LinearViscous::new(ci).unwrap()),
             road: FourRoads(roads),
+            sensors: [IdealSensors; 4],
             system: PerCorner::new([NoController; 4]),
             controllers: [ConstantVoltage(0.0); 4],
         };
-        let rec = simulate_vehicle(&mut lp, &cfg).unwrap();
+        let rec = simulate(&mut lp, &cfg).unwrap();
         for (sum, name) in sums.iter_mut().zip(SIGNALS) {
             *sum += rec.column(name).unwrap()[skip..].iter().map(|v| v * v).sum::<f64>();
         }

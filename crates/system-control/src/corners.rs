@@ -20,12 +20,18 @@ impl<S, const N: usize> PerCorner<S, N> {
     pub fn controllers(&self) -> &[S; N] {
         &self.controllers
     }
+    /// The controllers, taken out.
+    pub fn into_controllers(self) -> [S; N] {
+        self.controllers
+    }
 }
 
 impl<S: SystemController, const N: usize> VehicleController<N> for PerCorner<S, N> {
     type State = [S::State; N];
+    /// The one controller's state names on a plant with one corner; none (numbered by the
+    /// engine) on several.
     fn state_names(&self) -> &'static [&'static str] {
-        &[]
+        if N == 1 { self.controllers[0].state_names() } else { &[] }
     }
     fn initial_state(&self, obs: &VehicleObservation<N>) -> Self::State {
         std::array::from_fn(|i| self.controllers[i].initial_state(&obs.corners[i]))

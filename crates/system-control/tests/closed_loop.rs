@@ -23,11 +23,11 @@ fn run_smc_cs() -> Record {
 fn run_smc_cs_through<N: Sensors>(sensors: N) -> Record {
     let mut lp = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1()).unwrap(),
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road: Bump::thesis(BumpParams::THESIS_SPEED).unwrap(),
-        sensors,
+        sensors: [sensors],
         system: SlidingMode::new(SlidingModeParams::table_6_2()).unwrap(),
-        controller: ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap(),
+        controllers: [ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap()],
     };
     simulate(&mut lp, &cfg()).unwrap()
 }
@@ -35,11 +35,11 @@ fn run_smc_cs_through<N: Sensors>(sensors: N) -> Record {
 fn run_mr_passive() -> Record {
     let mut lp = ClosedLoop {
         plant: QuarterCar::new(QuarterCarParams::table_6_1()).unwrap(),
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road: Bump::thesis(BumpParams::THESIS_SPEED).unwrap(),
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: mrdamp_core::NoController,
-        controller: ConstantVoltage(0.0),
+        controllers: [ConstantVoltage(0.0)],
     };
     simulate(&mut lp, &cfg()).unwrap()
 }
@@ -100,20 +100,20 @@ fn seat_smc_cs_runs_stably_on_the_passive_body_motion() {
     let seat = || Seat::new(SeatParams::section_7_2()).unwrap();
     let mut con = ClosedLoop {
         plant: seat(),
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road: &base,
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: SlidingMode::new(SlidingModeParams::seat_chosen()).unwrap(),
-        controller: ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap(),
+        controllers: [ContinuousState::new(ContinuousStateParams::section_6_3_2()).unwrap()],
     };
     let c = simulate(&mut con, &cfg()).unwrap();
     let mut pas = ClosedLoop {
         plant: seat(),
-        damper: ModifiedBoucWen::table_4_1(),
+        dampers: [ModifiedBoucWen::table_4_1()],
         road: &base,
-        sensors: IdealSensors,
+        sensors: [IdealSensors],
         system: mrdamp_core::NoController,
-        controller: ConstantVoltage(0.0),
+        controllers: [ConstantVoltage(0.0)],
     };
     let p = simulate(&mut pas, &cfg()).unwrap();
     let (st_c, st_p) = (peak_to_peak(col(&c, "seat_travel")), peak_to_peak(col(&p, "seat_travel")));

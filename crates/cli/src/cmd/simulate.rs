@@ -205,8 +205,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             outln!("{t}");
             for f in result.faults.iter().flat_map(|r| &r.faults) {
                 let at = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t} s"));
+                let corner = f.corner.map_or(String::new(), |c| format!(" at corner {c}"));
                 outln!(
-                    "fault {}: detected {}, passive from {}",
+                    "fault {}: detected {}{corner}, passive from {}",
                     f.fault,
                     at(f.detected_at),
                     at(f.fallback_at)

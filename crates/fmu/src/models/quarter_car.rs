@@ -40,14 +40,14 @@ impl Road for InputRoad {
 }
 
 type Loop =
-    ClosedLoop<QuarterCar, ModifiedBoucWen, InputRoad, SystemGuard<AnySystem>, Commander, FaultySensors>;
+    ClosedLoop<QuarterCar, ModifiedBoucWen, InputRoad, SystemGuard<AnySystem>, Commander, FaultySensors, 1>;
 
 /// The closed loop of the FMU, between samples.
 #[derive(Debug)]
 pub struct QuarterCarFmu {
     lp: Loop,
-    run: RunningLoop<QuarterCar, ModifiedBoucWen, SystemGuard<AnySystem>>,
-    sample: LoopSample,
+    run: RunningLoop<QuarterCar, ModifiedBoucWen, SystemGuard<AnySystem>, 1>,
+    sample: LoopSample<1>,
     k: u64,
     cfg: SimConfig,
     first_output: usize,
@@ -60,14 +60,21 @@ fn plant() -> Result<QuarterCar, Error> {
 impl QuarterCarFmu {
     fn write_outputs(&self, io: &Io) {
         let mut out = [0.0; <QuarterCar as PlantOutputs>::OUTPUTS];
-        self.lp.plant.outputs(self.run.plant_state(), &self.sample.excitation, self.sample.force, &mut out);
+        let sample = &self.sample;
+        PlantOutputs::outputs(
+            &self.lp.plant,
+            self.run.plant_state(),
+            &sample.excitation[0],
+            sample.force[0],
+            &mut out,
+        );
         let states = self.run.plant_state();
         let values = out
             .into_iter()
             .chain([
-                self.sample.command.voltage,
-                self.sample.desired_force,
-                f64::from(u8::from(self.sample.command.fail_safe)),
+                sample.command[0].voltage,
+                sample.desired_force[0],
+                f64::from(u8::from(sample.fail_safe())),
             ])
             .chain((0..<QuarterCar as PlantDynamics>::State::LEN).map(|i| states.get(i)));
         for (i, v) in values.enumerate() {
@@ -168,11 +175,11 @@ impl FmuModel for QuarterCarFmu {
         let road = InputRoad { io: Rc::clone(io), vr: vr_of(&info, "xr") };
         let mut lp = ClosedLoop {
             plant: plant()?,
-            damper: ModifiedBoucWen::table_4_1(),
+            dampers: [ModifiedBoucWen::table_4_1()],
             road,
-            sensors,
+            sensors: [sensors],
             system,
-            controller,
+            controllers: [controller],
         };
         let mut run = lp.start(&cfg)?;
         let sample = lp.sample(&mut run, 0.0);

@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use mrdamp_core::{DamperController, Error, IdealSensors, Observation, VoltageCommand};
-use mrdamp_scenario::{AnyDamperController, AnySystem, ControllerStage, FaultStage, Supervised};
+use mrdamp_scenario::{AnyDamperController, AnySystem, ControllerStage, Corners, FaultStage, Supervised};
 use mrdamp_sim::SimConfig;
 use mrdamp_sim::fault::{Fault, FaultySensors, MonitorSettings, SystemGuard};
 
@@ -83,19 +83,23 @@ pub fn setup(io: &Io, info: &ModelInfo, resources: Option<&Path>) -> Result<Setu
         other => other,
     })?;
     let suspension = choice::suspension(io, vr_of(info, "system"), vr_of(info, "damper_controller"))?;
-    let (sensors, system, controller) = match choice::spec(suspension, faults, resources, dt)?.build(dt)? {
-        ControllerStage::Ideal { system, controller } => {
-            let ranges = MonitorSettings::default().ranges;
-            let ideal = FaultySensors::new(IdealSensors, &[], &ranges, dt, 0)?;
-            (ideal, SystemGuard(system), Commander::Plain(controller))
-        }
-        ControllerStage::Faulted(stage) => {
-            let FaultStage { sensors, system, controller } = *stage;
-            (sensors, system, Commander::Supervised(Box::new(controller)))
-        }
-        ControllerStage::Passive => {
-            return Err(Error::invalid("system", "passive", "a controlled suspension"));
-        }
-    };
+    let (sensors, system, controller) =
+        match choice::spec(suspension, faults, resources, dt)?.build(dt, &Corners::ONE)? {
+            ControllerStage::Ideal { system, controllers: [controller] } => {
+                let ranges = MonitorSettings::default().ranges;
+                let ideal = FaultySensors::new(IdealSensors, &[], "", &ranges, dt, 0)?;
+                (ideal, system.guarded(), Commander::Plain(controller))
+            }
+            ControllerStage::Faulted(stage) => {
+                let FaultStage { sensors: [sensors], system, controllers: [controller] } = *stage;
+                (sensors, system, Commander::Supervised(Box::new(controller)))
+            }
+            ControllerStage::Passive => {
+                return Err(Error::invalid("system", "passive", "a controlled suspension"));
+            }
+        };
+    let system = system
+        .into_corner()
+        .ok_or_else(|| Error::invalid("system", "modal-skyhook", "a system controller of one damper"))?;
     Ok(Setup { cfg, sensors, system, controller })
 }

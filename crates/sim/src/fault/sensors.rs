@@ -29,7 +29,7 @@ struct Stage {
 }
 
 impl Stage {
-    fn new(fault: Fault, ranges: &SensorRanges, dt: f64, seed: u64, position: usize) -> Self {
+    fn new(fault: Fault, ranges: &SensorRanges, dt: f64, seed: u64, stream_name: &str) -> Self {
         let mut value = [0.0; 8];
         for s in fault.target.sensors() {
             let full_scale = ranges.of(*s);
@@ -45,8 +45,7 @@ impl Stage {
             FaultKind::Delay(d) => (d / dt).round() as usize,
             _ => 0,
         };
-        let rng = matches!(fault.kind, FaultKind::Noise(_))
-            .then(|| stream(seed, &format!("sensor-fault-{position}:{fault}")));
+        let rng = matches!(fault.kind, FaultKind::Noise(_)).then(|| stream(seed, stream_name));
         Self {
             fault,
             value,
@@ -127,13 +126,16 @@ impl Stage {
     }
 }
 
-/// Sensors with faults: the readings of `inner` (the truth, for [`IdealSensors`]) with the
-/// sensor faults of a list applied in order, each in its window. Power-loss faults are not
-/// the sensors' (see [`super::PowerCut`]) and are skipped here.
+/// One corner's sensors with faults: the readings of `inner` (the truth, for
+/// [`IdealSensors`]) with the sensor faults of a list that act at the corner applied in order,
+/// each in its window. Power-loss faults are not the sensors' (see [`super::PowerCut`]) and
+/// are skipped here.
 ///
-/// Deterministic: the noise of fault number `i` is the seeded stream
-/// `sensor-fault-{i}:{fault}` of `seed` ([`mrdamp_signal::stream`]); the memory (held values,
-/// the delay line, allocated once here) advances only in [`Sensors::sample`].
+/// Deterministic: the noise of fault number `i` of the list is the seeded stream
+/// `sensor-fault-{i}:{fault}` of `seed` ([`mrdamp_signal::stream`]) at the one corner of a
+/// one-damper plant, `sensor-fault-{i}-{corner}:{fault}` at a vehicle's corner (each corner
+/// draws its own noise); the memory (held values, the delay line, allocated once here)
+/// advances only in [`Sensors::sample`].
 #[derive(Clone, Debug)]
 pub struct FaultySensors<N = IdealSensors> {
     inner: N,
@@ -141,18 +143,30 @@ pub struct FaultySensors<N = IdealSensors> {
 }
 
 impl<N: Sensors> FaultySensors<N> {
-    /// `inner` with the sensor faults of `faults`; `N%` values are resolved against
+    /// `inner` at the corner named `corner` (`""` for a one-damper plant) with the sensor
+    /// faults of `faults` that act there ([`Fault::at`]); `N%` values are resolved against
     /// `ranges`, delays rounded to whole samples of `dt` (s); `seed` seeds the noise.
     ///
     /// # Errors
     /// `dt` not finite and > 0.
-    pub fn new(inner: N, faults: &[Fault], ranges: &SensorRanges, dt: f64, seed: u64) -> Result<Self, Error> {
+    pub fn new(
+        inner: N,
+        faults: &[Fault],
+        corner: &str,
+        ranges: &SensorRanges,
+        dt: f64,
+        seed: u64,
+    ) -> Result<Self, Error> {
         mrdamp_core::ensure_positive("dt", dt, "s")?;
+        let stream_name = |i: usize, f: &Fault| match corner {
+            "" => format!("sensor-fault-{i}:{f}"),
+            c => format!("sensor-fault-{i}-{c}:{f}"),
+        };
         let stages = faults
             .iter()
             .enumerate()
-            .filter(|(_, f)| f.target != FaultTarget::Power)
-            .map(|(i, f)| Stage::new(*f, ranges, dt, seed, i))
+            .filter(|(_, f)| f.target != FaultTarget::Power && f.at(corner))
+            .map(|(i, f)| Stage::new(*f, ranges, dt, seed, &stream_name(i, f)))
             .collect();
         Ok(Self { inner, stages })
     }
@@ -191,7 +205,8 @@ mod tests {
 
     fn sensed(faults: &str, n: usize, sensor: Sensor) -> Vec<f64> {
         let faults: Vec<Fault> = faults.split(';').map(|f| f.parse().unwrap()).collect();
-        let mut s = FaultySensors::new(IdealSensors, &faults, &SensorRanges::quarter_car(), 1e-3, 1).unwrap();
+        let mut s =
+            FaultySensors::new(IdealSensors, &faults, "", &SensorRanges::quarter_car(), 1e-3, 1).unwrap();
         (0..n).map(|k| sensor.read(&s.sample(&truth(k)))).collect()
     }
 
@@ -233,9 +248,25 @@ mod tests {
     }
 
     #[test]
+    fn a_corner_sees_its_own_faults_and_draws_its_own_noise() {
+        let faults: Vec<Fault> = ["sws_fl:stuck=3@0", "force:noise=5@0"].map(|f| f.parse().unwrap()).to_vec();
+        let at = |corner| {
+            let mut s =
+                FaultySensors::new(IdealSensors, &faults, corner, &SensorRanges::quarter_car(), 1e-3, 1)
+                    .unwrap();
+            (1..20).map(|k| s.sample(&truth(k))).collect::<Vec<_>>()
+        };
+        let (fl, fr) = (at("fl"), at("fr"));
+        assert!(fl.iter().all(|o| o.damper.x == 3.0));
+        assert!(fr.iter().zip(1..).all(|(o, k)| o.damper.x == truth(k).damper.x));
+        assert!(fl.iter().zip(&fr).all(|(a, b)| a.damper_force != b.damper_force), "independent noise");
+    }
+
+    #[test]
     fn between_samples_reads_without_advancing() {
         let faults: Vec<Fault> = vec!["force:noise=5@0".parse().unwrap()];
-        let mut s = FaultySensors::new(IdealSensors, &faults, &SensorRanges::quarter_car(), 1e-3, 7).unwrap();
+        let mut s =
+            FaultySensors::new(IdealSensors, &faults, "", &SensorRanges::quarter_car(), 1e-3, 7).unwrap();
         let seen = s.sample(&truth(3));
         let between = s.between_samples(&truth(3));
         assert_eq!(seen.damper_force, between.damper_force);

@@ -1,5 +1,5 @@
-//! The fault grammar: `signal:kind[=value]@start[-end]`, parsed by [`Fault`]'s `FromStr` and
-//! written back by its `Display` (the canonical form, also its serde form).
+//! The fault grammar: `signal[_corner]:kind[=value]@start[-end]`, parsed by [`Fault`]'s
+//! `FromStr` and written back by its `Display` (the canonical form, also its serde form).
 
 use std::fmt;
 use std::str::FromStr;
@@ -199,15 +199,25 @@ pub const KIND_SYNTAX: &str = "nan, dropout[=hold|zero], stuck[=VALUE], bias=VAL
 /// The longest delay a fault may impose (s).
 pub const MAX_DELAY: f64 = 1.0;
 
-/// One fault: a target, a kind and the window `[start, end)` in which it acts.
+/// The corner names a fault may address (`sws_fl`): the full car's `fl`, `fr`, `rl`, `rr`
+/// and the half car's `f`, `r` (the plants' own corner names).
+pub const CORNER_NAMES: [&str; 6] = ["fl", "fr", "rl", "rr", "f", "r"];
+
+/// One fault: a target (at one corner, or at every corner), a kind and the window
+/// `[start, end)` in which it acts.
 ///
-/// Grammar (`FromStr`): `TARGET:KIND[=VALUE]@START[-END]`, times in seconds, `END` absent for
-/// a fault that lasts to the end of the run; e.g. `sws:stuck@2.0`, `force:bias=150@1-3`,
-/// `all:noise=5%@0.5`, `upper-velocity:delay=0.02@1`, `power:loss@2-2.5`.
+/// Grammar (`FromStr`): `TARGET[_CORNER]:KIND[=VALUE]@START[-END]`, times in seconds, `END`
+/// absent for a fault that lasts to the end of the run; e.g. `sws:stuck@2.0`,
+/// `force:bias=150@1-3`, `all:noise=5%@0.5`, `upper-velocity:delay=0.02@1`,
+/// `power:loss@2-2.5`. On a vehicle with corners, `_CORNER` ([`CORNER_NAMES`]) puts the fault
+/// at one corner (`sws_fl:stuck@1.2`, `power_rr:loss@2`); without it the fault acts at every
+/// corner. A plant with one damper has one unnamed corner and takes no `_CORNER`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fault {
     /// What it acts on.
     pub target: FaultTarget,
+    /// The corner it acts at (one of [`CORNER_NAMES`]); `None`: every corner.
+    pub corner: Option<&'static str>,
     /// What it does.
     pub kind: FaultKind,
     /// When it begins (s), ≥ 0.
@@ -221,6 +231,12 @@ impl Fault {
     #[inline]
     pub fn active(&self, t: f64) -> bool {
         t >= self.start && self.end.is_none_or(|end| t < end)
+    }
+
+    /// True when it acts at the corner named `corner` (`""` for the one corner of a
+    /// one-damper plant): an unaddressed fault acts at every corner.
+    pub fn at(&self, corner: &str) -> bool {
+        self.corner.is_none_or(|c| c == corner)
     }
 }
 
@@ -327,10 +343,23 @@ impl FromStr for Fault {
     /// the valid choices.
     fn from_str(text: &str) -> Result<Self, Error> {
         let whole = text;
-        let syntax = "must be TARGET:KIND[=VALUE]@START[-END], e.g. sws:stuck@2.0";
+        let syntax =
+            "must be TARGET[_CORNER]:KIND[=VALUE]@START[-END], e.g. sws:stuck@2.0 or sws_fl:stuck@2.0";
         let (head, times) = text.split_once('@').ok_or_else(|| invalid(whole, syntax))?;
         let (target, kind_text) = head.split_once(':').ok_or_else(|| invalid(whole, syntax))?;
-        let target = match target.trim() {
+        let (target, corner) = match target.trim().rsplit_once('_') {
+            Some((target, corner)) => {
+                let corner = CORNER_NAMES.iter().find(|c| **c == corner).ok_or_else(|| {
+                    invalid(
+                        whole,
+                        format!("unknown corner `{corner}`: must be one of {}", CORNER_NAMES.join(", ")),
+                    )
+                })?;
+                (target, Some(*corner))
+            }
+            None => (target.trim(), None),
+        };
+        let target = match target {
             "all" => FaultTarget::All,
             "power" => FaultTarget::Power,
             name => FaultTarget::Sensor(
@@ -348,14 +377,18 @@ impl FromStr for Fault {
         };
         let kind = kind(name, value, target, whole)?;
         let (start, end) = window(times.trim(), whole)?;
-        Ok(Self { target, kind, start, end })
+        Ok(Self { target, corner, kind, start, end })
     }
 }
 
 impl fmt::Display for Fault {
     /// The canonical form, which parses back to the same fault.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:", self.target)?;
+        write!(f, "{}", self.target)?;
+        if let Some(corner) = self.corner {
+            write!(f, "_{corner}")?;
+        }
+        f.write_str(":")?;
         match self.kind {
             FaultKind::Nan => f.write_str("nan")?,
             FaultKind::Dropout(Dropout::Hold) => f.write_str("dropout=hold")?,
@@ -412,6 +445,10 @@ mod tests {
             "stroke-velocity:nan@0.25",
             "power:loss@2-2.5",
             "force:bias=-0.001@0.001-2",
+            "sws_fl:stuck@1.2",
+            "force_rr:bias=5%@0.5",
+            "power_f:loss@1",
+            "all_r:noise=1%@0",
         ] {
             let f: Fault = text.parse().unwrap();
             assert_eq!(f.to_string(), text, "{f:?}");
@@ -422,13 +459,18 @@ mod tests {
         assert_eq!((f.start, f.end), (2.0, None));
         let f: Fault = "force:bias=-1e-3@1e-3-2".parse().unwrap();
         assert_eq!((f.start, f.end), (1e-3, Some(2.0)));
+        let f: Fault = "sws_fl:stuck@1.2".parse().unwrap();
+        assert_eq!((f.target, f.corner), (FaultTarget::Sensor(Sensor::Sws), Some("fl")));
+        assert!(f.at("fl") && !f.at("fr"));
+        let every: Fault = "sws:stuck@1.2".parse().unwrap();
+        assert!(every.at("fl") && every.at("rr") && every.at(""));
     }
 
     #[test]
     fn bad_text_is_named_with_the_choices() {
         for (text, says) in [
-            ("sws", "TARGET:KIND"),
-            ("sws:stuck", "TARGET:KIND"),
+            ("sws", "TARGET[_CORNER]:KIND"),
+            ("sws:stuck", "TARGET[_CORNER]:KIND"),
             ("wheel:nan@1", "upper-displacement"),
             ("sws:melt@1", "dropout[=hold|zero]"),
             ("sws:bias@1", "bias=VALUE"),
@@ -441,6 +483,8 @@ mod tests {
             ("power:nan@1", "power:loss"),
             ("sws:loss@1", "only to `power`"),
             ("sws:dropout=maybe@1", "hold or dropout=zero"),
+            ("sws_xx:nan@1", "unknown corner `xx`"),
+            ("wheel_fl:nan@1", "unknown target `wheel`"),
         ] {
             let e = text.parse::<Fault>().unwrap_err().to_string();
             assert!(e.starts_with(&format!("fault = {text}")), "{e}");

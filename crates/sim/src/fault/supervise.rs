@@ -140,11 +140,12 @@ pub struct PowerCut<C> {
 }
 
 impl<C: DamperController> PowerCut<C> {
-    /// `inner` with the `power:loss` faults of `faults` (the others are ignored).
-    pub fn new(inner: C, faults: &[Fault]) -> Self {
+    /// `inner` at the corner named `corner` (`""` for a one-damper plant) with the
+    /// `power:loss` faults of `faults` that act there (the others are ignored).
+    pub fn new(inner: C, faults: &[Fault], corner: &str) -> Self {
         let windows: Vec<Fault> = faults
             .iter()
-            .filter(|f| f.target == FaultTarget::Power && f.kind == FaultKind::Loss)
+            .filter(|f| f.target == FaultTarget::Power && f.kind == FaultKind::Loss && f.at(corner))
             .copied()
             .collect();
         let lost_at = vec![None; windows.len()];
@@ -234,7 +235,7 @@ mod tests {
     #[test]
     fn power_cut_forces_zero_in_its_window() {
         let faults: Vec<Fault> = vec!["power:loss@0.01-0.02".parse().unwrap()];
-        let mut c = PowerCut::new(ConstantVoltage(1.0), &faults);
+        let mut c = PowerCut::new(ConstantVoltage(1.0), &faults, "");
         let volts: Vec<f64> = (0..30).map(|k| c.command(0.0, &obs(k)).voltage).collect();
         assert!(volts[..10].iter().chain(&volts[20..]).all(|v| *v == 1.0));
         assert!(volts[10..20].iter().all(|v| *v == 0.0));

@@ -1,8 +1,9 @@
 //! The fault study: every controlled quarter-car suspension × every fault kind, on the thesis
-//! bump and on the random road, through the faulty sensor stage and the fail-safe supervisor
+//! bump and on the random road, and the full car's suspensions × every fault kind at one
+//! corner on an ISO 8608 road, through the faulty sensor stage and the fail-safe supervisor
 //! (`mrdamp_sim::fault`). For each run: the loss against the fault-free run (RMS body
 //! acceleration, RMS dynamic tyre load), the detection and fallback latency, and the
-//! invariants (voltage within `[0, V_max]` at every sample; the car stays bounded).
+//! invariants (voltage within `[0, V_max]` at every sample and corner; the car stays bounded).
 
 use std::path::PathBuf;
 
@@ -36,6 +37,26 @@ pub struct FaultStudyConfig {
     pub suspensions: Vec<Suspension>,
     /// The inverse network for the `…+inverse-rnn` suspensions.
     pub network: PathBuf,
+    /// The full-car block.
+    pub car: CarFaults,
+}
+
+/// The full-car block of the study: each suspension with one fault of each kind at one
+/// corner's sensors (or its coil's supply), the other corners healthy.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CarFaults {
+    /// The road.
+    pub road: RoadSpec,
+    /// Its name in the study's rows.
+    pub road_name: String,
+    /// Run length (s).
+    pub duration: f64,
+    /// The faulted corner.
+    pub corner: &'static str,
+    /// The faults, one per kind, by the same short names as the quarter car's.
+    pub faults: Vec<(String, Fault)>,
+    /// The suspensions.
+    pub suspensions: Vec<Suspension>,
 }
 
 impl FaultStudyConfig {
@@ -45,7 +66,7 @@ impl FaultStudyConfig {
     /// 20 % of full scale, bias 10 %, noise σ 2 %, delay 20 ms, quantisation 1 % of full scale,
     /// and the coil's power loss.
     pub fn standard(network: PathBuf) -> Result<Self, Error> {
-        let faults = [
+        let faults: Vec<(String, Fault)> = [
             ("nan", "all:nan@0.7"),
             ("dropout-hold", "all:dropout=hold@0.7"),
             ("dropout-zero", "all:dropout=zero@0.7"),
@@ -59,11 +80,12 @@ impl FaultStudyConfig {
         .into_iter()
         .map(|(name, text)| Ok((name.to_string(), text.parse()?)))
         .collect::<Result<_, Error>>()?;
-        let suspensions = Suspension::names()
+        let suspensions: Vec<Suspension> = Suspension::names()
             .iter()
             .filter_map(|n| n.parse().ok())
             .filter(|s| matches!(s, Suspension::Controlled(..)))
             .collect();
+        let car = CarFaults::standard(&faults)?;
         Ok(Self {
             sim: SimConfig::default(),
             bump_duration: 5.0,
@@ -72,6 +94,7 @@ impl FaultStudyConfig {
             faults,
             suspensions,
             network,
+            car,
         })
     }
 
@@ -87,12 +110,67 @@ impl FaultStudyConfig {
     }
 }
 
+impl CarFaults {
+    /// The full car (the sedan) on ISO 8608 class C at 20 m/s for 10 s (seed 1), each
+    /// per-corner suspension with CS (the sliding mode, skyhook, groundhook and hybrid at every
+    /// corner) and the modal skyhook, with each of the quarter car's faults (`standard`) at the
+    /// front-left corner only (`all_fl:…`, `power_fl:loss`).
+    ///
+    /// # Errors
+    /// None in practice (the texts are fixed).
+    pub fn standard(quarter_car_faults: &[(String, Fault)]) -> Result<Self, Error> {
+        let corner = "fl";
+        let faults =
+            quarter_car_faults.iter().map(|(name, f)| (name.clone(), Fault { corner: Some(corner), ..*f }));
+        let suspensions = ["smc+cs", "skyhook+cs", "groundhook+cs", "hybrid+cs", "modal-skyhook+cs"]
+            .into_iter()
+            .map(str::parse)
+            .collect::<Result<_, Error>>()?;
+        Ok(Self {
+            road: "iso8608:C".parse()?,
+            road_name: "iso8608:C".to_string(),
+            duration: 10.0,
+            corner,
+            faults: faults.collect(),
+            suspensions,
+        })
+    }
+}
+
+/// The columns a study's run reads on a plant: body acceleration, the tyre load (at the faulted
+/// corner of a car), the body's displacement (heave at the centre of mass of a car) and the
+/// voltage at each corner.
+struct Columns {
+    tyre_load: String,
+    body_displacement: &'static str,
+    voltages: Vec<String>,
+}
+
+impl Columns {
+    fn of(plant: PlantKind, corner: &str) -> Self {
+        match plant {
+            PlantKind::FullCar => Self {
+                tyre_load: format!("dynamic_tyre_load_{corner}"),
+                body_displacement: "z",
+                voltages: ["fl", "fr", "rl", "rr"].map(|c| format!("voltage_{c}")).to_vec(),
+            },
+            _ => Self {
+                tyre_load: "dynamic_tyre_load".into(),
+                body_displacement: "body_displacement",
+                voltages: vec!["voltage".into()],
+            },
+        }
+    }
+}
+
 /// One run of the study.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FaultRun {
+    /// The plant.
+    pub plant: String,
     /// The suspension.
     pub suspension: String,
-    /// `bump` or `random`.
+    /// `bump` or `random` (the quarter car), the car block's road name (the full car).
     pub road: String,
     /// The fault's short name (`none` for the fault-free run).
     pub fault: String,
@@ -104,7 +182,8 @@ pub struct FaultRun {
     pub rms_dynamic_tyre_load: f64,
     /// Change of the RMS body acceleration against the fault-free run (fraction).
     pub body_acceleration_change: f64,
-    /// Change of the RMS dynamic tyre load against the fault-free run (fraction).
+    /// Change of the RMS dynamic tyre load (at the faulted corner of a car) against the
+    /// fault-free run (fraction).
     pub tyre_load_change: f64,
     /// Detection − fault start (s); `None`: not detected.
     pub detection_latency: Option<f64>,
@@ -114,11 +193,11 @@ pub struct FaultRun {
     pub check: Option<Check>,
     /// Detections before the fault began or on no faulted sensor (false alarms).
     pub false_alarms: usize,
-    /// The smallest and largest commanded voltage (V), and the controller's `V_max`.
+    /// The smallest and largest commanded voltage (V) over every corner.
     pub voltage_range: (f64, f64),
     /// The damper controller's `V_max` (V).
     pub v_max: f64,
-    /// `max |x_b|` (m).
+    /// `max |x_b|` (m; the heave `z` at the centre of mass of a car).
     pub max_body_displacement: f64,
     /// Both invariants held: voltage within `[0, V_max]` at every sample, the run finished
     /// with `max |x_b|` within [`BODY_BOUND`].
@@ -145,6 +224,17 @@ fn column<'a>(r: &'a mrdamp_sim::Record, name: &str) -> Result<&'a [f64], Error>
     r.column(name).ok_or_else(|| Error::data("fault study record", format!("no `{name}`")))
 }
 
+/// One case of the study: a plant with a suspension on a road, fault-free and with each fault.
+struct Case<'a> {
+    plant: PlantKind,
+    suspension: Suspension,
+    road_name: &'a str,
+    road: RoadSpec,
+    duration: f64,
+    faults: &'a [(String, Fault)],
+    columns: Columns,
+}
+
 /// Runs the study on the rayon pool (the result does not depend on the thread count).
 ///
 /// # Errors
@@ -152,83 +242,113 @@ fn column<'a>(r: &'a mrdamp_sim::Record, name: &str) -> Result<&'a [f64], Error>
 /// is not an error: it is a run whose invariants do not hold.
 pub fn fault_study(cfg: &FaultStudyConfig) -> Result<FaultStudy, Error> {
     let network = NetworkSource::from(cfg.network.clone());
-    let cases: Vec<(Suspension, usize)> =
-        cfg.suspensions.iter().flat_map(|s| (0..cfg.roads().len()).map(move |r| (*s, r))).collect();
-    let runs: Vec<Vec<FaultRun>> = cases
-        .par_iter()
-        .map(|(suspension, road_index)| {
-            let (road_name, road, duration) = cfg.roads()[*road_index].clone();
-            let sim = SimConfig { duration, ..cfg.sim };
-            let scenario = Scenario::new(PlantKind::QuarterCar, road, *suspension, None, sim)
-                .with_network(network.clone());
-            let v_max = match suspension {
-                Suspension::Controlled(_, d) => {
-                    AnyDamperController::new(*d, &scenario.controllers, Some(&network))?.v_max()
-                }
-                _ => 0.0,
-            };
-            let base = run(&scenario)?;
-            let base_ba = rms(column(&base.record, "body_acceleration")?);
-            let base_dtl = rms(column(&base.record, "dynamic_tyre_load")?);
-            let mut out = Vec::new();
-            let none = (String::from("none"), None);
-            for (name, fault) in
-                std::iter::once(none).chain(cfg.faults.iter().map(|(n, f)| (n.clone(), Some(*f))))
-            {
-                let faulty = Scenario { faults: fault.into_iter().collect(), ..scenario.clone() };
-                let result = if fault.is_some() { run(&faulty) } else { Ok(base.clone()) };
-                let row = match result {
-                    Ok(r) => {
-                        let ba = rms(column(&r.record, "body_acceleration")?);
-                        let dtl = rms(column(&r.record, "dynamic_tyre_load")?);
-                        let volts = column(&r.record, "voltage")?;
-                        let lo = volts.iter().copied().fold(f64::INFINITY, f64::min);
-                        let hi = volts.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                        let x_b = max_abs(column(&r.record, "body_displacement")?);
-                        let outcome = r.faults.as_ref().and_then(|f| f.faults.first().cloned());
-                        FaultRun {
-                            suspension: suspension.to_string(),
-                            road: road_name.to_string(),
-                            fault: name,
-                            spec: fault.map(|f| f.to_string()).unwrap_or_default(),
-                            rms_body_acceleration: ba,
-                            rms_dynamic_tyre_load: dtl,
-                            body_acceleration_change: ba / base_ba - 1.0,
-                            tyre_load_change: dtl / base_dtl - 1.0,
-                            detection_latency: outcome.as_ref().and_then(|o| o.detection_latency),
-                            fallback_latency: outcome.as_ref().and_then(|o| o.fallback_latency),
-                            check: outcome.as_ref().and_then(|o| o.check),
-                            false_alarms: r.faults.as_ref().map_or(0, |f| f.unattributed.len()),
-                            voltage_range: (lo, hi),
-                            v_max,
-                            max_body_displacement: x_b,
-                            invariants_hold: lo >= 0.0 && hi <= v_max && x_b.is_finite() && x_b <= BODY_BOUND,
-                        }
-                    }
-                    Err(Error::Diverged { .. }) => FaultRun {
-                        suspension: suspension.to_string(),
-                        road: road_name.to_string(),
-                        fault: name,
-                        spec: fault.map(|f| f.to_string()).unwrap_or_default(),
-                        rms_body_acceleration: f64::NAN,
-                        rms_dynamic_tyre_load: f64::NAN,
-                        body_acceleration_change: f64::NAN,
-                        tyre_load_change: f64::NAN,
-                        detection_latency: None,
-                        fallback_latency: None,
-                        check: None,
-                        false_alarms: 0,
-                        voltage_range: (f64::NAN, f64::NAN),
-                        v_max,
-                        max_body_displacement: f64::INFINITY,
-                        invariants_hold: false,
-                    },
-                    Err(other) => return Err(other),
-                };
-                out.push(row);
-            }
-            Ok(out)
-        })
-        .collect::<Result<_, Error>>()?;
+    let roads = cfg.roads();
+    let mut cases: Vec<Case<'_>> = Vec::new();
+    for s in &cfg.suspensions {
+        for (road_name, road, duration) in &roads {
+            let (road, duration, faults) = (road.clone(), *duration, &cfg.faults[..]);
+            let columns = Columns::of(PlantKind::QuarterCar, "");
+            cases.push(Case {
+                plant: PlantKind::QuarterCar,
+                suspension: *s,
+                road_name,
+                road,
+                duration,
+                faults,
+                columns,
+            });
+        }
+    }
+    let car = &cfg.car;
+    for s in &car.suspensions {
+        cases.push(Case {
+            plant: PlantKind::FullCar,
+            suspension: *s,
+            road_name: &car.road_name,
+            road: car.road.clone(),
+            duration: car.duration,
+            faults: &car.faults,
+            columns: Columns::of(PlantKind::FullCar, car.corner),
+        });
+    }
+    let runs: Vec<Vec<FaultRun>> =
+        cases.par_iter().map(|case| study_case(case, cfg.sim, &network)).collect::<Result<_, Error>>()?;
     Ok(FaultStudy { config: cfg.clone(), runs: runs.into_iter().flatten().collect() })
+}
+
+fn study_case(case: &Case<'_>, sim: SimConfig, network: &NetworkSource) -> Result<Vec<FaultRun>, Error> {
+    let Case { plant, suspension, road_name, columns, .. } = case;
+    let sim = SimConfig { duration: case.duration, ..sim };
+    let scenario =
+        Scenario::new(*plant, case.road.clone(), *suspension, None, sim).with_network(network.clone());
+    let v_max = match suspension {
+        Suspension::Controlled(_, d) | Suspension::ModalSkyhook(d) => {
+            AnyDamperController::new(*d, &scenario.controllers, Some(network))?.v_max()
+        }
+        _ => 0.0,
+    };
+    let base = run(&scenario)?;
+    let base_ba = rms(column(&base.record, "body_acceleration")?);
+    let base_dtl = rms(column(&base.record, &columns.tyre_load)?);
+    let mut out = Vec::new();
+    let none = (String::from("none"), None);
+    for (name, fault) in std::iter::once(none).chain(case.faults.iter().map(|(n, f)| (n.clone(), Some(*f)))) {
+        let faulty = Scenario { faults: fault.into_iter().collect(), ..scenario.clone() };
+        let result = if fault.is_some() { run(&faulty) } else { Ok(base.clone()) };
+        let row = match result {
+            Ok(r) => {
+                let ba = rms(column(&r.record, "body_acceleration")?);
+                let dtl = rms(column(&r.record, &columns.tyre_load)?);
+                let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+                for name in &columns.voltages {
+                    for v in column(&r.record, name)? {
+                        (lo, hi) = (lo.min(*v), hi.max(*v));
+                    }
+                }
+                let x_b = max_abs(column(&r.record, columns.body_displacement)?);
+                let outcome = r.faults.as_ref().and_then(|f| f.faults.first().cloned());
+                FaultRun {
+                    plant: plant.name().to_string(),
+                    suspension: suspension.to_string(),
+                    road: road_name.to_string(),
+                    fault: name,
+                    spec: fault.map(|f| f.to_string()).unwrap_or_default(),
+                    rms_body_acceleration: ba,
+                    rms_dynamic_tyre_load: dtl,
+                    body_acceleration_change: ba / base_ba - 1.0,
+                    tyre_load_change: dtl / base_dtl - 1.0,
+                    detection_latency: outcome.as_ref().and_then(|o| o.detection_latency),
+                    fallback_latency: outcome.as_ref().and_then(|o| o.fallback_latency),
+                    check: outcome.as_ref().and_then(|o| o.check),
+                    false_alarms: r.faults.as_ref().map_or(0, |f| f.unattributed.len()),
+                    voltage_range: (lo, hi),
+                    v_max,
+                    max_body_displacement: x_b,
+                    invariants_hold: lo >= 0.0 && hi <= v_max && x_b.is_finite() && x_b <= BODY_BOUND,
+                }
+            }
+            Err(Error::Diverged { .. }) => FaultRun {
+                plant: plant.name().to_string(),
+                suspension: suspension.to_string(),
+                road: road_name.to_string(),
+                fault: name,
+                spec: fault.map(|f| f.to_string()).unwrap_or_default(),
+                rms_body_acceleration: f64::NAN,
+                rms_dynamic_tyre_load: f64::NAN,
+                body_acceleration_change: f64::NAN,
+                tyre_load_change: f64::NAN,
+                detection_latency: None,
+                fallback_latency: None,
+                check: None,
+                false_alarms: 0,
+                voltage_range: (f64::NAN, f64::NAN),
+                v_max,
+                max_body_displacement: f64::INFINITY,
+                invariants_hold: false,
+            },
+            Err(other) => return Err(other),
+        };
+        out.push(row);
+    }
+    Ok(out)
 }

@@ -4,6 +4,7 @@
 
 use mrdamp_core::Error;
 use mrdamp_experiments::fault_study::{BODY_BOUND, FaultRun, FaultStudy, FaultStudyConfig, fault_study};
+use mrdamp_scenario::Suspension;
 use serde_json::json;
 
 use crate::artifact::{Artifact, GENERATED};
@@ -17,16 +18,18 @@ fn ms(x: Option<f64>) -> String {
     x.map_or("—".to_string(), |t| format!("{:.0}", 1e3 * t))
 }
 
-/// The summary table: one row per fault kind and road.
-fn summary(s: &FaultStudy, dt: f64) -> String {
+/// The summary table: one row per fault kind and road of `plant`.
+fn summary(s: &FaultStudy, dt: f64, plant: &str, roads: &[&str]) -> String {
     let mut md = String::from(
         "| fault | `--fault` | road | detected | detection latency (ms): median, max | fallback latency \
          (control steps), max | ΔRMS BA: mean, worst | ΔRMS DTL: mean, worst | invariants hold |\n\
          |---|---|---|---:|---:|---:|---:|---:|---:|\n",
     );
-    for (name, fault) in &s.config.faults {
-        for road in ["bump", "random"] {
-            let runs: Vec<&FaultRun> = s.runs.iter().filter(|r| &r.fault == name && r.road == road).collect();
+    for (name, _) in &s.config.faults {
+        for road in roads {
+            let runs: Vec<&FaultRun> =
+                s.runs.iter().filter(|r| &r.fault == name && r.plant == plant && r.road == *road).collect();
+            let Some(fault) = runs.iter().map(|r| r.spec.as_str()).find(|f| !f.is_empty()) else { continue };
             let mut latencies: Vec<f64> = runs.iter().filter_map(|r| r.detection_latency).collect();
             latencies.sort_by(f64::total_cmp);
             let median = latencies.get(latencies.len() / 2).copied();
@@ -59,8 +62,8 @@ fn summary(s: &FaultStudy, dt: f64) -> String {
     md
 }
 
-/// The full table of one road: ΔRMS BA / ΔRMS DTL per suspension and fault.
-fn full(s: &FaultStudy, road: &str) -> String {
+/// The full table of one plant on one road: ΔRMS BA / ΔRMS DTL per suspension and fault.
+fn full(s: &FaultStudy, plant: &str, road: &str, suspensions: &[Suspension]) -> String {
     let mut md = String::from("| suspension | RMS BA, DTL fault-free |");
     let mut rule = String::from("|---|---:|");
     for (name, _) in &s.config.faults {
@@ -70,9 +73,10 @@ fn full(s: &FaultStudy, road: &str) -> String {
     md.push('\n');
     md.push_str(&rule);
     md.push('\n');
-    for suspension in &s.config.suspensions {
+    for suspension in suspensions {
         let name = suspension.to_string();
-        let runs: Vec<&FaultRun> = s.runs.iter().filter(|r| r.suspension == name && r.road == road).collect();
+        let runs: Vec<&FaultRun> =
+            s.runs.iter().filter(|r| r.suspension == name && r.plant == plant && r.road == road).collect();
         let Some(base) = runs.iter().find(|r| r.fault == "none") else { continue };
         md.push_str(&format!(
             "| {name} | {:.4} m/s², {:.1} N |",
@@ -126,14 +130,34 @@ pub fn artifact(sources: &Sources) -> Result<Artifact, Error> {
         s.runs.len(),
         s.runs.iter().filter(|r| r.invariants_hold).count()
     ));
-    md.push_str(&summary(&s, dt));
+    md.push_str(&summary(&s, dt, "quarter-car", &["bump", "random"]));
     for (road, title) in [("bump", "the bump"), ("random", "the random road")] {
         md.push_str(&format!(
             "\nOn {title}: ΔRMS body acceleration / ΔRMS dynamic tyre load per suspension and fault \
              (**✗**: an invariant failed).\n\n"
         ));
-        md.push_str(&full(&s, road));
+        md.push_str(&full(&s, "quarter-car", road, &s.config.suspensions));
     }
+    let car = &cfg.car;
+    md.push_str(&format!(
+        "\n### The full car: a fault at one corner\n\n\
+         The full car (the sedan, `fixtures/vehicles/sedan.json`) on `{}` for {} s, each suspension with CS at \
+         every corner (the per-corner controllers take the quarter-car presets scaled to their corner; the \
+         modal skyhook acts on the body's heave, pitch and roll), with each fault above at the `{}` corner \
+         only (`all_{}:…`: every sensor of that corner; `power_{}:loss`: its coil). Every corner has its own \
+         sensors and its own supervisor: the faulted corner falls back to passive, the other three keep \
+         their controller. The modal skyhook reads the body's modal motion, which the sensor faults do not \
+         touch; the faulted corner's supervisor still checks that corner's sensors. Δ RMS dynamic tyre load is the faulted corner's; the voltage invariant holds at every \
+         corner.\n\n",
+        car.road_name, car.duration, car.corner, car.corner, car.corner
+    ));
+    md.push_str(&summary(&s, dt, "full-car", &[car.road_name.as_str()]));
+    md.push_str(&format!(
+        "\nOn the full car: ΔRMS body acceleration / ΔRMS dynamic tyre load (`{}`) per suspension and fault \
+         (**✗**: an invariant failed).\n\n",
+        car.corner
+    ));
+    md.push_str(&full(&s, "full-car", &car.road_name, &car.suspensions));
     Ok(Artifact {
         file: "fault-study.json".to_string(),
         json: json!({

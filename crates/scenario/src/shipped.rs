@@ -116,13 +116,7 @@ pub fn checked_inverse(flag: &str, source: NetworkSource, dt: f64) -> Result<(Ne
             "is a direct network (x, v -> F); the controller needs an inverse one (F, x -> v)".into()
         ));
     }
-    let trained = net.spec.dt;
-    if (trained - dt).abs() > 1e-9 * dt.abs().max(trained.abs()) {
-        return Err(bad(format!(
-            "was trained at dt = {trained} s; the run's controller sample interval is {dt} s: \
-             a NARX network runs only at its own sample interval"
-        )));
-    }
+    crate::network::trained_at(net.spec.dt, dt).map_err(bad)?;
     Ok((source, net))
 }
 

@@ -72,15 +72,6 @@ impl<P: Vehicle<K>, D: Damper, S: VehicleController<K>, const K: usize> RunningL
     pub fn plant_state(&self) -> &P::State {
         &self.y.0
     }
-    /// Each damper's states.
-    pub fn damper_states(&self) -> &[D::State; K] {
-        &self.y.1.0
-    }
-    /// The voltage (V) held at each corner over the current interval (0 V before the first
-    /// sample).
-    pub fn held_voltage(&self) -> [f64; K] {
-        self.held_voltage
-    }
 }
 
 /// What the loop computes at one sample `t_k`: the true excitation, damper kinematics and

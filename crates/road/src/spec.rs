@@ -137,8 +137,10 @@ impl RoadSpec {
 
 /// A road by its name, before its drive (speed, seed, length) is set: the one road grammar,
 /// `bump`, `random`, `band-limited`, `csv:PATH` (a `t,x` profile in s and m),
-/// `iso8608:CLASS` or `iso8608:gd=G,w=W[,…]` ([`Iso8608Profile`]'s text).
-#[derive(Clone, Debug, PartialEq)]
+/// `iso8608:CLASS` or `iso8608:gd=G,w=W[,…]` ([`Iso8608Profile`]'s text). Serialised as
+/// that text.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(into = "String", try_from = "String")]
 pub enum RoadName {
     /// `bump`.
     Bump,
@@ -218,6 +220,31 @@ impl FromStr for RoadName {
             "band-limited" => Ok(Self::BandLimited),
             other => Err(Error::invalid("road", other, format!("must be one of {}", Self::GRAMMAR))),
         }
+    }
+}
+
+/// The text it is parsed from: the kind, `csv:PATH`, or `iso8608:` and the profile's canonical
+/// text ([`Iso8608Profile`]'s `Display`).
+impl std::fmt::Display for RoadName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Csv(path) => write!(f, "csv:{}", path.display()),
+            Self::Iso8608(profile) => write!(f, "iso8608:{profile}"),
+            other => f.write_str(other.kind()),
+        }
+    }
+}
+
+impl From<RoadName> for String {
+    fn from(name: RoadName) -> Self {
+        name.to_string()
+    }
+}
+
+impl TryFrom<String> for RoadName {
+    type Error = Error;
+    fn try_from(text: String) -> Result<Self> {
+        text.parse()
     }
 }
 
@@ -327,6 +354,18 @@ mod tests {
         assert_eq!(RoadName::kind_of("iso8608:Q"), Some("iso8608"));
         assert_eq!(RoadName::kind_of("csv:"), Some("csv"));
         assert_eq!(RoadName::kind_of("bus"), None);
+    }
+
+    #[test]
+    fn a_name_prints_as_it_parses() {
+        for text in ["bump", "random", "band-limited", "csv:a/b.csv", "iso8608:C", "iso8608:gd=0.0001,w=2"] {
+            let name: RoadName = text.parse().unwrap();
+            assert_eq!(name.to_string(), text);
+            let json = serde_json::to_string(&name).unwrap();
+            assert_eq!(serde_json::from_str::<RoadName>(&json).unwrap(), name);
+        }
+        let e = serde_json::from_str::<RoadName>("\"bus\"").unwrap_err().to_string();
+        assert!(e.starts_with("road = bus: must be one of"), "{e}");
     }
 
     #[test]

@@ -3,10 +3,11 @@
 //! simulate`'s settings and run, exactly what `mrdamp.simulate(plant="quarter-car",
 //! road="random", suspension="skyhook+cs")` does before it converts the result to Python.
 use criterion::{Criterion, criterion_group, criterion_main};
-use mrdamp_scenario::{SimulateArgs, resolve, run};
+use mrdamp_scenario::{PlantKind, ScenarioPatch, resolve, run};
 
 fn bench(c: &mut Criterion) {
-    let args = SimulateArgs::new("quarter-car", "random", "skyhook+cs");
+    let Ok(suspension) = "skyhook+cs".parse() else { return };
+    let args = ScenarioPatch::new(PlantKind::QuarterCar, mrdamp_road::RoadName::Random, suspension);
     let mut g = c.benchmark_group("scenario");
     g.sample_size(20);
     g.bench_function("quarter_car_random_skyhook_cs_10s", |b| {

@@ -2,10 +2,10 @@
 //! for any field by its path) and its expansion into runs ([`expand`]).
 //!
 //! Expansion works on the scenario's serde value tree, not on its Rust fields, so a field
-//! added to [`Scenario`] (or to any struct inside it) can be swept without a change here:
+//! added to [`crate::Scenario`] (or to any struct inside it) can be swept without a change here:
 //! every run's tree is the base with the run's values set at their paths, filled in with the
-//! defaults of `mrdamp simulate` ([`Scenario::new`]'s parameters, seed 1, the road's usual
-//! duration), then deserialised into a [`Scenario`] and checked by a short dry run. Any
+//! defaults of `mrdamp simulate` ([`crate::Scenario::new`]'s parameters, seed 1, the road's usual
+//! duration), then deserialised into a [`crate::Scenario`] and checked by a short dry run. Any
 //! error names the grid key, its value and the valid range, before any run starts.
 //!
 //! The grid file (TOML; any serde format works) has two tables:
@@ -28,7 +28,7 @@ use serde_json::{Map, Number, Value};
 
 use mrdamp_core::Error;
 
-use crate::{NetworkSource, Scenario};
+use crate::{NetworkSource, ValidScenario};
 
 mod tree;
 
@@ -44,7 +44,7 @@ pub const MAX_RUNS: usize = 100_000;
 /// A sweep: a partial base scenario and the axes swept over it.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SweepGrid {
-    /// The base scenario's fields as given (any subset of a [`Scenario`]'s value tree).
+    /// The base scenario's fields as given (any subset of a [`crate::Scenario`]'s value tree).
     pub base: Map<String, Value>,
     /// The axes, in order: the first varies slowest, the last fastest.
     pub axes: Vec<GridAxis>,
@@ -75,8 +75,8 @@ pub struct GridRun {
     pub index: usize,
     /// The value of each axis in this run, by grid key, in the axes' order.
     pub point: Vec<(String, Value)>,
-    /// The complete scenario.
-    pub scenario: Scenario,
+    /// The complete scenario, validated.
+    pub scenario: ValidScenario,
 }
 
 /// What [`expand`] needs from the program beyond the grid: the networks it knows by name.
@@ -398,7 +398,7 @@ pub fn expand(grid: &SweepGrid, options: &ExpandOptions) -> Result<Vec<GridRun>,
             let blame = |e| tree::attribute(e, grid, &point);
             let scenario = tree::scenario_at(grid, &point, options).map_err(blame)?;
             tree::known_fields(grid, &point, &scenario)?;
-            tree::check(&scenario).map_err(blame)?;
+            let scenario = tree::check(scenario).map_err(blame)?;
             Ok(GridRun { index, point, scenario })
         })
         .collect()

@@ -9,6 +9,7 @@ mod faulted;
 mod grid;
 mod in_order;
 mod network;
+mod patch;
 mod plant_system;
 mod resolve;
 mod scenario_file;
@@ -45,15 +46,15 @@ pub use grid::{AxisValues, ExpandOptions, GridAxis, GridRange, GridRun, SweepGri
 pub use in_order::run_in_order;
 pub use mrdamp_system_control::SlidingModeSettings;
 pub use network::NetworkSource;
+pub use patch::{ScenarioPatch, SlidingModePatch};
 pub use plant_system::PlantSystem;
-pub use resolve::{
-    SIMULATE_FLAGS, SimulateArgs, SmcArgs, check_iso8608_drive, resolve, resolve_onto, resolve_road,
-};
+pub use resolve::{SIMULATE_FLAGS, check_iso8608_drive, resolve, resolve_road};
 pub use scenario_file::{read_scenario, scenario_from_toml, scenario_to_toml};
 pub use seat::body_motion;
 pub use shipped::ShippedNetwork;
 use summary::{Forward, Summarise};
 pub use suspension::{DamperKind, Suspension, SystemKind};
+pub use validate::{Runnable, ValidScenario};
 pub use vehicle::{CarSetup, corner_properties, corner_system, left_right_tracks, modal_skyhook};
 
 /// Which plant to simulate.
@@ -276,9 +277,14 @@ impl Sinks<'_> {
     }
 }
 
-/// Runs the scenario and keeps its records ([`ScenarioResult::record`], and for the seat the
-/// quarter car's beneath it).
-pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
+/// Runs the scenario, validated ([`Runnable`]), and keeps its records
+/// ([`ScenarioResult::record`], and for the seat the quarter car's beneath it).
+///
+/// # Errors
+/// Those of [`Scenario::validate`], and the engine's.
+pub fn run(scenario: &impl Runnable) -> Result<ScenarioResult, Error> {
+    let valid = scenario.validated()?;
+    let scenario = &*valid;
     let (mut record, mut vehicle) = (Record::default(), Record::default());
     let sinks = Sinks { rows: &mut record, forward: Forward::All, vehicle: &mut vehicle };
     let summary = run_into(scenario, sinks)?;
@@ -297,15 +303,17 @@ pub fn run(scenario: &Scenario) -> Result<ScenarioResult, Error> {
 /// the reported signals ([`RunSummary::signals`], the columns `mrdamp simulate --out` writes);
 /// the metrics and the comfort are computed as the run goes (the same bytes as [`run`]'s).
 /// The memory does not grow with the duration, for the seat too: the quarter car beneath it
-/// runs in step with it, in a second thread, its body motion streamed to the seat's base.
+/// runs in step with it, in a second thread, its body motion streamed to the seat's base. The
+/// scenario is validated first ([`Runnable`]).
 ///
 /// # Errors
 /// As [`run`], and the sink's own.
-pub fn run_streaming(scenario: &Scenario, rows: &mut dyn Sink) -> Result<RunSummary, Error> {
-    run_into(scenario, Sinks { rows, forward: Forward::Reported, vehicle: &mut Discard })
+pub fn run_streaming(scenario: &impl Runnable, rows: &mut dyn Sink) -> Result<RunSummary, Error> {
+    run_into(&*scenario.validated()?, Sinks { rows, forward: Forward::Reported, vehicle: &mut Discard })
 }
 
-pub(crate) fn run_into(scenario: &Scenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+/// The engine's entry: a validated scenario's run into `sinks`.
+pub(crate) fn run_into(scenario: &ValidScenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     scenario.sim.validate()?;
     let model = scenario
         .mr_damper

@@ -37,7 +37,7 @@ pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
             Error::data(name, format!("{at}: {}", e.message().trim()))
         })?
     };
-    scenario.validate().map_err(|e| match e {
+    scenario.check().map_err(|e| match e {
         Error::InvalidParameter { field, value, expected } => {
             Error::data(name, format!("{field} = {value}: {expected}"))
         }
@@ -91,7 +91,8 @@ fn locate(text: &str, offset: usize) -> (usize, String) {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use crate::{SimulateArgs, resolve};
+    use crate::patch::named;
+    use crate::resolve;
 
     #[test]
     fn a_scenario_goes_through_toml_unchanged() {
@@ -101,7 +102,7 @@ mod tests {
             ("full-car", "iso8608:C", "groundhook+hsf"),
             ("half-car", "band-limited", "passive"),
         ] {
-            let s = resolve(&SimulateArgs::new(plant, road, suspension)).unwrap();
+            let s = resolve(&named(plant, road, suspension)).unwrap();
             let text = scenario_to_toml(&s).unwrap();
             assert_eq!(scenario_from_toml("s.toml", &text).unwrap(), s, "{text}");
             let json = serde_json::json!({ "scenario": s, "metrics": {} }).to_string();
@@ -111,7 +112,7 @@ mod tests {
 
     #[test]
     fn a_bad_field_is_named_with_its_file_and_line() {
-        let s = resolve(&SimulateArgs::new("quarter-car", "random", "passive")).unwrap();
+        let s = resolve(&named("quarter-car", "random", "passive")).unwrap();
         let text = scenario_to_toml(&s).unwrap();
         let bad = text.replace("substeps = 10", "substeps = \"ten\"");
         let e = scenario_from_toml("s.toml", &bad).unwrap_err().to_string();

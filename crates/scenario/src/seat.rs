@@ -243,7 +243,7 @@ mod tests {
         let s = seat("skyhook+cs", 20.0);
         let (mut rows, mut vehicle) = (Record::default(), FailAt { fail_at: 10_000, rows: 0 });
         let sinks = Sinks { rows: &mut rows, forward: Forward::All, vehicle: &mut vehicle };
-        let e = run_into(&s, sinks).unwrap_err().to_string();
+        let e = run_into(&s.validate().unwrap(), sinks).unwrap_err().to_string();
         assert_eq!(e, "test sink: failed at row 10000");
         // The seat ran up to where the quarter car stopped, no further.
         assert!((9_990..=10_000).contains(&rows.len()), "{} seat rows", rows.len());
@@ -256,7 +256,7 @@ mod tests {
         let s = seat("passive", 1000.0);
         let (mut rows, mut vehicle) = (FailAt { fail_at: 100, rows: 0 }, FailAt { fail_at: 0, rows: 0 });
         let sinks = Sinks { rows: &mut rows, forward: Forward::Reported, vehicle: &mut vehicle };
-        let e = run_into(&s, sinks).unwrap_err().to_string();
+        let e = run_into(&s.validate().unwrap(), sinks).unwrap_err().to_string();
         assert_eq!(e, "test sink: failed at row 100");
         assert!(vehicle.rows <= (CHUNKS_IN_FLIGHT + 3) * CHUNK, "{} quarter-car rows", vehicle.rows);
     }
@@ -264,13 +264,15 @@ mod tests {
     #[test]
     fn a_quarter_car_that_cannot_start_is_the_runs_error() {
         // Its inverse network is missing: the quarter car's error, before the seat's own (a
-        // negative mass), as when the quarter car ran whole before the seat.
+        // negative mass), as when the quarter car ran whole before the seat. The engine's own
+        // checks, which `Scenario::validate` spares a validated scenario.
+        use crate::ValidScenario;
         let mut s = seat("passive", 1.0);
         s.base = Some("smc+inverse-rnn".parse().unwrap());
         s.seat = Some(SeatParams { m_s: -1.0, ..SeatParams::section_7_2() });
         let run = |s: &Scenario| {
             let sinks = Sinks { rows: &mut Discard, forward: Forward::Reported, vehicle: &mut Discard };
-            run_into(s, sinks).unwrap_err().to_string()
+            run_into(&ValidScenario::unchecked(s.clone()), sinks).unwrap_err().to_string()
         };
         let e = run(&s);
         assert!(e.starts_with("network = none"), "{e}");

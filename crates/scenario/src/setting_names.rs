@@ -58,6 +58,19 @@ pub fn under(part: &str, e: Error) -> Error {
     }
 }
 
+/// The setting `path` parsed from `text` by `T`'s `FromStr` (a plant, a road name, a
+/// suspension): where a front end reads a setting's text, the one parse of it. A bad value is
+/// reported under `path` (`base = sky: …`, parsed as a suspension), for [`in_words`].
+///
+/// # Errors
+/// `T`'s error, an invalid parameter's field replaced by `path`.
+pub fn parse<T: std::str::FromStr<Err = Error>>(path: &str, text: &str) -> Result<T, Error> {
+    text.parse().map_err(|e: Error| match e {
+        Error::InvalidParameter { value, expected, .. } => Error::invalid(path, value, expected),
+        other => other,
+    })
+}
+
 /// A front end, which names the settings in its own words.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrontEnd {

@@ -1,7 +1,7 @@
 use serde_json::json;
 
 use super::*;
-use crate::{PlantKind, Suspension};
+use crate::{PlantKind, Scenario, Suspension};
 use mrdamp_road::RoadSpec;
 
 fn grid(text: &str) -> SweepGrid {
@@ -71,7 +71,7 @@ fn defaults_are_simulate_s() {
     let road = RoadSpec::Random { seed: 1, speed: 20.0, duration: 10.0 };
     let sim = mrdamp_sim::SimConfig { duration: 10.0, ..Default::default() };
     let expected = Scenario::new(PlantKind::QuarterCar, road, "skyhook+cs".parse().unwrap(), None, sim);
-    assert_eq!(runs[0].scenario, expected);
+    assert_eq!(*runs[0].scenario, expected);
     // The bump runs 5 s; `sim.duration` sets a random road's length.
     let g = grid("[base]\nplant = \"seat\"\nroad = \"bump\"\nsuspension = \"passive\"\n");
     let s = &expand(&g, &ExpandOptions::default()).unwrap()[0].scenario;

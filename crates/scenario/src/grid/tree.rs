@@ -10,7 +10,7 @@ use mrdamp_sim::SimConfig;
 
 use super::{ExpandOptions, SweepGrid};
 use crate::value_tree::{merge, to_object};
-use crate::{NetworkSource, PlantKind, Scenario, Suspension};
+use crate::{NetworkSource, PlantKind, Scenario, Suspension, ValidScenario};
 
 /// The fields a scenario must be given (in `[base]` or as an axis), as `simulate`'s flags.
 const REQUIRED: [(&str, &str); 3] = [
@@ -55,11 +55,10 @@ pub(super) fn scenario_at(
 
 /// Checks a scenario before any run: [`Scenario::validate`], then a dry run one sample long
 /// (which builds the plant, the damper and the controllers and finds their equilibrium).
-pub(super) fn check(scenario: &Scenario) -> Result<(), Error> {
-    scenario.validate()?;
-    let mut probe = scenario.clone();
-    probe.sim.duration = probe.sim.dt;
-    crate::run(&probe).map(drop)
+pub(super) fn check(scenario: Scenario) -> Result<ValidScenario, Error> {
+    let valid = scenario.validate()?;
+    crate::run(&valid.one_sample()).map(drop)?;
+    Ok(valid)
 }
 
 /// A road given by its name alone (`"random"`, `"iso8608:C"`, `"csv:PATH"`, [`RoadName`]) as

@@ -7,8 +7,7 @@ use std::path::Path;
 use mrdamp_core::Error;
 use mrdamp_road::{Iso8608Profile, RoadSpec, SampledProfile, ensure_speed};
 
-use super::{SimulateArgs, parse};
-use crate::{PlantKind, Scenario};
+use crate::{PlantKind, Scenario, ScenarioPatch};
 
 fn check_duration(d: f64) -> Result<f64, Error> {
     if d.is_finite() && d > 0.0 {
@@ -46,7 +45,7 @@ fn check_csv_duration(path: &Path, duration: f64) -> Result<(), Error> {
 }
 
 /// `--speed` if given (checked), else `default` (m/s).
-fn speed_or(a: &SimulateArgs, default: f64) -> Result<f64, Error> {
+fn speed_or(a: &ScenarioPatch, default: f64) -> Result<f64, Error> {
     let speed = a.speed.unwrap_or(default);
     ensure_speed("road.speed", speed)?;
     Ok(speed)
@@ -68,28 +67,27 @@ pub fn check_iso8608_drive(profile: &Iso8608Profile, speed: f64, duration: f64) 
 }
 
 /// The road and the duration (s) of the settings `road`, `speed`, `seed` and `duration` with
-/// their defaults (as [`super::resolve`] does; `plant` only decides whether `--speed` may
-/// go with a road that has no speed of its own).
+/// their defaults (as [`super::resolve`] does; the patch's `plant` only decides whether
+/// `--speed` may go with a road that has no speed of its own).
 ///
 /// # Errors
 /// As [`super::resolve`], for those settings; `--road` is required.
-pub fn resolve_road(a: &SimulateArgs) -> Result<(RoadSpec, f64), Error> {
-    let plant = a.plant.as_deref().and_then(|p| p.parse().ok());
+pub fn resolve_road(a: &ScenarioPatch) -> Result<(RoadSpec, f64), Error> {
     if a.road.is_none() {
         return Err(Error::invalid("road", "(none)", "is required"));
     }
-    road_and_duration(a, plant, None)
+    road_and_duration(a, a.plant, None)
 }
 
 /// The road and duration of a run of `plant`: `--road` (its name with the road's defaults),
 /// else the base's road, with `--seed`, `--speed` and `--duration` where given.
 pub(super) fn road_and_duration(
-    a: &SimulateArgs,
+    a: &ScenarioPatch,
     plant: Option<PlantKind>,
     base: Option<&Scenario>,
 ) -> Result<(RoadSpec, f64), Error> {
-    let (mut road, base_duration) = match (a.road.as_deref(), base) {
-        (Some(text), _) => (parse::<RoadSpec>("road", text)?, None),
+    let (mut road, base_duration) = match (&a.road, base) {
+        (Some(name), _) => (name.clone().with_defaults(), None),
         (None, Some(b)) => (b.road.clone(), Some(b.sim.duration)),
         (None, None) => {
             return Err(Error::invalid("road", "(none)", "is required (or a base scenario)"));

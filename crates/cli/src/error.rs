@@ -127,6 +127,16 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
                 ExitCode::SUCCESS
             }
         }
+        // A setting's own parser (`mrdamp_scenario::ScenarioPatch`) says `--flag = value: …`
+        // already: that line alone.
+        ErrorKind::ValueValidation
+            if std::error::Error::source(&e).is_some_and(|s| s.to_string().starts_with("--")) =>
+        {
+            let source = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();
+            let _ =
+                std::io::Write::write_fmt(&mut std::io::stderr().lock(), format_args!("error: {source}\n"));
+            ExitCode::from(2)
+        }
         _ => {
             let text = e.render().to_string();
             let parts: Vec<&str> = text

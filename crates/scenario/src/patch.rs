@@ -94,28 +94,46 @@ impl ScenarioPatch {
 #[cfg_attr(feature = "clap", derive(clap::Args))]
 pub struct SlidingModePatch {
     /// Sliding-surface slope λ (1/s), ≥ 0 (Table 6.2: 120).
-    #[cfg_attr(feature = "clap", arg(long = "smc-lambda", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-lambda", value_name = "SMC_LAMBDA", allow_negative_numbers = true)
+    )]
     pub lambda: Option<f64>,
     /// Mass-uncertainty bound μ, ≥ 1 (Table 6.2: 1.25).
-    #[cfg_attr(feature = "clap", arg(long = "smc-mu", allow_negative_numbers = true))]
+    #[cfg_attr(feature = "clap", arg(long = "smc-mu", value_name = "SMC_MU", allow_negative_numbers = true))]
     pub mu: Option<f64>,
     /// Reaching-condition constant φ (m/s²), ≥ 0 (Table 6.2: 1).
-    #[cfg_attr(feature = "clap", arg(long = "smc-phi", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-phi", value_name = "SMC_PHI", allow_negative_numbers = true)
+    )]
     pub phi: Option<f64>,
     /// Boundary-layer width Φ (m/s), > 0 (Table 6.2: 1).
-    #[cfg_attr(feature = "clap", arg(long = "smc-boundary", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-boundary", value_name = "SMC_BOUNDARY", allow_negative_numbers = true)
+    )]
     pub boundary: Option<f64>,
     /// Reference skyhook damping c_s,ref (N·s/m), > 0 (Table 6.2: 128625).
-    #[cfg_attr(feature = "clap", arg(long = "smc-c-ref", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-c-ref", value_name = "SMC_C_REF", allow_negative_numbers = true)
+    )]
     pub c_ref: Option<f64>,
     /// Reference stiffness k_s,ref (N/m), > 0 (Table 6.2: 50000).
-    #[cfg_attr(feature = "clap", arg(long = "smc-k-ref", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-k-ref", value_name = "SMC_K_REF", allow_negative_numbers = true)
+    )]
     pub k_ref: Option<f64>,
     /// Nominal body mass m_b0 (kg), > 0 (Table 6.2: 200).
-    #[cfg_attr(feature = "clap", arg(long = "smc-m0", allow_negative_numbers = true))]
+    #[cfg_attr(feature = "clap", arg(long = "smc-m0", value_name = "SMC_M0", allow_negative_numbers = true))]
     pub m_0: Option<f64>,
     /// Reference-model mass m_b,ref (kg), > 0 (Table 6.2: 200).
-    #[cfg_attr(feature = "clap", arg(long = "smc-m-ref", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "smc-m-ref", value_name = "SMC_M_REF", allow_negative_numbers = true)
+    )]
     pub m_ref: Option<f64>,
 }
 

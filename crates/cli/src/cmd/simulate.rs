@@ -1,61 +1,31 @@
 //! `mrdamp simulate`: one closed-loop run, its metrics, and optionally its time series. The
-//! flags become `mrdamp_scenario::SimulateArgs`, resolved by `mrdamp_scenario::resolve` (onto
-//! a `--scenario` file when given): the resolution the Python package shares.
+//! settings' flags are those of `mrdamp_scenario::ScenarioPatch` (parsed into their types by
+//! clap), applied to the defaults by `mrdamp_scenario::resolve` or to a `--scenario` file by
+//! `Scenario::apply`, then validated: the resolution the Python package shares.
 
 use std::path::PathBuf;
 
 use comfy_table::Table;
 use mrdamp_scenario::setting_names::{FrontEnd, in_words};
-use mrdamp_scenario::{self as scenario, PlantKind, SimulateArgs};
+use mrdamp_scenario::{self as scenario, ScenarioPatch};
 
 use crate::error::CliError;
 use mrdamp_sim::{CsvRows, Discard, MAX_RECORD_EVERY};
 
 use crate::output::{OutFile, OutputFormat, Staging, print_json, write_error};
 
-mod smc_flags;
-
-/// Arguments of `mrdamp simulate`.
+/// Arguments of `mrdamp simulate`: the run's settings and its outputs; the plant, road and
+/// suspension are required without a `--scenario` file.
 #[derive(Debug, clap::Args)]
+#[command(
+    mut_arg("plant", |a| a.required_unless_present("scenario")),
+    mut_arg("road", |a| a.required_unless_present("scenario")),
+    mut_arg("suspension", |a| a.required_unless_present("scenario"))
+)]
 pub struct Args {
-    /// The plant: quarter-car, seat, half-car or full-car.
-    #[arg(long, value_parser = PlantKind::NAMES.to_vec(), required_unless_present = "scenario")]
-    pub plant: Option<String>,
-    /// The road: bump, random, band-limited, csv:PATH (a t,x profile in s and m), or
-    /// iso8608:CLASS / iso8608:gd=G,w=W[,…] (see `mrdamp road --help`). Random and
-    /// band-limited roads are built whole before the run (band-limited: one FFT over the
-    /// duration, ≈ 0.9 GB at 10 000 s).
-    #[arg(long, required_unless_present = "scenario")]
-    pub road: Option<String>,
-    /// Vehicle speed (m/s), within (0, 100], for bump (default 0.856), random and iso8608
-    /// (default 20); for the half and full car on other roads, the forward speed that delays
-    /// the rear wheels (default 20).
-    #[arg(long)]
-    pub speed: Option<f64>,
-    /// Seed of the random, band-limited and iso8608 roads [default: 1].
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// The plant's own suspension: passive, mr-passive, or SYSTEM+DAMPER with SYSTEM one of
-    /// smc, skyhook, groundhook, hybrid (per corner on a car) or modal-skyhook (cars only) and
-    /// DAMPER one of cs, hsf, sfm, inverse-rnn.
-    #[arg(long, required_unless_present = "scenario")]
-    pub suspension: Option<String>,
-    /// For the seat: the suspension of the quarter car beneath it (default passive).
-    #[arg(long)]
-    pub base: Option<String>,
-    /// The inverse network for `…+inverse-rnn`: a network file (JSON), trained at --dt
-    /// (default: the shipped inverse-rnn, built into the binary).
-    #[arg(long)]
-    pub network: Option<PathBuf>,
-    /// Simulated time (s); default 5 (bump), 10 (random, band-limited), the profile's length (csv).
-    #[arg(long)]
-    pub duration: Option<f64>,
-    /// Controller sample interval (s), within [1e-6, 0.1] [default: 0.001].
-    #[arg(long)]
-    pub dt: Option<f64>,
-    /// RK4 sub-steps per sample [default: 10].
-    #[arg(long)]
-    pub substeps: Option<usize>,
+    /// The settings of the run (`--plant`, `--road`, …, `--smc-*`, `--controller-params`).
+    #[command(flatten)]
+    pub settings: ScenarioPatch,
     /// Output format.
     #[arg(
         long,
@@ -74,23 +44,6 @@ pub struct Args {
     /// [1, 1000000000]; the metrics and comfort still use every sample [default: 1].
     #[arg(long, value_name = "N")]
     pub record_every: Option<usize>,
-    /// The MR damper's model and parameters from a file (`{"model", "parameters"}` with model
-    /// modified-bouc-wen, bouc-wen or bingham, e.g. written by `mrdamp identify`) instead of
-    /// Table 4.1.
-    #[arg(long)]
-    pub damper_params: Option<PathBuf>,
-    /// The sliding mode's settings (`--smc-lambda`, …; Table 6.2 by default).
-    #[command(flatten)]
-    pub smc: smc_flags::SmcFlags,
-    /// For --plant half-car|full-car: the vehicle's parameters from a file (the form of
-    /// fixtures/vehicles/sedan.json) instead of the shipped sedan.
-    #[arg(long)]
-    pub vehicle_params: Option<PathBuf>,
-    /// Controller settings from a JSON file: any of the scenario's `controllers` fields
-    /// (passive, skyhook, groundhook, hybrid, hsf, sfm, cs, inverse_rnn; each object partial)
-    /// and `sliding_mode`, over the presets (or the --scenario file's); --smc-* override it.
-    #[arg(long, value_name = "FILE")]
-    pub controller_params: Option<PathBuf>,
     /// Take every setting from a scenario file (TOML in the form of the JSON's `scenario`
     /// object, as written by --save-scenario; or that JSON); the flags given override it.
     #[arg(long)]
@@ -105,47 +58,26 @@ pub struct Args {
     pub fault: Vec<String>,
 }
 
-impl Args {
-    /// The settings of the run (everything but the outputs and the base scenario).
-    fn settings(&self) -> SimulateArgs {
-        SimulateArgs {
-            plant: self.plant.clone(),
-            road: self.road.clone(),
-            speed: self.speed,
-            seed: self.seed,
-            suspension: self.suspension.clone(),
-            base: self.base.clone(),
-            network: self.network.clone(),
-            duration: self.duration,
-            dt: self.dt,
-            substeps: self.substeps,
-            damper_params: self.damper_params.clone(),
-            smc: self.smc.settings(),
-            vehicle_params: self.vehicle_params.clone(),
-            controller_params: self.controller_params.clone(),
-        }
-    }
-}
-
 /// Runs `mrdamp simulate`.
 pub fn run(a: Args) -> Result<(), CliError> {
     let out = a.out.as_deref().map(|p| OutFile::check("--out", p)).transpose()?;
     let every = record_every(a.record_every, out.is_some())?;
     let save = a.save_scenario.as_deref().map(|p| OutFile::check("--save-scenario", p)).transpose()?;
-    let settings = a.settings();
-    let scenario = match &a.scenario {
+    let settings = &a.settings;
+    let in_flags = |e| CliError::from_core(in_words(e, FrontEnd::Cli), &[]);
+    let mut scenario = match &a.scenario {
         Some(path) => {
             let base = scenario::read_scenario(path)
                 .map_err(|e| CliError::of_input(&e, format!("--scenario {e}")))?;
-            scenario::resolve_onto(&base, &settings)
+            base.apply(settings)
         }
-        None => scenario::resolve(&settings),
+        None => scenario::resolve(settings),
     }
-    .map_err(|e| CliError::from_core(in_words(e, FrontEnd::Cli), &[]))?;
-    let mut scenario = scenario;
+    .map_err(in_flags)?;
     if !a.fault.is_empty() {
         scenario.faults = a.fault.iter().map(|f| parse_fault(f)).collect::<Result<_, _>>()?;
     }
+    let scenario = scenario.validate().map_err(in_flags)?;
     let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
     let flags: Vec<&str> = scenario::SIMULATE_FLAGS.iter().copied().chain(["fault"]).collect();
     let core = |e| CliError::from_core(e, &flags);
@@ -191,8 +123,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 }
             }
             let base = result.scenario.base.map(|b| format!(" on a {b} quarter car")).unwrap_or_default();
-            let road = match (&a.road, &a.scenario) {
-                (Some(road), _) => road.clone(),
+            let road = match (&settings.road, &a.scenario) {
+                (Some(road), _) => road.to_string(),
                 (None, Some(file)) => format!("of {}", file.display()),
                 (None, None) => String::new(),
             };

@@ -36,3 +36,34 @@ fn bad_values_name_the_flag_and_range() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("smc+DAMPER"));
 }
+
+#[test]
+fn a_bad_name_is_refused_by_its_flag_on_one_line() {
+    // The plant, road and suspensions are parsed as the flags are read (their types' own
+    // parsers), the error in the library's words for the flag; clap's usage errors exit 2 too.
+    for (args, needle) in [
+        (&["--road", "bump", "--suspension", "sky"][..], "error: --suspension = sky: must be passive"),
+        (&["--road", "bus", "--suspension", "passive"][..], "error: --road = bus: must be one of bump"),
+        (
+            &["--road", "bump", "--suspension", "passive", "--base", "sky"][..],
+            "error: --base = sky: must be passive",
+        ),
+        (&["--road", "bump", "--suspension", "passive", "--smc-m0", "x"][..], "'--smc-m0 <SMC_M0>'"),
+    ] {
+        let out = mrdamp(&[&["simulate", "--plant", "seat"][..], args].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.starts_with("error: ") && err.contains(needle), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+    let help = stdout_ok(&mrdamp(&["simulate", "--help"]));
+    for flag in [
+        "--plant <PLANT>",
+        "--road <ROAD>",
+        "--smc-m-ref <SMC_M_REF>",
+        "--controller-params <FILE>",
+        "--scenario <SCENARIO>",
+    ] {
+        assert!(help.contains(flag), "{flag} missing from the help");
+    }
+}

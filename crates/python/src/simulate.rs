@@ -1,15 +1,17 @@
-//! `mrdamp.simulate` and `mrdamp.road`: `mrdamp simulate`'s settings, resolved by the same
-//! function as the CLI's flags (`mrdamp_scenario::resolve`, onto a base scenario with
-//! `resolve_onto`), so that both take the same settings and defaults and fail for the same
-//! reasons, each naming the setting in its own words (`smc_m0` here, `--smc-m0` there).
+//! `mrdamp.simulate` and `mrdamp.road`: `mrdamp simulate`'s settings as the keywords of a
+//! `mrdamp_scenario::ScenarioPatch`, resolved by the same functions as the CLI's flags
+//! (`mrdamp_scenario::resolve`, onto a base scenario with `Scenario::apply`), so that both
+//! take the same settings and defaults and fail for the same reasons, each naming the setting
+//! in its own words (`smc_m0` here, `--smc-m0` there).
 
 use std::path::{Path, PathBuf};
 
 use mrdamp_core::{Error, Road};
 use mrdamp_road::RoadName;
-use mrdamp_scenario::setting_names::{FrontEnd, in_words};
+use mrdamp_scenario::setting_names::{FrontEnd, in_words, parse};
 use mrdamp_scenario::{
-    Scenario, SimulateArgs, SmcArgs, read_scenario, resolve, resolve_onto, resolve_road, scenario_from_toml,
+    PlantKind, Scenario, ScenarioPatch, SlidingModePatch, Suspension, read_scenario, resolve, resolve_road,
+    scenario_from_toml,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -17,10 +19,10 @@ use pyo3::types::PyDict;
 use crate::convert::{array, error, py_to_json_text, to_py};
 
 /// The files a run reads, for telling a missing file (`OSError`) from bad content.
-fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
+fn files_of(a: &ScenarioPatch, scenario: Option<&Path>) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = scenario.map(Path::to_path_buf).into_iter().collect();
-    if let Some(RoadName::Csv(path)) = a.road.as_deref().and_then(|r| r.parse().ok()) {
-        files.push(path);
+    if let Some(RoadName::Csv(path)) = &a.road {
+        files.push(path.clone());
     }
     files.extend(
         a.damper_params
@@ -31,6 +33,12 @@ fn files_of(a: &SimulateArgs, scenario: Option<&Path>) -> Vec<PathBuf> {
             .cloned(),
     );
     files
+}
+
+/// The keyword `path`'s text parsed into its type (a plant, road or suspension), a bad one
+/// a `ValueError` naming the keyword.
+fn setting<T: std::str::FromStr<Err = Error>>(path: &str, text: Option<String>) -> PyResult<Option<T>> {
+    text.map(|t| parse(path, &t)).transpose().map_err(|e| error(in_words(e, FrontEnd::Python), &[]))
 }
 
 /// The base scenario of `scenario=`: a scenario file's path (TOML or JSON), or a dict (the
@@ -88,7 +96,7 @@ pub fn simulate<'py>(
     scenario: Option<&Bound<'py, PyAny>>,
     signals: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let smc = SmcArgs {
+    let sliding_mode = SlidingModePatch {
         lambda: smc_lambda,
         mu: smc_mu,
         phi: smc_phi,
@@ -98,28 +106,29 @@ pub fn simulate<'py>(
         m_0: smc_m0,
         m_ref: smc_m_ref,
     };
-    let args = SimulateArgs {
-        plant,
-        road,
+    let args = ScenarioPatch {
+        plant: setting::<PlantKind>("plant", plant)?,
+        road: setting::<RoadName>("road", road)?,
         speed,
         seed,
-        suspension,
-        base,
+        suspension: setting::<Suspension>("suspension", suspension)?,
+        base: setting::<Suspension>("base", base)?,
         network,
         duration,
         dt,
         substeps,
         damper_params,
-        smc,
+        sliding_mode,
         vehicle_params,
         controller_params,
     };
     let (base_scenario, base_file) = base_of(scenario)?;
     let outcome = py.detach(|| {
         let resolved = match &base_scenario {
-            Some(b) => resolve_onto(b, &args),
+            Some(b) => b.apply(&args),
             None => resolve(&args),
         }
+        .and_then(Scenario::validate)
         .map_err(|e| in_words(e, FrontEnd::Python))?;
         let result = mrdamp_scenario::run(&resolved)?;
         let comfort = result.comfort();
@@ -170,13 +179,15 @@ pub fn road<'py>(
     duration: Option<f64>,
     dt: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let args = SimulateArgs {
-        road: Some(road),
+    let args = ScenarioPatch {
+        plant: Some(PlantKind::QuarterCar),
+        road: setting::<RoadName>("road", Some(road))?,
+        suspension: Some(Suspension::Passive),
         speed,
         seed,
         duration,
         dt: Some(dt),
-        ..SimulateArgs::new("quarter-car", "", "passive")
+        ..ScenarioPatch::default()
     };
     let files = files_of(&args, None);
     let files: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();

@@ -160,6 +160,15 @@ def test_roads():
     assert np.abs(v - bump["velocity"])[1:-1].max() < 0.01 * np.abs(bump["velocity"]).max()
     with pytest.raises(ValueError, match="^plant = bus: must be one of"):
         mrdamp.simulate(plant="bus", road="bump", suspension="passive")
+    # Each name is parsed once, where the keyword is read, and named by the keyword.
+    with pytest.raises(ValueError, match="^road = bus: must be one of"):
+        mrdamp.simulate(plant="quarter-car", road="bus", suspension="passive")
+    with pytest.raises(ValueError, match="^base = sky: must be passive"):
+        mrdamp.simulate(plant="seat", road="bump", suspension="passive", base="sky")
+    with pytest.raises(ValueError, match="^road = iso8608:Q"):
+        mrdamp.road("iso8608:Q")
+    with pytest.raises(ValueError, match=r"^plant = \(none\): is required"):
+        mrdamp.simulate(road="bump", suspension="passive")
     with pytest.raises(ValueError, match="^smc_m0 = -1"):
         mrdamp.simulate(plant="quarter-car", road="bump", suspension="smc+cs", smc_m0=-1.0)
     with pytest.raises(ValueError, match="^speed = 1: applies only to the bump"):

@@ -217,10 +217,28 @@ fn second_homes(text: &str) -> Vec<String> {
     found
 }
 
+/// The file of the one default scenario (`impl Default for Scenario`: plant, road,
+/// suspension and the thesis parameters a run starts from).
+const DEFAULT_SCENARIO_HOME: &str = "crates/scenario/src/resolve.rs";
+
+/// Whether `text` (a Rust file's library code) defines a default scenario.
+fn defines_a_default_scenario(text: &str) -> bool {
+    library_code(text).lines().any(|l| {
+        let l = l.trim();
+        [
+            "impl Default for Scenario",
+            "impl Default for crate::Scenario",
+            "impl Default for mrdamp_scenario::Scenario",
+        ]
+        .iter()
+        .any(|p| l.strip_prefix(p).is_some_and(|rest| rest.is_empty() || rest.starts_with([' ', '{'])))
+    })
+}
+
 /// One road grammar and one table of defaults: road names (`csv:PATH`, `iso8608:…`) are
-/// parsed only by `mrdamp_road::RoadName`, and the run's defaults (seed, speeds, durations,
+/// parsed only by `mrdamp_road::RoadName`, the run's defaults (seed, speeds, durations,
 /// sample interval, sub-steps) are numbers only where they are owned (`RoadSpec`,
-/// `SimConfig`).
+/// `SimConfig`), and the default scenario is defined once ([`DEFAULT_SCENARIO_HOME`]).
 #[test]
 fn one_road_grammar_and_one_defaults_table() {
     let homes = [root().join("crates/road/src/spec.rs"), root().join("crates/sim/src/config.rs")];
@@ -239,6 +257,13 @@ fn one_road_grammar_and_one_defaults_table() {
             problems.extend(second_homes(&read(&f)).into_iter().map(|l| format!("{}: {l}", f.display())));
         }
     }
+    let default_scenarios: Vec<&PathBuf> =
+        files.iter().filter(|f| defines_a_default_scenario(&read(f))).collect();
+    if default_scenarios != [&root().join(DEFAULT_SCENARIO_HOME)] {
+        problems.push(format!(
+            "the default scenario is defined in {default_scenarios:?}, not once in {DEFAULT_SCENARIO_HOME}"
+        ));
+    }
     let in_homes: Vec<String> = homes.iter().flat_map(|f| second_homes(&read(f))).collect();
     assert!(in_homes.iter().any(|l| l.contains("strip_prefix(\"csv:\")")), "the grammar moved: {in_homes:?}");
     assert!(problems.is_empty(), "a second road parser or defaults table:\n  {}", problems.join("\n  "));
@@ -249,6 +274,8 @@ fn second_homes_are_found() {
     let copy = "fn f(t: &str) {\n    if let Some(p) = t.strip_prefix(\"iso8608:\") {}\n}\nconst DEFAULT_SEED: u64 = 1;\n\
                 impl FromStr for RoadSpec {}\n// t.strip_prefix(\"csv:\") in a comment\nconst DEFAULT_SEED: u64 = RoadSpec::DEFAULT_SEED;\n";
     assert_eq!(second_homes(copy).len(), 3, "{:?}", second_homes(copy));
+    assert!(defines_a_default_scenario("impl Default for Scenario {\n    fn default() -> Self {}\n}"));
+    assert!(!defines_a_default_scenario("// impl Default for Scenario\nimpl Default for ScenarioPatch {}"));
 }
 
 /// The code of a source file that the library is built from: without comment lines (a doc

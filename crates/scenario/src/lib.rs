@@ -314,7 +314,6 @@ pub fn run_streaming(scenario: &impl Runnable, rows: &mut dyn Sink) -> Result<Ru
 
 /// The engine's entry: a validated scenario's run into `sinks`.
 pub(crate) fn run_into(scenario: &ValidScenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
-    scenario.sim.validate()?;
     let model = scenario
         .mr_damper
         .map_or(ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()), |d| d.model());
@@ -325,10 +324,6 @@ pub(crate) fn run_into(scenario: &ValidScenario, mut sinks: Sinks<'_>) -> Result
     let sim = &scenario.sim;
     let road = scenario.road.build(sim.dt)?;
     let quarter = QuarterCar::new(scenario.quarter_car)?;
-    let net = scenario.network.as_ref();
-    if let Some(source) = net.filter(|_| scenario.uses_network()) {
-        source.load_at(sim.dt)?;
-    }
     let gains = &scenario.controllers;
     let reported = |names: &[&str]| {
         let mut names: Vec<String> = names.iter().map(|s| (*s).to_string()).collect();

@@ -49,29 +49,17 @@ impl NetworkSource {
     }
 
     /// Reads the network and checks that it was trained at the controller's sample interval
-    /// `dt` (s) ([`trained_at`]).
+    /// `dt` (s) (the one rule of `shipped::trained_at`).
     ///
     /// # Errors
     /// As [`NetworkSource::load`]; [`Error::InvalidParameter`] (`network`) when its `dt`
     /// differs from `dt` by more than round-off.
     pub fn load_at(&self, dt: f64) -> Result<NarxInverse, Error> {
         let net = self.load()?;
-        trained_at(net.network().spec.dt, dt).map_err(|why| Error::invalid("network", self.name(), why))?;
+        crate::shipped::trained_at(net.network().spec.dt, dt)
+            .map_err(|why| Error::invalid("network", self.name(), why))?;
         Ok(net)
     }
-}
-
-/// The one rule for a NARX network's sample interval: its taps are samples, so a network
-/// trained at `trained` (s) runs only at that controller sample interval; `dt` (s) is the
-/// run's. The reason, when they differ by more than round-off.
-pub(crate) fn trained_at(trained: f64, dt: f64) -> Result<(), String> {
-    if (trained - dt).abs() > 1e-9 * dt.abs().max(trained.abs()) {
-        return Err(format!(
-            "was trained at dt = {trained} s; the run's controller sample interval is {dt} s: \
-             a NARX network runs only at its own sample interval"
-        ));
-    }
-    Ok(())
 }
 
 impl From<PathBuf> for NetworkSource {

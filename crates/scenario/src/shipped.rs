@@ -116,8 +116,21 @@ pub fn checked_inverse(flag: &str, source: NetworkSource, dt: f64) -> Result<(Ne
             "is a direct network (x, v -> F); the controller needs an inverse one (F, x -> v)".into()
         ));
     }
-    crate::network::trained_at(net.spec.dt, dt).map_err(bad)?;
+    trained_at(net.spec.dt, dt).map_err(bad)?;
     Ok((source, net))
+}
+
+/// The one rule for a NARX network's sample interval: its taps are samples, so a network
+/// trained at `trained` (s) runs only at that controller sample interval; `dt` (s) is the
+/// run's. The reason, when they differ by more than round-off.
+pub(crate) fn trained_at(trained: f64, dt: f64) -> Result<(), String> {
+    if (trained - dt).abs() > 1e-9 * dt.abs().max(trained.abs()) {
+        return Err(format!(
+            "was trained at dt = {trained} s; the run's controller sample interval is {dt} s: \
+             a NARX network runs only at its own sample interval"
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

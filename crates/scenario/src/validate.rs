@@ -135,13 +135,7 @@ impl Scenario {
     fn check_road(&self) -> Result<(), Error> {
         match &self.road {
             RoadSpec::Iso8608 { profile, speed, .. } => {
-                profile.check_distance(speed * self.sim.duration).map_err(|e| {
-                    Error::invalid(
-                        "road.speed",
-                        speed,
-                        format!("with sim.duration = {} s: {e}", self.sim.duration),
-                    )
-                })
+                crate::check_iso8608_drive(profile, *speed, self.sim.duration)
             }
             road => road.build(self.sim.dt).map(drop).map_err(|e| under("road", e)),
         }

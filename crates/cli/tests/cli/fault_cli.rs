@@ -36,7 +36,7 @@ fn faults_are_listed_and_their_detection_reported() {
 #[test]
 fn bad_faults_exit_2_naming_the_flag_the_text_and_the_choices() {
     for (text, needle) in [
-        ("sws", "TARGET:KIND[=VALUE]@START[-END]"),
+        ("sws", "TARGET[_CORNER]:KIND[=VALUE]@START[-END]"),
         ("wheel:nan@1", "upper-displacement, upper-velocity"),
         ("sws:melt@1", "nan, dropout[=hold|zero], stuck[=VALUE]"),
         ("sws:bias@1", "bias=VALUE"),
@@ -58,16 +58,16 @@ fn bad_faults_exit_2_naming_the_flag_the_text_and_the_choices() {
 }
 
 #[test]
-fn faults_on_a_plant_or_suspension_without_sensors_exit_2() {
-    for (plant, suspension, needle) in [
-        ("quarter-car", "passive", "not passive"),
-        ("half-car", "skyhook+cs", "not yet per corner"),
-        ("full-car", "smc+cs", "not yet per corner"),
-        ("full-car", "modal-skyhook+cs", "no sensor stage"),
+fn faults_on_a_suspension_without_sensors_or_at_a_missing_corner_exit_2() {
+    for (plant, suspension, fault, needle) in [
+        ("quarter-car", "passive", "sws:nan@0.1", "not passive"),
+        ("quarter-car", "smc+cs", "sws_fl:nan@0.1", "one damper has no corners"),
+        ("half-car", "skyhook+cs", "sws_rr:nan@0.1", "not one of this plant's: f, r"),
+        ("full-car", "passive", "power_fl:loss@0.1", "not passive"),
     ] {
         let out = Command::new(BIN)
             .args(["simulate", "--plant", plant, "--road", "bump", "--duration", "0.5"])
-            .args(["--suspension", suspension, "--fault", "sws:nan@0.1"])
+            .args(["--suspension", suspension, "--fault", fault])
             .output()
             .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
@@ -76,4 +76,20 @@ fn faults_on_a_plant_or_suspension_without_sensors_exit_2() {
         assert_eq!(err.lines().count(), 1, "{plant}: {err}");
         assert!(out.stdout.is_empty(), "{plant}: no half-written output");
     }
+}
+
+#[test]
+fn a_fault_at_one_corner_of_the_full_car_is_found_there_and_reported() {
+    let out = Command::new(BIN)
+        .args(["simulate", "--plant", "full-car", "--road", "iso8608:C", "--duration", "2"])
+        .args(["--suspension", "skyhook+cs", "--fault", "sws_fl:stuck@1", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = &v["faults"]["faults"][0];
+    assert_eq!(f["fault"], "sws_fl:stuck@1");
+    assert_eq!(f["corner"], "fl");
+    assert_eq!((f["detected_at"].as_f64(), f["fallback_at"].as_f64()), (Some(1.02), Some(1.02)), "{f}");
+    assert_eq!(v["scenario"]["faults"][0], "sws_fl:stuck@1");
 }

@@ -67,20 +67,6 @@ pub fn error(e: Error, files: &[&Path]) -> PyErr {
     }
 }
 
-/// A library error of a call whose arguments are named as in the CLI: fields in `flags`
-/// become `--field` (the CLI's message).
-pub fn flag_error(e: Error, flags: &[&str], files: &[&Path]) -> PyErr {
-    let e = match e {
-        Error::InvalidParameter { field, value, expected } => {
-            let flag = field.replace('_', "-");
-            let field = if flags.contains(&flag.as_str()) { format!("--{flag}") } else { field };
-            Error::InvalidParameter { field, value, expected }
-        }
-        other => other,
-    };
-    error(e, files)
-}
-
 /// A 1-D float array (any numpy float array, list or tuple converted by numpy) as a vector.
 pub fn vector(name: &str, array: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     if let Ok(a) = array.extract::<PyReadonlyArray1<'_, f64>>() {

@@ -8,7 +8,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{array, damper_model, flag_error, to_py, vector, vector_or_scalar};
+use crate::convert::{array, damper_model, error, to_py, vector, vector_or_scalar};
 
 /// A record from arrays, as `mrdamp identify --data` reads one (`motion` hermite or linear).
 #[allow(clippy::too_many_arguments)]
@@ -21,7 +21,7 @@ fn record(
     t0: f64,
     motion: &str,
 ) -> PyResult<DamperRecord> {
-    let motion: Motion = motion.parse().map_err(|e| flag_error(e, &[], &[]))?;
+    let motion: Motion = motion.parse().map_err(|e| error(e, &[]))?;
     let x = vector("x", x)?;
     let n = x.len();
     let xdot = xdot.filter(|v| !v.is_none()).map(|v| vector("xdot", v)).transpose()?;
@@ -34,7 +34,7 @@ fn record(
         Motion::Hermite => DamperRecord::new(dt, t0, x, xdot, voltage, force),
         Motion::Linear => DamperRecord::from_ramps(dt, t0, x, voltage, force),
     };
-    rec.map_err(|e| flag_error(e, &["dt"], &[]))
+    rec.map_err(|e| error(e, &[]))
 }
 
 /// The force (N) of a damper model driven along the displacement `x` (m) and velocity `xdot`
@@ -62,12 +62,10 @@ pub fn damper_force<'py>(
         return Err(PyValueError::new_err("--substeps = 0: must be >= 1"));
     }
     let force = py.detach(|| replay_model(&m, &rec, Substeps::Fixed(substeps)));
-    Ok(array(py, force.map_err(|e| flag_error(e, &["dt", "substeps"], &[]))?.0))
+    Ok(array(py, force.map_err(|e| error(e, &[]))?.0))
 }
 
 /// The settings of `mrdamp identify` whose errors name their flag.
-const FIT_FLAGS: &[&str] = &["holdout", "warmup", "a-gauge", "population", "decimate"];
-
 /// Fits `model` to the record `(x, voltage, force)` sampled every `dt` s, as `mrdamp
 /// identify` does (same settings, same defaults), and returns the fit as the dict of its
 /// `--out` file (a parameter file: pass it as `params=` to `evaluate` or `damper_force`).
@@ -96,7 +94,7 @@ pub fn identify<'py>(
     generations: usize,
     population: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let kind: ModelKind = model.parse().map_err(|e| flag_error(e, FIT_FLAGS, &[]))?;
+    let kind: ModelKind = model.parse().map_err(|e| error(e, &[]))?;
     let rec = record(x, xdot, voltage, Some(force), dt, t0, motion)?;
     let mut cfg = FitConfig::new(kind);
     cfg.holdout = holdout;
@@ -113,7 +111,7 @@ pub fn identify<'py>(
             }
             other => other,
         };
-        flag_error(e, FIT_FLAGS, &[])
+        error(e, &[])
     })?;
     to_py(py, &fit)
 }
@@ -143,7 +141,7 @@ pub fn evaluate<'py>(
     let rec = record(x, xdot, voltage, Some(force), dt, t0, motion)?;
     let score = py
         .detach(|| mrdamp_identify::evaluate_scored(&m, &rec, warmup, keep_saturated))
-        .map_err(|e| flag_error(e, &["warmup"], &[]))?;
+        .map_err(|e| error(e, &[]))?;
     let out = PyDict::new(py);
     out.set_item("nrmse", score.nrmse)?;
     out.set_item("samples", score.samples)?;

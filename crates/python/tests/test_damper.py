@@ -122,9 +122,9 @@ def test_identify_and_evaluate_equal_the_cli(cli, tmp_path):
 
 def test_identify_bad_input_names_the_setting():
     dt, x, xdot, voltage, force = synthetic_record()
-    with pytest.raises(ValueError, match="--population"):
+    with pytest.raises(ValueError, match="^population = 2"):
         mrdamp.identify("bingham", x, voltage, force, dt, population=2)
-    with pytest.raises(ValueError, match="--holdout"):
+    with pytest.raises(ValueError, match="^holdout = 1.5"):
         mrdamp.identify("bingham", x, voltage, force, dt, holdout=1.5)
     with pytest.raises(ValueError, match="motion"):
         mrdamp.identify("bingham", x, voltage, force, dt, motion="spline")

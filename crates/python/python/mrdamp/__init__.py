@@ -15,7 +15,7 @@ The numerics are the Rust library's (this package is built from the workspace's
 - :func:`identify`, :func:`evaluate` -- output-error fits and scores from arrays.
 - :func:`load_network`, :func:`shipped_network`, :class:`NarxNetwork` -- the NARX networks.
 
-Bad input raises ``ValueError`` with the CLI's message, an unreadable file ``OSError``, a
+Bad input raises ``ValueError`` with the CLI's message naming the keyword, an unreadable file ``OSError``, a
 diverged simulation ``RuntimeError``.
 """
 

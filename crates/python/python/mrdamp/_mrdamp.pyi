@@ -98,7 +98,7 @@ def simulate(
     TOML/JSON file's path as ``mrdamp simulate --scenario``, or the ``scenario`` dict of a
     result) that the other keywords given override. signals: also return the time series.
 
-    Raises ValueError (bad input, with the CLI's message), OSError (a file that cannot be
+    Raises ValueError (bad input, the CLI's message naming the keyword), OSError (a file that cannot be
     read), RuntimeError (the simulation diverged). Runs with the GIL released.
     """
 

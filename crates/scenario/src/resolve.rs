@@ -102,7 +102,8 @@ impl Scenario {
 }
 
 /// Keeps what the base says beyond the flags (plant parameters, the damper, the sliding
-/// mode, the vehicle) wherever it still applies to the resolved plant and suspensions.
+/// mode, the faults, the vehicle) wherever it still applies to the resolved plant and
+/// suspensions.
 fn inherit(s: &mut Scenario, base: &Scenario) {
     s.quarter_car = base.quarter_car;
     if s.seat.is_some() && base.seat.is_some() {
@@ -113,6 +114,7 @@ fn inherit(s: &mut Scenario, base: &Scenario) {
     }
     s.sliding_mode = base.sliding_mode;
     s.controllers = base.controllers;
+    s.faults.clone_from(&base.faults);
     if let (Some(v), Some(b)) = (s.vehicle.as_mut(), base.vehicle.as_ref()) {
         v.params = b.params.clone();
     }

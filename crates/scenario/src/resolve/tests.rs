@@ -105,7 +105,10 @@ fn each_front_end_renders_the_path_in_its_words() {
 fn settings_override_a_base_and_the_rest_is_kept() {
     let mut base = resolve(&named("quarter-car", "random", "smc+cs")).unwrap();
     base.quarter_car.m_b = 250.0;
+    base.faults = vec!["force:stuck@1".parse().unwrap()];
     assert_eq!(base.apply(&ScenarioPatch::default()).unwrap(), base, "nothing given: the base itself");
+    let rerun = base.apply(&ScenarioPatch { seed: Some(3), ..ScenarioPatch::default() }).unwrap();
+    assert_eq!(rerun.faults, base.faults, "a base's faults are kept");
     let a = ScenarioPatch { seed: Some(7), duration: Some(4.0), dt: Some(5e-4), ..ScenarioPatch::default() };
     let s = base.apply(&a).unwrap();
     assert_eq!(s.road, RoadSpec::Random { seed: 7, speed: 20.0, duration: 4.0 });

@@ -181,6 +181,21 @@ impl Scenario {
         self.suspension.uses_network() || self.base.is_some_and(|b| b.uses_network())
     }
 
+    /// The files a run of it reads, by the setting that names each (`road`, `network`): a
+    /// `csv:` road profile and a network file. Parameter files are read when a scenario is
+    /// resolved ([`ScenarioPatch::files`]), and their values are part of the scenario.
+    pub fn files_read(&self) -> Vec<(&'static str, &std::path::Path)> {
+        let road = match &self.road {
+            RoadSpec::Csv { path } => Some(("road", path.as_path())),
+            _ => None,
+        };
+        let network = match &self.network {
+            Some(NetworkSource::File(path)) => Some(("network", path.as_path())),
+            _ => None,
+        };
+        road.into_iter().chain(network).collect()
+    }
+
     /// The same scenario with the inverse network `network`, kept only when a suspension
     /// uses it (so that the serialised scenario names no file it does not read).
     pub fn with_network(mut self, network: impl Into<NetworkSource>) -> Self {

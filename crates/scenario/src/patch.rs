@@ -85,6 +85,25 @@ impl ScenarioPatch {
     pub fn new(plant: PlantKind, road: RoadName, suspension: Suspension) -> Self {
         Self { plant: Some(plant), road: Some(road), suspension: Some(suspension), ..Self::default() }
     }
+
+    /// The files it names, by setting (`road`, `network`, `damper_params`, `vehicle_params`,
+    /// `controller_params`).
+    pub fn files(&self) -> Vec<(&'static str, &std::path::Path)> {
+        let road = match &self.road {
+            Some(RoadName::Csv(path)) => Some(path.as_path()),
+            _ => None,
+        };
+        [
+            ("road", road),
+            ("network", self.network.as_deref()),
+            ("damper_params", self.damper_params.as_deref()),
+            ("vehicle_params", self.vehicle_params.as_deref()),
+            ("controller_params", self.controller_params.as_deref()),
+        ]
+        .into_iter()
+        .filter_map(|(setting, path)| path.map(|p| (setting, p)))
+        .collect()
+    }
 }
 
 /// The sliding mode's settings ([`SlidingModeSettings`], flags `--smc-*`); each left out

@@ -5,7 +5,9 @@
 //! 1. **before any work** the destination is checked ([`OutFile::check`], [`OutDir::check`]):
 //!    its directory exists and takes new files; the destination is absent or a regular,
 //!    writable file (or, for a directory, a real directory). Symbolic links, directories in
-//!    place of files, devices, FIFOs, sockets and read-only files are refused (exit 2);
+//!    place of files, devices, FIFOs, sockets and read-only files are refused (exit 2), and
+//!    so is a destination that is one of the command's inputs (each command names the
+//!    files it reads with [`reads`]) or another of its outputs;
 //! 2. content goes to uniquely named temporary files (the `tempfile` crate) in the
 //!    destination's own directory, collected in a [`Staging`]; every temporary path is
 //!    registered, so that SIGINT, SIGTERM and SIGHUP remove them before the process exits
@@ -22,6 +24,9 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use tempfile::{NamedTempFile, TempDir};
 
 use crate::error::CliError;
+
+mod named_paths;
+pub use named_paths::reads;
 
 /// `println!` for command output: a failed write (a closed pipe, `mrdamp … | head`) is
 /// returned with `?` from the calling function instead of panicking, and `main` treats a
@@ -182,8 +187,8 @@ pub struct OutFile {
 
 impl OutFile {
     /// Checks `path` as the output file of `flag`: its directory exists and takes new
-    /// files, and `path` is absent or a regular writable file (not a link, directory,
-    /// device or FIFO).
+    /// files, `path` is absent or a regular writable file (not a link, directory, device or
+    /// FIFO), and it is neither an input of the command ([`reads`]) nor another output.
     pub fn check(flag: &'static str, path: &Path) -> Result<Self, CliError> {
         let text = path.as_os_str().to_string_lossy();
         if path.file_name().is_none() || text.ends_with('/') || text.is_empty() {
@@ -191,6 +196,7 @@ impl OutFile {
         }
         check_writable_dir(flag, path, parent_of(path))?;
         check_replaceable_file(flag, path)?;
+        named_paths::writes(flag, path)?;
         Ok(Self { flag, path: path.to_path_buf() })
     }
 

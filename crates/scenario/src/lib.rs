@@ -181,7 +181,8 @@ impl Scenario {
         self.suspension.uses_network() || self.base.is_some_and(|b| b.uses_network())
     }
 
-    /// The files a run of it reads, by the setting that names each (`road`, `network`): a
+    /// The files a run of it reads, by the field path of the setting that names each
+    /// (`road`, `network`: see [`setting_names`]): a
     /// `csv:` road profile and a network file. Parameter files are read when a scenario is
     /// resolved ([`ScenarioPatch::files`]), and their values are part of the scenario.
     pub fn files_read(&self) -> Vec<(&'static str, &std::path::Path)> {

@@ -86,8 +86,8 @@ impl ScenarioPatch {
         Self { plant: Some(plant), road: Some(road), suspension: Some(suspension), ..Self::default() }
     }
 
-    /// The files it names, by setting (`road`, `network`, `damper_params`, `vehicle_params`,
-    /// `controller_params`).
+    /// The files it names, by the field path of the setting that names each (`road`,
+    /// `network`, `mr_damper`, `vehicle.params`, `controllers`: see [`crate::setting_names`]).
     pub fn files(&self) -> Vec<(&'static str, &std::path::Path)> {
         let road = match &self.road {
             Some(RoadName::Csv(path)) => Some(path.as_path()),
@@ -96,9 +96,9 @@ impl ScenarioPatch {
         [
             ("road", road),
             ("network", self.network.as_deref()),
-            ("damper_params", self.damper_params.as_deref()),
-            ("vehicle_params", self.vehicle_params.as_deref()),
-            ("controller_params", self.controller_params.as_deref()),
+            ("mr_damper", self.damper_params.as_deref()),
+            ("vehicle.params", self.vehicle_params.as_deref()),
+            ("controllers", self.controller_params.as_deref()),
         ]
         .into_iter()
         .filter_map(|(setting, path)| path.map(|p| (setting, p)))

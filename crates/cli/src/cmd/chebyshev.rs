@@ -245,11 +245,13 @@ fn read_data(
             "must be the Dyke 1996 CSV (ranran_50_converted.csv); leave --data out for the shipped record",
         ));
     }
+    crate::output::reads("--data", &path)?;
     chebyshev::read_dyke(&path, &map, decimate).map_err(core(&[]))
 }
 
 fn validate(a: ValidateArgs) -> Result<(), CliError> {
     let plot_dir = a.plot.as_deref().map(|d| OutDir::check("--plot", d, true)).transpose()?;
+    crate::output::reads("--fit", &a.fit)?;
     let text = std::fs::read_to_string(&a.fit).map_err(|e| CliError::unreadable("--fit", &a.fit, &e))?;
     let file = ChebyshevFitFile::from_json(&text, "--fit").map_err(|e| {
         CliError::usage("--fit", a.fit.display(), e.to_string().trim_start_matches("--fit: "))

@@ -96,6 +96,7 @@ pub fn load_record(record: &RecordArgs, decimate: usize, motion: Motion) -> Resu
     }
     let map = record.column_map()?;
     let path = &record.data;
+    crate::output::reads("--data", path)?;
     let text = std::fs::read_to_string(path).map_err(|e| CliError::unreadable("--data", path, &e))?;
     let rec = parse_csv(&text, &path.display().to_string(), &map)
         .map_err(|e| CliError::from_core(e, FLAGS))?
@@ -142,6 +143,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         .compare
         .as_ref()
         .map(|p| {
+            crate::output::reads("--compare", p)?;
             ParametricModel::load(p)
                 .map_err(|e| CliError::of_input(&e, format!("--compare {}: {e}", p.display())))
         })

@@ -48,6 +48,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "`loop` takes exactly two columns: x,y",
         ));
     }
+    crate::output::reads("--data", &a.data)?;
     let columns = read_columns(&a.data, &names).map_err(|e| CliError::from_core(e, &[]))?;
     let title = format!("{}", a.data.display());
     let svg = plot(kind, &columns, &title).map_err(|e| CliError::from_core(e, &["columns"]))?;

@@ -68,6 +68,7 @@ impl RecordArgs {
         flags: &[&str],
     ) -> Result<(mrdamp_records::DamperRecord, DataQuality, Vec<bool>), CliError> {
         let cols = self.column_names()?;
+        crate::output::reads("--data", &self.data)?;
         if !self.data.is_file() {
             return Err(CliError::usage("--data", self.data.display(), "must be a readable CSV file"));
         }

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use comfy_table::Table;
-use mrdamp_scenario::setting_names::{FrontEnd, in_words};
+use mrdamp_scenario::setting_names::{FrontEnd, in_words, name_of};
 use mrdamp_scenario::{self as scenario, ScenarioPatch};
 
 use crate::error::CliError;
@@ -64,9 +64,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let every = record_every(a.record_every, out.is_some())?;
     let save = a.save_scenario.as_deref().map(|p| OutFile::check("--save-scenario", p)).transpose()?;
     let settings = &a.settings;
+    for (setting, path) in settings.files() {
+        crate::output::reads(&name_of(setting, FrontEnd::Cli), path)?;
+    }
     let in_flags = |e| CliError::from_core(in_words(e, FrontEnd::Cli), &[]);
     let mut scenario = match &a.scenario {
         Some(path) => {
+            crate::output::reads("--scenario", path)?;
             let base = scenario::read_scenario(path)
                 .map_err(|e| CliError::of_input(&e, format!("--scenario {e}")))?;
             base.apply(settings)
@@ -78,6 +82,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
         scenario.faults = a.fault.iter().map(|f| parse_fault(f)).collect::<Result<_, _>>()?;
     }
     let scenario = scenario.validate().map_err(in_flags)?;
+    for (setting, path) in scenario.files_read() {
+        crate::output::reads(&name_of(setting, FrontEnd::Cli), path)?;
+    }
     let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
     let flags: Vec<&str> = scenario::SIMULATE_FLAGS.iter().copied().chain(["fault"]).collect();
     let core = |e| CliError::from_core(e, &flags);

@@ -56,6 +56,7 @@ fn network_options() -> ExpandOptions {
 /// Reads and expands the grid file: every error exits 2 naming the grid key.
 fn load_grid(path: &std::path::Path) -> Result<(SweepGrid, Vec<GridRun>), CliError> {
     let shown = path.display();
+    crate::output::reads("GRID", path)?;
     let text = std::fs::read_to_string(path).map_err(|e| CliError::unreadable("GRID", path, &e))?;
     let grid: SweepGrid = toml::from_str(mrdamp_core::strip_bom(&text)).map_err(|e| {
         let message: Vec<String> = e.to_string().split_whitespace().map(String::from).collect();
@@ -85,6 +86,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };
     let (grid, runs) = load_grid(&a.grid)?;
+    for run in &runs {
+        for (setting, path) in run.scenario.files_read() {
+            crate::output::reads(&format!("{} ({setting})", a.grid.display()), path)?;
+        }
+    }
     let lines: Vec<results::Prefix> = runs.iter().map(results::Prefix::of).collect::<Result<_, _>>()?;
     let existing = results::Existing::read(&a.out, &lines)?;
     let pending: Vec<usize> = (0..runs.len()).filter(|i| !existing.kept.contains_key(i)).collect();

@@ -85,6 +85,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 .map_err(|e| CliError::from_core(e, &[]))?;
         Some(net)
     } else if let Some(p) = &a.network {
+        crate::output::reads("--network", p)?;
         return Err(CliError::usage(
             "--network",
             p.display(),

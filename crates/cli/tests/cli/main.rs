@@ -8,6 +8,7 @@ mod common;
 mod broken_pipe;
 mod car_cli;
 mod contract_inputs;
+mod contract_no_input_lost;
 mod contract_outputs;
 mod controller_params_cli;
 mod data_quality_chebyshev;

@@ -1,7 +1,7 @@
 //! The (simple) Bouc-Wen damper model (thesis Fig 2.8, Spencer et al. 1997).
 
 use mrdamp_core::{
-    Damper, DamperEval, DamperKinematics, Error, ensure_finite, ensure_non_negative, ensure_positive,
+    Damper, DamperEval, DamperKinematics, Error, PhysicalRange, ensure_non_negative, ensure_positive,
 };
 use serde::{Deserialize, Serialize};
 
@@ -110,7 +110,9 @@ impl BoucWenParams {
         ] {
             ensure_non_negative(name, v, "SI")?;
         }
-        ensure_finite("x0", self.x0)?;
+        PhysicalRange::STIFFNESS.of("k0", self.k0)?;
+        PhysicalRange::DISPLACEMENT.of("x0", self.x0)?;
+        mrdamp_core::ensure_range("n", self.n, 0.1, 20.0, "dimensionless")?;
         if self.beta + self.gamma <= 0.0 {
             return Err(Error::invalid("beta + gamma", self.beta + self.gamma, "must be > 0 (m^-2)"));
         }

@@ -1,6 +1,6 @@
 //! The modified Bouc-Wen model of Spencer et al. (thesis eqs 4.1–4.7, 6.15–6.19).
 
-use mrdamp_core::{Damper, DamperEval, DamperKinematics, Error, ensure_finite, ensure_positive};
+use mrdamp_core::{Damper, DamperEval, DamperKinematics, Error, PhysicalRange, ensure_positive};
 use serde::{Deserialize, Serialize};
 
 use crate::{VOLTAGE_RANGE, hysteresis_powers, integer_exponent};
@@ -154,7 +154,10 @@ impl ModifiedBoucWenParams {
         ] {
             mrdamp_core::ensure_non_negative(name, v, "see Table 4.1 for units")?;
         }
-        ensure_finite("x0", self.x0)?;
+        PhysicalRange::STIFFNESS.of("k0", self.k0)?;
+        PhysicalRange::STIFFNESS.of("k1", self.k1)?;
+        PhysicalRange::DISPLACEMENT.of("x0", self.x0)?;
+        mrdamp_core::ensure_range("n", self.n, 0.1, 20.0, "dimensionless")?;
         if self.beta + self.gamma <= 0.0 {
             return Err(Error::invalid("beta + gamma", self.beta + self.gamma, "must be > 0 (m^-2)"));
         }

@@ -56,7 +56,7 @@ impl CliError {
                 let name = if flags.contains(&flag.as_str()) { format!("--{flag}") } else { field };
                 Self::usage(&name, value, expected)
             }
-            Error::Data { .. } => Self::Usage(e.to_string()),
+            Error::Data { .. } | Error::Unstable { .. } => Self::Usage(e.to_string()),
             other => Self::Other(other.into()),
         }
     }

@@ -27,6 +27,21 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// A run of settings that each pass their own checks diverged (a state, a controller's
+    /// demand or a metric became non-finite or left its bounds): the user's settings, the
+    /// ones `changed` from their defaults, are its cause.
+    #[error("{}", unstable_message(changed, *time, state, *value))]
+    Unstable {
+        /// Simulated time (s) of the sample at which divergence was detected.
+        time: f64,
+        /// Name of the state, demand or metric that diverged.
+        state: String,
+        /// Its value.
+        value: f64,
+        /// The settings of the run that differ from their defaults (none: the road or the
+        /// structure of the run alone).
+        changed: Vec<Changed>,
+    },
     /// A file that exists could not be read (a device or file-system failure, not the
     /// user's input): [`crate::read_failure`] tells the two apart.
     #[error("{path}: {message}")]
@@ -44,6 +59,43 @@ pub enum Error {
         /// What is wrong, with the line or field where known.
         message: String,
     },
+}
+
+/// A setting of a run that differs from its default ([`Error::Unstable`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Changed {
+    /// The setting (a field path, or a front end's name for it).
+    pub field: String,
+    /// Its value, as text.
+    pub value: String,
+    /// Its default, as text.
+    pub default: String,
+}
+
+fn unstable_message(changed: &[Changed], time: f64, state: &str, value: f64) -> String {
+    let what = format!("the run diverged at t = {time} s (`{state}` = {})", short_number(value));
+    match changed {
+        [] => format!("{what} with the defaults of its plant, suspension and road; try a smaller dt"),
+        [one] => format!("{} = {}: {what}; its default is {}", one.field, one.value, one.default),
+        many => {
+            let list = |f: fn(&Changed) -> String| many.iter().map(f).collect::<Vec<_>>().join(", ");
+            format!(
+                "{what} with {}; their defaults are {}",
+                list(|c| format!("{} = {}", c.field, c.value)),
+                list(|c| c.default.clone())
+            )
+        }
+    }
+}
+
+/// `value` as short text: `NaN`, `inf`, plain below 10⁶ and above 10⁻⁴, else scientific.
+pub fn short_number(value: f64) -> String {
+    let magnitude = value.abs();
+    if !value.is_finite() || magnitude == 0.0 || (1e-4..1e6).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
 }
 
 impl Error {

@@ -1,7 +1,8 @@
 //! The two-degree-of-freedom quarter car of thesis eqs 6.1–6.3.
 
 use mrdamp_core::{
-    DamperKinematics, Error, Excitation, Observation, PlantDynamics, PlantOutputs, ensure_positive,
+    DamperKinematics, Error, Excitation, Observation, PhysicalRange, PlantDynamics, PlantOutputs,
+    ensure_positive,
 };
 use serde::{Deserialize, Serialize};
 
@@ -27,10 +28,13 @@ impl QuarterCarParams {
     }
     /// Every parameter finite and positive.
     pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("m_b", self.m_b, "kg")?;
-        ensure_positive("m_w", self.m_w, "kg")?;
-        ensure_positive("k_s", self.k_s, "N/m")?;
-        ensure_positive("k_t", self.k_t, "N/m")
+        PhysicalRange::MASS.of("m_b", self.m_b)?;
+        PhysicalRange::MASS.of("m_w", self.m_w)?;
+        for (name, k) in [("k_s", self.k_s), ("k_t", self.k_t)] {
+            ensure_positive(name, k, "N/m")?;
+            PhysicalRange::STIFFNESS.of(name, k)?;
+        }
+        Ok(())
     }
 }
 

@@ -1,7 +1,8 @@
 //! The base-excited single-degree-of-freedom seat of thesis eqs 7.1–7.2.
 
 use mrdamp_core::{
-    DamperKinematics, Error, Excitation, Observation, PlantDynamics, PlantOutputs, ensure_positive,
+    DamperKinematics, Error, Excitation, Observation, PhysicalRange, PlantDynamics, PlantOutputs,
+    ensure_positive,
 };
 use serde::{Deserialize, Serialize};
 
@@ -23,8 +24,9 @@ impl SeatParams {
     }
     /// Every parameter finite and positive.
     pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("m_s", self.m_s, "kg")?;
-        ensure_positive("k_s", self.k_s, "N/m")
+        PhysicalRange::MASS.of("m_s", self.m_s)?;
+        ensure_positive("k_s", self.k_s, "N/m")?;
+        PhysicalRange::STIFFNESS.of("k_s", self.k_s)
     }
 }
 

@@ -3,7 +3,7 @@
 use std::borrow::Cow;
 use std::path::Path;
 
-use mrdamp_core::{Error, ensure_non_negative, ensure_positive};
+use mrdamp_core::{Error, PhysicalRange, ensure_positive};
 use serde::{Deserialize, Serialize};
 
 /// One axle's corner: suspension spring, passive damper, wheel and tyre (values per corner).
@@ -106,29 +106,33 @@ impl VehicleParams {
         seat: Some(SeatMount::THESIS_DRIVER),
     };
 
-    /// Every field finite and in range: masses, inertias, `a`, `b`, tracks, stiffnesses > 0,
-    /// dampings ≥ 0, the seat mount within the wheelbase (`−b ≤ x ≤ a`) and the wider track.
+    /// Every field finite and in its physical range ([`PhysicalRange`]: masses, inertias,
+    /// `a`, `b`, tracks, dampings; stiffnesses also > 0), the seat mount within the wheelbase (`−b ≤ x ≤ a`) and the wider track.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] naming the field (`front.k_s`, `seat.x`, …), its value
     /// and the valid range.
     pub fn validate(&self) -> Result<(), Error> {
-        ensure_positive("m_s", self.m_s, "kg")?;
-        ensure_positive("i_pitch", self.i_pitch, "kg·m^2")?;
-        ensure_positive("i_roll", self.i_roll, "kg·m^2")?;
-        ensure_positive("a", self.a, "m")?;
-        ensure_positive("b", self.b, "m")?;
+        let stiffness = |name: &str, k: f64| {
+            ensure_positive(name, k, "N/m")?;
+            PhysicalRange::STIFFNESS.of(name, k)
+        };
+        PhysicalRange::MASS.of("m_s", self.m_s)?;
+        PhysicalRange::INERTIA.of("i_pitch", self.i_pitch)?;
+        PhysicalRange::INERTIA.of("i_roll", self.i_roll)?;
+        PhysicalRange::LENGTH.of("a", self.a)?;
+        PhysicalRange::LENGTH.of("b", self.b)?;
         for (name, axle) in [("front", &self.front), ("rear", &self.rear)] {
-            ensure_positive(&format!("{name}.k_s"), axle.k_s, "N/m")?;
-            ensure_non_negative(&format!("{name}.c_s"), axle.c_s, "N·s/m")?;
-            ensure_positive(&format!("{name}.m_w"), axle.m_w, "kg")?;
-            ensure_positive(&format!("{name}.k_t"), axle.k_t, "N/m")?;
-            ensure_positive(&format!("{name}.track"), axle.track, "m")?;
+            stiffness(&format!("{name}.k_s"), axle.k_s)?;
+            PhysicalRange::DAMPING.of(&format!("{name}.c_s"), axle.c_s)?;
+            PhysicalRange::MASS.of(&format!("{name}.m_w"), axle.m_w)?;
+            stiffness(&format!("{name}.k_t"), axle.k_t)?;
+            PhysicalRange::LENGTH.of(&format!("{name}.track"), axle.track)?;
         }
         if let Some(seat) = &self.seat {
-            ensure_positive("seat.m", seat.m, "kg")?;
-            ensure_positive("seat.k", seat.k, "N/m")?;
-            ensure_non_negative("seat.c", seat.c, "N·s/m")?;
+            PhysicalRange::MASS.of("seat.m", seat.m)?;
+            stiffness("seat.k", seat.k)?;
+            PhysicalRange::DAMPING.of("seat.c", seat.c)?;
             mrdamp_core::ensure_range("seat.x", seat.x, -self.b, self.a, "m, from -b to a")?;
             let half = 0.5 * self.front.track.max(self.rear.track);
             mrdamp_core::ensure_range("seat.y", seat.y, -half, half, "m, within the wider half track")?;

@@ -49,10 +49,11 @@ pub fn py_to_json_text(obj: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// The Python exception of a library error, with its message: `OSError` (errno and file
 /// name set, so `FileNotFoundError` for a missing file) when a file of `files` (the files the
-/// call was given) cannot be opened, else `ValueError` for bad input or data, `RuntimeError`
-/// for a diverged simulation.
+/// call was given) cannot be opened, else `ValueError` for bad input or data and for a run
+/// its settings made diverge, `RuntimeError` for any other divergence.
 pub fn error(e: Error, files: &[&Path]) -> PyErr {
     match &e {
+        Error::Unstable { .. } => PyValueError::new_err(e.to_string()),
         Error::Data { .. } | Error::InvalidParameter { .. } => {
             for f in files {
                 if let Err(io) = std::fs::File::open(f) {

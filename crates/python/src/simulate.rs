@@ -130,7 +130,7 @@ pub fn simulate<'py>(
         }
         .and_then(Scenario::validate)
         .map_err(|e| in_words(e, FrontEnd::Python))?;
-        let result = mrdamp_scenario::run(&resolved)?;
+        let result = mrdamp_scenario::run(&resolved).map_err(|e| in_words(e, FrontEnd::Python))?;
         let comfort = result.comfort();
         Ok::<_, Error>((result, comfort))
     });

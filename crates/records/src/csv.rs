@@ -7,8 +7,9 @@ use mrdamp_core::Error;
 
 use crate::quality::{TimeGap, find_gaps};
 use crate::record::{DamperRecord, differentiate};
-use crate::table::{CsvText, PhysicalRange};
+use crate::table::CsvText;
 use crate::units::{ColumnMap, ColumnSpec};
+use mrdamp_core::PhysicalRange;
 
 /// A channel of a record, as a CSV column written by [`to_csv`] (SI units).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

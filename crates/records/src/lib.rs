@@ -16,9 +16,10 @@ pub use csv::{
     read_csv_resampled_with_gaps, to_csv,
 };
 pub use csv_every::{parse_csv_every, read_csv_every};
+pub use mrdamp_core::PhysicalRange;
 pub use quality::{
     DataQuality, GAP_FACTOR, Offset, QualityConfig, SaturatedInterval, TimeGap, assess, find_gaps,
 };
 pub use record::{DamperRecord, Motion, VelocitySource, differentiate};
-pub use table::{CsvLines, CsvText, PhysicalRange};
+pub use table::{CsvLines, CsvText};
 pub use units::{ColumnMap, ColumnSpec, Units};

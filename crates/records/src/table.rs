@@ -12,51 +12,7 @@
 //!   with the file's text escaped ([`mrdamp_core::shown`]: control characters never reach a
 //!   terminal raw).
 
-use mrdamp_core::{Error, shown};
-
-/// The range a physical channel's values must lie in (SI units), so that a record in the
-/// wrong units or with a corrupt cell is refused rather than fitted.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PhysicalRange {
-    /// Smallest value.
-    pub lo: f64,
-    /// Largest value.
-    pub hi: f64,
-    /// The SI unit, for messages.
-    pub unit: &'static str,
-}
-
-impl PhysicalRange {
-    /// Displacement (m): ±1 m, beyond the stroke of any vehicle or seat damper (the Dyke
-    /// record's is ±3 cm, the thesis's roads' a few cm).
-    pub const DISPLACEMENT: Self = Self { lo: -1.0, hi: 1.0, unit: "m" };
-    /// Velocity (m/s): ±10 m/s, beyond any damper's stroke speed (the thesis's at most 1 m/s).
-    pub const VELOCITY: Self = Self { lo: -10.0, hi: 10.0, unit: "m/s" };
-    /// Command voltage (V): [−1, 12] V — a 12 V coil supply, and slightly negative readings
-    /// of a 0 V command through a noisy acquisition (the thesis drives 0–2.25 V).
-    pub const VOLTAGE: Self = Self { lo: -1.0, hi: 12.0, unit: "V" };
-    /// Force (N): ±1 MN, beyond any MR damper built (the largest, ≈ 200 kN).
-    pub const FORCE: Self = Self { lo: -1e6, hi: 1e6, unit: "N" };
-    /// Damper surface temperature (°C): [−60, 250] °C.
-    pub const TEMPERATURE: Self = Self { lo: -60.0, hi: 250.0, unit: "degC" };
-
-    /// `Ok` when `v` lies within the range, else the message `"{v} {unit} is outside …"`.
-    ///
-    /// # Errors
-    /// The message, for the caller to place (file, line, column).
-    pub fn check(&self, v: f64) -> Result<(), String> {
-        if (self.lo..=self.hi).contains(&v) {
-            Ok(())
-        } else {
-            let shown =
-                if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") };
-            Err(format!(
-                "{shown} {} is outside the physical range [{}, {}] {}",
-                self.unit, self.lo, self.hi, self.unit
-            ))
-        }
-    }
-}
+use mrdamp_core::{Error, PhysicalRange, shown};
 
 /// A CSV text read by the policy of this module: its header, and its rows one by one.
 pub struct CsvText<'a> {

@@ -77,6 +77,18 @@ pub enum RoadSpec {
 }
 
 impl RoadSpec {
+    /// Its name: the road it is with other settings ([`RoadName::with_defaults`] gives it
+    /// back with the defaults).
+    pub fn name(&self) -> RoadName {
+        match self {
+            Self::Bump { .. } => RoadName::Bump,
+            Self::Random { .. } => RoadName::Random,
+            Self::BandLimited { .. } => RoadName::BandLimited,
+            Self::Csv { path } => RoadName::Csv(path.clone()),
+            Self::Iso8608 { profile, .. } => RoadName::Iso8608(profile.clone()),
+        }
+    }
+
     /// The default seed of the generated roads (random, band-limited, ISO 8608).
     pub const DEFAULT_SEED: u64 = 1;
     /// The default speed (m/s) of the random and ISO 8608 roads, and a car's forward speed on a

@@ -18,6 +18,7 @@ pub mod setting_names;
 pub mod shipped;
 mod summary;
 mod suspension;
+mod unstable;
 mod validate;
 mod value_tree;
 mod vehicle;
@@ -329,7 +330,17 @@ pub fn run_streaming(scenario: &impl Runnable, rows: &mut dyn Sink) -> Result<Ru
 }
 
 /// The engine's entry: a validated scenario's run into `sinks`.
-pub(crate) fn run_into(scenario: &ValidScenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+///
+/// # Errors
+/// Those of the run; a divergence, a non-finite demand or a non-finite metric as
+/// [`Error::Unstable`], naming the settings changed from their defaults.
+pub(crate) fn run_into(scenario: &ValidScenario, sinks: Sinks<'_>) -> Result<RunSummary, Error> {
+    let summary = run_plant(scenario, sinks).map_err(|e| unstable::blamed(scenario, e))?;
+    unstable::finite(scenario, summary)
+}
+
+/// [`run_into`]'s run, by plant.
+fn run_plant(scenario: &ValidScenario, mut sinks: Sinks<'_>) -> Result<RunSummary, Error> {
     let model = scenario
         .mr_damper
         .map_or(ParametricModel::ModifiedBoucWen(ModifiedBoucWenParams::table_4_1()), |d| d.model());

@@ -4,7 +4,7 @@
 //! keyword of `mrdamp.simulate` (`dt`, `smc_m0`, `speed`). An error is put in a front end's
 //! words once, by [`in_words`], where the front end reports it.
 
-use mrdamp_core::Error;
+use mrdamp_core::{Changed, Error};
 
 /// One setting: its field path and its names in each front end.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -123,6 +123,11 @@ pub fn in_words(e: Error, front: FrontEnd) -> Error {
             Error::Data { source_name: source_in_words(source_name, front), message }
         }
         Error::Io { path, message } => Error::Io { path: source_in_words(path, front), message },
+        Error::Unstable { time, state, value, changed } => {
+            let changed =
+                changed.into_iter().map(|c| Changed { field: name_of(&c.field, front), ..c }).collect();
+            Error::Unstable { time, state, value, changed }
+        }
         other => other,
     }
 }

@@ -62,14 +62,25 @@ impl SimConfig {
             return Err(Error::invalid("substeps", self.substeps, "must be within [1, 10000]"));
         }
         ensure_positive("divergence_limit", self.divergence_limit, "SI")?;
-        ensure_positive("stability_speed", self.stability_speed, "m/s")
+        ensure_positive("stability_speed", self.stability_speed, "m/s")?;
+        mrdamp_core::PhysicalRange::VELOCITY.of("stability_speed", self.stability_speed)
     }
 
     /// Checks that the sub-step is stable for a system whose fastest rate is `rate` (s⁻¹):
     /// `(dt/substeps)·rate ≤` [`integrate::RK4_STABILITY`]. The error names `substeps` and
-    /// the smallest valid value.
+    /// the smallest valid value, and the stroke speed the damper's rate was taken at.
     pub fn check_stability(&self, rate: f64) -> Result<(), Error> {
-        integrate::check_stability(self.dt, self.substeps, rate)
+        integrate::check_stability(self.dt, self.substeps, rate).map_err(|e| match e {
+            Error::InvalidParameter { field, value, expected } => Error::InvalidParameter {
+                field,
+                value,
+                expected: format!(
+                    "{expected} (the rate is the plant's, or the damper's at stability_speed = {} m/s)",
+                    self.stability_speed
+                ),
+            },
+            other => other,
+        })
     }
 }
 

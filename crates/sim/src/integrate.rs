@@ -91,6 +91,18 @@ pub fn check_stability(dt: f64, substeps: usize, rate: f64) -> Result<(), Error>
     let step = dt / substeps as f64;
     if rate.is_finite() && step * rate > RK4_STABILITY {
         let min = stable_substeps(dt, rate, 1, usize::MAX);
+        if min > MAX_SUBSTEPS {
+            let dt_max = MAX_SUBSTEPS as f64 * RK4_STABILITY / rate;
+            return Err(Error::invalid(
+                "substeps",
+                substeps,
+                format!(
+                    "the fastest rate {rate:.3e} 1/s (the damper's or the plant's parameters) is too \
+                     fast for any sub-step count up to {MAX_SUBSTEPS} at dt = {dt} s; it needs \
+                     dt <= {dt_max:.3e} s with substeps = {MAX_SUBSTEPS}, or slower dynamics"
+                ),
+            ));
+        }
         return Err(Error::invalid(
             "substeps",
             substeps,

@@ -1,7 +1,7 @@
 //! The sliding mode's user-facing settings: what a scenario (and `mrdamp simulate --smc-…`)
 //! may change, defaulting to Table 6.2.
 
-use mrdamp_core::{Error, ensure_non_negative, ensure_positive};
+use mrdamp_core::{Error, PhysicalRange, ensure_positive};
 use serde::{Deserialize, Serialize};
 
 use crate::SlidingModeParams;
@@ -69,16 +69,17 @@ impl SlidingModeSettings {
     /// [`Error::InvalidParameter`] naming the first offending field (`lambda`, `mu`, …) and
     /// its valid range.
     pub fn validate(&self) -> Result<(), Error> {
-        ensure_non_negative("lambda", self.lambda, "1/s")?;
-        if !(self.mu.is_finite() && self.mu >= 1.0) {
-            return Err(Error::invalid("mu", self.mu, "must be finite and >= 1"));
-        }
-        ensure_non_negative("phi", self.phi, "m/s^2")?;
+        PhysicalRange::RATE.of("lambda", self.lambda)?;
+        mrdamp_core::ensure_range("mu", self.mu, 1.0, 1e3, "dimensionless")?;
+        PhysicalRange::ACCELERATION.of("phi", self.phi)?;
         ensure_positive("boundary", self.boundary, "m/s")?;
+        PhysicalRange::VELOCITY.of("boundary", self.boundary)?;
         ensure_positive("c_ref", self.c_ref, "N·s/m")?;
+        PhysicalRange::DAMPING.of("c_ref", self.c_ref)?;
         ensure_positive("k_ref", self.k_ref, "N/m")?;
-        ensure_positive("m_0", self.m_0, "kg")?;
-        ensure_positive("m_ref", self.m_ref, "kg")
+        PhysicalRange::STIFFNESS.of("k_ref", self.k_ref)?;
+        PhysicalRange::MASS.of("m_0", self.m_0)?;
+        PhysicalRange::MASS.of("m_ref", self.m_ref)
     }
 
     /// The quarter car's controller parameters: every setting, with Table 6.1's `k_s`.

@@ -87,7 +87,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     let (suspension, duration) = (scenario.suspension, scenario.sim.duration);
     let flags: Vec<&str> = scenario::SIMULATE_FLAGS.iter().copied().chain(["fault"]).collect();
-    let core = |e| CliError::from_core(e, &flags);
+    let core = |e| CliError::from_core(in_words(e, FrontEnd::Cli), &flags);
 
     // The rows stream into --out's temporary file as the run goes; the metrics and comfort
     // are running sums (`mrdamp_scenario::run_streaming`), so memory does not grow with the

@@ -7,6 +7,7 @@ mod common;
 
 mod broken_pipe;
 mod car_cli;
+mod contract_hostile_settings;
 mod contract_inputs;
 mod contract_no_input_lost;
 mod contract_outputs;

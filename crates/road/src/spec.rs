@@ -85,7 +85,7 @@ impl RoadSpec {
             Self::Random { .. } => RoadName::Random,
             Self::BandLimited { .. } => RoadName::BandLimited,
             Self::Csv { path } => RoadName::Csv(path.clone()),
-            Self::Iso8608 { profile, .. } => RoadName::Iso8608(profile.clone()),
+            Self::Iso8608 { profile, .. } => RoadName::Iso8608(*profile),
         }
     }
 

@@ -238,7 +238,7 @@ mod tests {
             (r#"{"sfm": {"k": 0.5}}"#, &["sfm.k = 0.5"]),
             (r#"{"hybrid": {"alpha": 2}}"#, &["hybrid.alpha = 2", "[0, 1]"]),
             (r#"{"passive": {"seat": -5}}"#, &["passive.seat = -5"]),
-            (r#"{"sliding_mode": {"mu": 0.5}}"#, &["sliding_mode.mu = 0.5", ">= 1"]),
+            (r#"{"sliding_mode": {"mu": 0.5}}"#, &["sliding_mode.mu = 0.5", "within [1, 1000]"]),
             (r#"{"skyhok": {}}"#, &["skyhok", "unknown field"]),
             (r#"{"cs": {"gain": 1}}"#, &["cs.gain", "unknown field"]),
             (r#"{"sliding_mode": {"lamda": 1}}"#, &["sliding_mode.lamda", "unknown field"]),

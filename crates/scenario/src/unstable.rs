@@ -20,7 +20,7 @@ pub(crate) fn blamed(scenario: &Scenario, e: Error) -> Error {
         }
         Error::InvalidParameter { field, value, expected } if field == "substeps" => {
             let changed = changed_settings(scenario);
-            let expected = if changed.is_empty() {
+            let expected = if changed.is_empty() || changed.iter().any(|c| c.field == "sim.substeps") {
                 expected
             } else {
                 let list: Vec<String> = changed
@@ -36,8 +36,14 @@ pub(crate) fn blamed(scenario: &Scenario, e: Error) -> Error {
 }
 
 /// `summary` when every metric of it is a number; else [`Error::Unstable`] for the first
-/// metric that is not (at the run's end).
+/// metric that is not (at the run's end). A desired force that became NaN or infinite at any
+/// sample makes its metrics so: a controller whose settings broke it is caught here, though
+/// its damper controller held a voltage. A run with faults is exempt: a fault that makes a
+/// reading NaN makes the demand computed from it NaN, which the fault report explains.
 pub(crate) fn finite(scenario: &Scenario, summary: RunSummary) -> Result<RunSummary, Error> {
+    if !scenario.faults.is_empty() {
+        return Ok(summary);
+    }
     for (signal, m) in &summary.metrics {
         for (what, value) in [("ptp", m.ptp), ("rms", m.rms), ("max_abs", m.max_abs)] {
             if !value.is_finite() {

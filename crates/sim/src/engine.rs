@@ -202,23 +202,6 @@ where
         Ok(())
     }
 
-    /// Checks that every corner's desired force and command are numbers: a controller whose
-    /// settings make its demand non-finite stops the run instead of being held at a voltage
-    /// that hides it.
-    fn check_demands(&self, sample: &LoopSample<K>) -> Result<(), Error> {
-        for i in 0..K {
-            for (name, value) in
-                [("desired_force", sample.desired_force[i]), ("voltage", sample.command[i].voltage)]
-            {
-                if !value.is_finite() {
-                    let state = corner_column(name, self.plant.corner_names()[i]);
-                    return Err(Error::Diverged { time: sample.time, state, value });
-                }
-            }
-        }
-        Ok(())
-    }
-
     /// Checks `cfg` and the stability of its sub-step, and starts the loop at `t = 0` from
     /// static equilibrium with every damper at rest and its coil unpowered.
     ///
@@ -277,7 +260,6 @@ where
         cfg: &SimConfig,
     ) -> Result<(), Error> {
         let (t, dt) = (sample.time, cfg.dt);
-        self.check_demands(sample)?;
         run.held_voltage = sample.command.map(|c| c.voltage);
         // `substeps` is a floor: where a damper is locally stiffer than at the nominal
         // `stability_speed` (a rough road, a fast stroke), the sample is cut finer so that RK4

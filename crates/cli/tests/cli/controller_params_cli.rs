@@ -98,7 +98,11 @@ fn bad_files_exit_2_naming_file_field_value_and_range() {
         ("alpha.json", r#"{"hybrid": {"alpha": 1.5}}"#, &["alpha.json", "hybrid.alpha = 1.5", "[0, 1]"]),
         ("k.json", r#"{"sfm": {"k": 0.1}}"#, &["k.json", "sfm.k = 0.1"]),
         ("v.json", r#"{"cs": {"v_max": 0}}"#, &["v.json", "cs.v_max = 0", "> 0"]),
-        ("smc.json", r#"{"sliding_mode": {"mu": 0.2}}"#, &["smc.json", "sliding_mode.mu = 0.2", ">= 1"]),
+        (
+            "smc.json",
+            r#"{"sliding_mode": {"mu": 0.2}}"#,
+            &["smc.json", "sliding_mode.mu = 0.2", "within [1, 1000]"],
+        ),
         ("typo.json", r#"{"skyhok": {"c_sky": 1}}"#, &["typo.json", "skyhok", "unknown field"]),
         ("inner.json", r#"{"cs": {"gain": 1}}"#, &["inner.json", "cs.gain", "unknown field"]),
         ("type.json", r#"{"cs": {"g": "high"}}"#, &["type.json", "cs.g", "invalid type"]),

@@ -18,14 +18,15 @@ fn lambda_zero_runs_and_changes_the_demand() {
 #[test]
 fn bad_values_name_the_flag_and_range() {
     for (flag, value, needle) in [
-        ("--smc-lambda", "-1", ">= 0"),
-        ("--smc-lambda", "NaN", ">= 0"),
-        ("--smc-mu", "0.5", ">= 1"),
-        ("--smc-phi", "-2", ">= 0"),
+        ("--smc-lambda", "-1", "physical range [0, 10000] 1/s"),
+        ("--smc-lambda", "NaN", "NaN 1/s is outside"),
+        ("--smc-lambda", "1e308", "1e308 1/s is outside"),
+        ("--smc-mu", "0.5", "within [1, 1000]"),
+        ("--smc-phi", "-2", "physical range [0, 10000] m/s^2"),
         ("--smc-boundary", "0", "> 0"),
         ("--smc-c-ref", "-5", "> 0"),
         ("--smc-k-ref", "0", "> 0"),
-        ("--smc-m0", "inf", "> 0"),
+        ("--smc-m0", "inf", "physical range [0.1, 100000] kg"),
     ] {
         let out = simulate_bump(&["--suspension", "smc+cs", flag, value]);
         let err = String::from_utf8_lossy(&out.stderr);

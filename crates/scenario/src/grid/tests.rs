@@ -137,7 +137,7 @@ fn a_bad_value_names_the_grid_key_its_value_and_the_valid_range() {
     let smc = BASE.replace("\"passive\"", "\"smc+cs\"");
     let (key, value, expected) = expand_err(&format!("{smc}\n[grid]\nsliding_mode.lambda = [120, -5]\n"));
     assert_eq!((key.as_str(), value.as_str()), ("sliding_mode.lambda", "-5"));
-    assert!(expected.contains(">= 0") || expected.contains("≥ 0"), "{expected}");
+    assert!(expected.contains("physical range [0, 10000] 1/s"), "{expected}");
     let (key, _, expected) = expand_err(&format!("{BASE}\n[grid]\nroad.speed = [20, \"fast\"]\n"));
     assert_eq!(key, "road.speed");
     assert!(

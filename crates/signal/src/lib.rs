@@ -11,5 +11,5 @@ pub use metrics::{
 };
 pub use noise::band_limited_noise;
 pub use rand_chacha::ChaCha8Rng;
-pub use rng::{fnv1a_64, standard_normal, stream, uniform};
+pub use rng::{Fnv1a64, fnv1a_64, standard_normal, stream, uniform};
 pub use spectrum::{cosine_series, fft_magnitude, hann, welch_psd};

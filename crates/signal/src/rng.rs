@@ -14,11 +14,41 @@ const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 /// FNV-1a prime (64-bit).
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
 
-/// 64-bit FNV-1a hash of the UTF-8 bytes of `name`: start from `0xcbf29ce484222325`, and for
-/// each byte `h = (h ^ byte) · 0x100000001b3 (mod 2⁶⁴)`. Platform-independent and fixed: it
-/// is part of the reproducibility contract of [`stream`].
+/// 64-bit FNV-1a hash of the UTF-8 bytes of `name` ([`Fnv1a64`]). Platform-independent and
+/// fixed: it is part of the reproducibility contract of [`stream`].
 pub fn fnv1a_64(name: &str) -> u64 {
-    name.bytes().fold(FNV_OFFSET, |h, b| (h ^ u64::from(b)).wrapping_mul(FNV_PRIME))
+    Fnv1a64::new().update(name.as_bytes()).value()
+}
+
+/// The 64-bit FNV-1a hash, fed bytes in pieces (a file read in chunks): start from
+/// `0xcbf29ce484222325`, and for each byte `h = (h ^ byte) · 0x100000001b3 (mod 2⁶⁴)`. The
+/// same bytes give the same value however they are split. Fast change detection and stream
+/// ids, not a cryptographic hash.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fnv1a64(u64);
+
+impl Fnv1a64 {
+    /// The hash of no bytes (the offset basis).
+    pub const fn new() -> Self {
+        Self(FNV_OFFSET)
+    }
+
+    /// The hash of the bytes so far followed by `bytes`.
+    #[must_use]
+    pub fn update(self, bytes: &[u8]) -> Self {
+        Self(bytes.iter().fold(self.0, |h, &b| (h ^ u64::from(b)).wrapping_mul(FNV_PRIME)))
+    }
+
+    /// The hash of the bytes fed so far.
+    pub const fn value(self) -> u64 {
+        self.0
+    }
+}
+
+impl Default for Fnv1a64 {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// The random stream `name` of the experiment seed `seed`.
@@ -57,6 +87,13 @@ mod tests {
         assert_eq!(fnv1a_64(""), 0xcbf2_9ce4_8422_2325);
         assert_eq!(fnv1a_64("a"), 0xaf63_dc4c_8601_ec8c);
         assert_eq!(fnv1a_64("foobar"), 0x8594_4171_f739_67e8);
+    }
+
+    #[test]
+    fn fnv1a_in_pieces_is_the_hash_of_the_whole() {
+        let pieces = Fnv1a64::new().update(b"foo").update(b"").update(b"bar");
+        assert_eq!(pieces.value(), fnv1a_64("foobar"));
+        assert_eq!(Fnv1a64::default().value(), fnv1a_64(""));
     }
 
     #[test]

@@ -14,6 +14,9 @@
 //!    (130, 143, 129: [`install_signal_cleanup`]) and any error path removes them on drop;
 //! 3. [`Staging::commit`] renames them all into place at the end, holding the registry so
 //!    that a signal sees either none or all of them renamed.
+//!
+//! A resumable output (`mrdamp sweep`'s results) is a [`journal::Journal`] instead: locked,
+//! read, and appended to line by line.
 
 use std::fs;
 use std::io::{BufWriter, Write};
@@ -25,6 +28,7 @@ use tempfile::{NamedTempFile, TempDir};
 
 use crate::error::CliError;
 
+mod journal;
 mod named_paths;
 pub use named_paths::reads;
 
@@ -216,62 +220,6 @@ impl OutFile {
         let mut staging = Staging::default();
         staging.file(self, write)?;
         staging.commit()
-    }
-}
-
-impl OutFile {
-    /// Opens the file for appending whole lines (a resumable output, `mrdamp sweep`): the
-    /// destination is checked again now, and the file is opened at the first line — created
-    /// when absent, else first cut to `keep` bytes (`None`: kept whole), so that a torn last
-    /// line of an interrupted run is dropped. A run stopped before its first line leaves no
-    /// file it did not find.
-    pub fn append(&self, keep: Option<u64>) -> Result<AppendFile, CliError> {
-        check_replaceable_file(self.flag, &self.path)?;
-        Ok(AppendFile { file: None, path: self.path.clone(), keep })
-    }
-}
-
-/// A file appended to line by line ([`OutFile::append`]). Each line (the first with the
-/// file's opening) is written whole while the signal registry is held, so SIGINT, SIGTERM or
-/// SIGHUP ([`install_signal_cleanup`]) exit between lines, never inside one: an interrupted
-/// file ends with a complete line (a torn one only after a crash or SIGKILL, which its reader
-/// drops).
-pub struct AppendFile {
-    /// Open once the first line is written.
-    file: Option<fs::File>,
-    path: PathBuf,
-    keep: Option<u64>,
-}
-
-impl AppendFile {
-    /// Appends `line` (which ends with its newline).
-    pub fn write_line(&mut self, line: &str) -> Result<(), CliError> {
-        let _held = live();
-        let file = match &mut self.file {
-            Some(file) => file,
-            None => self.file.insert(self.open()?),
-        };
-        file.write_all(line.as_bytes()).map_err(|e| write_error(&self.path, e))
-    }
-
-    fn open(&self) -> Result<fs::File, CliError> {
-        let file = fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&self.path)
-            .map_err(|e| write_error(&self.path, e))?;
-        if let Some(len) = self.keep {
-            let now = file.metadata().map_err(|e| write_error(&self.path, e))?.len();
-            if len < now {
-                file.set_len(len).map_err(|e| write_error(&self.path, e))?;
-            }
-        }
-        Ok(file)
-    }
-
-    /// Flushes the file to disk (nothing when no line was written).
-    pub fn finish(self) -> Result<(), CliError> {
-        self.file.map_or(Ok(()), |file| file.sync_all().map_err(|e| write_error(&self.path, e)))
     }
 }
 

@@ -1,6 +1,7 @@
 //! `mrdamp sweep GRID.toml --out results.jsonl`: every run of a grid over the scenario's
 //! fields ([`mrdamp_scenario::SweepGrid`]), on a rayon pool, one JSON line per run in grid order
-//! (so the file is the same bytes for any thread count), resumable, and a summary table.
+//! (so the file is the same bytes for any thread count), and a summary table. The results
+//! file is a journal ([`results`]): locked while a sweep writes it, and resumed by the next.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -27,7 +28,8 @@ pub struct Args {
     pub grid: PathBuf,
     /// The results: one JSON line per run (`index`, `scenario`, `metrics`, or `error` for a
     /// run that failed), in grid order. An existing file of the same grid is resumed (its
-    /// runs are kept, a torn last line redone); one of another grid is refused.
+    /// runs are kept, a torn last line redone); one of another grid is refused, and so is
+    /// one another sweep is writing.
     #[arg(long)]
     pub out: PathBuf,
     /// Worker threads, within [1, 256] (default: one per core). The output does not depend
@@ -92,7 +94,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
     }
     let lines: Vec<results::Prefix> = runs.iter().map(results::Prefix::of).collect::<Result<_, _>>()?;
-    let existing = results::Existing::read(&a.out, &lines)?;
+    // Locked before it is read: no other sweep writes it until this one ends.
+    let mut journal = out.journal()?;
+    let existing = results::Existing::read(&journal.read()?, &a.out, &lines)?;
     let pending: Vec<usize> = (0..runs.len()).filter(|i| !existing.kept.contains_key(i)).collect();
     let mut progress = Progress::new(runs.len(), existing.kept.len(), a.progress);
     // Each run streams into nothing but its metrics: a sweep's memory does not grow with the
@@ -119,23 +123,23 @@ pub fn run(a: Args) -> Result<(), CliError> {
             },
         )
         .map_err(|Failed(e)| e)?;
-        out.write(|w| texts.values().try_for_each(|line| w.write_all(line.as_bytes())))?;
+        journal.replace(|w| texts.values().try_for_each(|line| w.write_all(line.as_bytes())))?;
+    } else {
+        journal.keep(existing.valid_len);
     }
-    let rewritten = !holes.is_empty() || !existing.in_order;
-    let mut file = out.append((!rewritten).then_some(existing.valid_len))?;
     run_in_order(
         tail.len(),
         threads,
         |k| one(tail[k]),
         |k, line| -> Result<(), Failed> {
-            file.write_line(&line).map_err(Failed)?;
+            journal.write_line(&line).map_err(Failed)?;
             texts.insert(tail[k], line);
             progress.tick();
             Ok(())
         },
     )
     .map_err(|Failed(e)| e)?;
-    file.finish()?;
+    journal.finish()?;
     progress.finish();
     summary::print(&grid, &runs, &texts, pending.len(), &a.metrics)
 }

@@ -143,3 +143,24 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// `mrdamp sweep grid.toml --out OUT extra…` in `dir`, with `grid` written to `grid.toml`.
+pub fn sweep(dir: &Path, grid: &str, out: &str, extra: &[&str]) -> Output {
+    std::fs::write(dir.join("grid.toml"), grid).unwrap();
+    let mut args = vec!["sweep", "grid.toml", "--out", out];
+    args.extend_from_slice(extra);
+    run_in(dir, &args)
+}
+
+/// `mrdamp sweep grid.toml --out r.jsonl --threads 1 --progress` started in `dir`, its
+/// standard error to `stderr` (the progress notes), to be signalled.
+pub fn spawn_sweep(dir: &Path, stderr: Stdio) -> std::process::Child {
+    Command::new(BIN)
+        .args(["sweep", "grid.toml", "--out", "r.jsonl", "--threads", "1", "--progress"])
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(stderr)
+        .spawn()
+        .unwrap()
+}

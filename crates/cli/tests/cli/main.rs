@@ -28,3 +28,4 @@ mod scenario_file_cli;
 mod simulate_stream;
 mod smc_flags_cli;
 mod sweep_cli;
+mod sweep_journal;

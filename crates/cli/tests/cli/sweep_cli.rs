@@ -3,7 +3,7 @@
 //! file, exit 2 naming the grid key for bad input, SIGINT leaving only whole lines.
 
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
 use crate::common::*;
 
@@ -19,25 +19,6 @@ suspension = ["passive", "smc+inverse-rnn"]
 road.speed = { start = 10, stop = 30, step = 10 }
 seeds = [1, 2]
 "#;
-
-fn sweep(dir: &Path, grid: &str, out: &str, extra: &[&str]) -> Output {
-    std::fs::write(dir.join("grid.toml"), grid).unwrap();
-    let mut args = vec!["sweep", "grid.toml", "--out", out];
-    args.extend_from_slice(extra);
-    run_in(dir, &args)
-}
-
-/// `mrdamp sweep grid.toml --out r.jsonl --threads 1` started in `dir`, silent, to be signalled.
-fn spawn_sweep(dir: &Path) -> std::process::Child {
-    Command::new(BIN)
-        .args(["sweep", "grid.toml", "--out", "r.jsonl", "--threads", "1"])
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap()
-}
 
 fn lines(path: &Path) -> Vec<serde_json::Value> {
     std::fs::read_to_string(path).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
@@ -192,7 +173,7 @@ fn sigint_leaves_whole_lines_that_a_rerun_completes_to_the_same_bytes() {
     let grid = SMALL.replace("0.3", "1.0").replace("seeds = [1, 2]", "seeds = [1, 2, 3, 4, 5, 6]");
     stdout_ok(&sweep(dir.path(), &grid, "reference.jsonl", &[]));
     let path = dir.path().join("r.jsonl");
-    let mut child = spawn_sweep(dir.path());
+    let mut child = spawn_sweep(dir.path(), Stdio::null());
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
     while std::fs::read(&path).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count()) < 2 {
         assert!(std::time::Instant::now() < deadline, "no progress");
@@ -225,7 +206,7 @@ fn a_signal_before_the_first_result_leaves_no_file() {
     let grid = "[base]\nplant = \"quarter-car\"\nroad = \"random\"\nsim.duration = 5000\n\n\
                 [grid]\nsuspension = [\"passive\"]\nseeds = [1]\n";
     std::fs::write(dir.path().join("grid.toml"), grid).unwrap();
-    let mut child = spawn_sweep(dir.path());
+    let mut child = spawn_sweep(dir.path(), Stdio::null());
     std::thread::sleep(std::time::Duration::from_secs(1));
     let killed = Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
     assert!(killed.success());

@@ -46,17 +46,11 @@ pub struct Existing {
 }
 
 impl Existing {
-    /// Reads `path` (absent: nothing kept). A last line without its newline (an interrupted
-    /// write) is dropped; any complete line that is not a run of this grid — not JSON, an
-    /// index out of range or seen twice, another scenario — refuses the file (exit 2).
-    pub fn read(path: &Path, prefixes: &[Prefix]) -> Result<Self, CliError> {
-        let bytes = match std::fs::read(path) {
-            Ok(b) => b,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                return Ok(Self { in_order: true, ..Self::default() });
-            }
-            Err(e) => return Err(CliError::unreadable("--out", path, &e)),
-        };
+    /// Reads a results file's bytes (`path` names it in messages; an empty file is an empty
+    /// journal). A last line without its newline (an interrupted write) is dropped; any
+    /// complete line that is not a run of this grid — not JSON, an index out of range or seen
+    /// twice, another scenario — refuses the file (exit 2).
+    pub fn read(bytes: &[u8], path: &Path, prefixes: &[Prefix]) -> Result<Self, CliError> {
         let foreign = |line_number: usize, why: String| {
             CliError::usage(
                 "--out",

@@ -1,0 +1,67 @@
+//! `mrdamp sweep --out FILE`, the results journal: one sweep writes it at a time.
+
+use std::io::BufRead;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::common::*;
+
+/// Two runs of 0.1 and 0.2 s, then one of 5000 s (≈ 5 s on an idle machine), which the
+/// test stops: a sweep busy with its last run.
+const BUSY: &str = "[base]\nplant = \"quarter-car\"\nroad = \"random\"\nsuspension = \"passive\"\n\n\
+                    [grid]\nsim.duration = [0.1, 0.2, 5000]\n";
+
+/// Waits for `child`'s next line on standard error.
+fn next_note(child: &mut std::io::Lines<std::io::BufReader<std::process::ChildStderr>>) -> String {
+    child.next().expect("a progress line").unwrap()
+}
+
+/// Waits until `path` has `n` complete lines.
+fn wait_for_lines(path: &Path, n: usize) {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while std::fs::read(path).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count()) < n {
+        assert!(Instant::now() < deadline, "no progress");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+/// A second sweep on the results file of `first` (running) exits 2 naming it, and leaves
+/// the file as it was; `first` is then stopped.
+fn assert_refused_while(dir: &Path, first: &mut std::process::Child) {
+    let path = dir.join("r.jsonl");
+    let before = std::fs::read(&path).unwrap();
+    let second = sweep(dir, BUSY, "r.jsonl", &[]);
+    let holder = format!("another mrdamp sweep (pid {}) is writing it", first.id());
+    assert_usage_line(&second, &["--out", "r.jsonl", &holder]);
+    assert_eq!(std::fs::read(&path).unwrap(), before, "the second sweep changed the file");
+    let killed = Command::new("kill").args(["-TERM", &first.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    assert_eq!(first.wait().unwrap().code(), Some(143), "the 5000 s run finished?");
+    assert_eq!(std::fs::read(&path).unwrap(), before, "no line was added");
+    assert_eq!(listing(dir), ["grid.toml", "r.jsonl"]);
+}
+
+#[test]
+fn a_second_sweep_on_a_results_file_being_written_exits_2_naming_the_first() {
+    let dir = tempdir();
+    // The first two runs' lines, as a sweep of them alone writes them.
+    let two = BUSY.replace(", 5000]", "]");
+    stdout_ok(&sweep(dir.path(), &two, "r.jsonl", &[]));
+    std::fs::write(dir.path().join("grid.toml"), BUSY).unwrap();
+    let path = dir.path().join("r.jsonl");
+    let whole = std::fs::read_to_string(&path).unwrap();
+
+    // Run 0 deleted: the first sweep reruns it, rewrites the file, then runs the last run.
+    std::fs::write(&path, whole.split_inclusive('\n').nth(1).unwrap()).unwrap();
+    let mut first = spawn_sweep(dir.path(), Stdio::null());
+    wait_for_lines(&path, 2);
+    assert_refused_while(dir.path(), &mut first);
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), whole);
+
+    // Both kept: the first sweep appends to the file it found.
+    let mut first = spawn_sweep(dir.path(), Stdio::piped());
+    let mut notes = std::io::BufReader::new(first.stderr.take().unwrap()).lines();
+    assert!(next_note(&mut notes).contains("2 of 3 runs already in the results file"));
+    assert_refused_while(dir.path(), &mut first);
+}

@@ -28,8 +28,8 @@ pub struct Args {
     pub grid: PathBuf,
     /// The results: one JSON line per run (`index`, `scenario`, `metrics`, or `error` for a
     /// run that failed), in grid order. An existing file of the same grid is resumed (its
-    /// runs are kept, a torn last line redone); one of another grid is refused, and so is
-    /// one another sweep is writing.
+    /// runs are kept, a torn last line redone). A file of another grid, or not a sweep's
+    /// results, is refused untouched, and so is one another sweep is writing.
     #[arg(long)]
     pub out: PathBuf,
     /// Worker threads, within [1, 256] (default: one per core). The output does not depend

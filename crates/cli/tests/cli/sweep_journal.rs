@@ -1,4 +1,5 @@
-//! `mrdamp sweep --out FILE`, the results journal: one sweep writes it at a time.
+//! `mrdamp sweep --out FILE`, the results journal: only a journal of this grid is resumed
+//! (anything else is refused byte for byte untouched), and one sweep writes it at a time.
 
 use std::io::BufRead;
 use std::path::Path;
@@ -6,6 +7,42 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use crate::common::*;
+
+/// Two runs of 0.1 s, passive and skyhook, on the random road.
+const TWO: &str = "[base]\nplant = \"quarter-car\"\nroad = \"random\"\nsim.duration = 0.1\n\n\
+                   [grid]\nsuspension = [\"passive\", \"skyhook+cs\"]\n";
+
+#[test]
+fn a_sweep_refuses_a_file_that_is_not_a_journal_of_its_grid_and_leaves_it_byte_identical() {
+    let dir = tempdir();
+    stdout_ok(&sweep(dir.path(), TWO, "full.jsonl", &[]));
+    let full = std::fs::read(dir.path().join("full.jsonl")).unwrap();
+    let first_line = &full[..=full.iter().position(|&b| b == b'\n').unwrap()];
+    let cases: [(&str, &[u8]); 7] = [
+        ("no newline", b"abc"),
+        ("random bytes", &[0xff, 0xfe, 0x00, 0x41, 0x7f, 0x80, 0x0d, 0x1b]),
+        ("another tool's JSON", br#"{"name":"x","value":1}"#),
+        ("blanks", b"   "),
+        ("a torn line alone", br#"{"index":0,"scenario":{"plant":"quarter-car""#),
+        ("a tail that is no journal line", &[first_line, b"abc"].concat()),
+        ("a tail of another kind of object", &[first_line, br#"{"name":"x""#.as_slice()].concat()),
+    ];
+    for (name, bytes) in cases {
+        let path = dir.path().join("r.jsonl");
+        std::fs::write(&path, bytes).unwrap();
+        let out = sweep(dir.path(), TWO, "r.jsonl", &[]);
+        assert_usage_line(&out, &["--out", "r.jsonl", "not a results file"]);
+        assert_eq!(std::fs::read(&path).unwrap(), bytes, "{name}: the file was changed");
+    }
+    // A journal line cut short after a whole one is a torn write: redone, however short.
+    for tail in [&b"{"[..], b"{\"ind", b"{\"index\":1,\"scen"] {
+        let path = dir.path().join("torn.jsonl");
+        std::fs::write(&path, [first_line, tail].concat()).unwrap();
+        let out = sweep(dir.path(), TWO, "torn.jsonl", &[]);
+        assert!(stdout_ok(&out).contains("(1 run now, 1 kept"));
+        assert_eq!(std::fs::read(&path).unwrap(), full);
+    }
+}
 
 /// Two runs of 0.1 and 0.2 s, then one of 5000 s (≈ 5 s on an idle machine), which the
 /// test stops: a sweep busy with its last run.

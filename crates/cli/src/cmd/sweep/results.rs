@@ -1,6 +1,6 @@
-//! The results file of `mrdamp sweep`: one JSON line per run, `{"index", "scenario",
-//! "metrics"}` (or `"error"` for a run that failed), and the reading of an existing one for
-//! a resumed sweep.
+//! The results file of `mrdamp sweep`, a journal of its runs: one JSON line per run, in grid
+//! order, `{"index":I,"scenario":{…},"metrics":{…}}` (or `"error"`, a string, for a run that
+//! failed), and the reading of an existing one for a resumed sweep ([`Existing::read`]).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -11,6 +11,9 @@ use serde_json::Value;
 
 use crate::error::CliError;
 
+/// What every line of the journal starts with.
+const LINE_START: &str = "{\"index\":";
+
 /// The start of run `index`'s line, `{"index":I,"scenario":{…},`: what a kept line must
 /// begin with to count as this grid's run.
 #[derive(Clone, Debug)]
@@ -20,7 +23,7 @@ impl Prefix {
     /// The prefix of `run`'s line.
     pub fn of(run: &GridRun) -> Result<Self, CliError> {
         let scenario = serde_json::to_string(&run.scenario).map_err(anyhow::Error::from)?;
-        Ok(Self(format!("{{\"index\":{},\"scenario\":{scenario},", run.index)))
+        Ok(Self(format!("{LINE_START}{},\"scenario\":{scenario},", run.index)))
     }
 }
 
@@ -47,52 +50,106 @@ pub struct Existing {
 
 impl Existing {
     /// Reads a results file's bytes (`path` names it in messages; an empty file is an empty
-    /// journal). A last line without its newline (an interrupted write) is dropped; any
-    /// complete line that is not a run of this grid — not JSON, an index out of range or seen
-    /// twice, another scenario — refuses the file (exit 2).
+    /// journal). Every complete line must be a run of this grid, and is kept: a JSON object
+    /// whose index is in the grid and seen once, beginning with that run's scenario, with
+    /// its metrics or error. Anything else refuses the file (exit 2), before it is touched.
+    ///
+    /// A last line without its newline is a write cut short (a crash, SIGKILL) and is
+    /// dropped, when it can be one: it begins as every line does (`{"index":`, or as much of
+    /// it as was written) and follows at least one complete line (all of them, as above,
+    /// runs of this grid). So only a journal of this grid is ever cut, and only in its last
+    /// line: any other incomplete last line, and a file of some bytes but no complete line
+    /// (which could be anything), are refused.
     pub fn read(bytes: &[u8], path: &Path, prefixes: &[Prefix]) -> Result<Self, CliError> {
-        let foreign = |line_number: usize, why: String| {
-            CliError::usage(
-                "--out",
-                path.display(),
-                format!(
-                    "line {line_number} {why}: the file holds results of another grid; name a new --out, \
-                     or remove it to start again"
-                ),
-            )
-        };
+        let complete = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        let (lines, tail) = bytes.split_at(complete);
         let mut out = Self { in_order: true, ..Self::default() };
-        let mut offset = 0usize;
         let mut previous = None;
-        for (n, chunk) in bytes.split_inclusive(|&b| b == b'\n').enumerate() {
-            if !chunk.ends_with(b"\n") {
-                break; // a torn last line: redone
-            }
-            let text = std::str::from_utf8(chunk).map_err(|_| foreign(n + 1, "is not UTF-8 text".into()))?;
-            let value: Value = serde_json::from_str(text)
-                .map_err(|e| foreign(n + 1, format!("is not a JSON object ({e})")))?;
-            let index = value
-                .get("index")
-                .and_then(Value::as_u64)
-                .and_then(|i| usize::try_from(i).ok())
-                .ok_or_else(|| foreign(n + 1, "has no run index".into()))?;
-            let prefix = prefixes.get(index).ok_or_else(|| {
-                foreign(n + 1, format!("is run {index}, beyond this grid's {} runs", prefixes.len()))
-            })?;
-            let outcome = value.get("metrics").is_some() || value.get("error").is_some();
-            if !text.starts_with(&prefix.0) || !outcome {
-                return Err(foreign(n + 1, format!("is run {index} of a different scenario")));
-            }
+        for (n, chunk) in lines.split_inclusive(|&b| b == b'\n').enumerate() {
+            let (index, text) = classify(chunk, prefixes).map_err(|f| f.at(path, n + 1))?;
             if out.kept.insert(index, text.to_string()).is_some() {
-                return Err(foreign(n + 1, format!("repeats run {index}")));
+                return Err(Foreign::OtherGrid(format!("repeats run {index}")).at(path, n + 1));
             }
             out.in_order &= previous.is_none_or(|p| p < index);
             previous = Some(index);
-            offset += chunk.len();
         }
-        out.valid_len = offset as u64;
+        if !tail.is_empty() {
+            let line_number = lines.iter().filter(|&&b| b == b'\n').count() + 1;
+            check_torn(tail, line_number, path)?;
+        }
+        out.valid_len = complete as u64;
         Ok(out)
     }
+}
+
+/// Why a line refuses the file.
+enum Foreign {
+    /// It is no line of a sweep's results: the file is something else.
+    NotJournal(String),
+    /// It is a line of a sweep's results, but not of this grid.
+    OtherGrid(String),
+}
+
+impl Foreign {
+    /// The error of the file `path` whose line `line_number` is this.
+    fn at(self, path: &Path, line_number: usize) -> CliError {
+        let (why, what) = match self {
+            Self::NotJournal(why) => (why, NOT_A_JOURNAL),
+            Self::OtherGrid(why) => {
+                (why, "the file holds results of another grid; name a new --out, or remove it to start again")
+            }
+        };
+        CliError::usage("--out", path.display(), format!("line {line_number} {why}: {what}"))
+    }
+}
+
+/// The end of the message refusing a file that is not a sweep's results.
+const NOT_A_JOURNAL: &str = "it is not a results file of mrdamp sweep; name another --out";
+
+/// The run one complete line (with its newline) is, and its text.
+fn classify<'a>(chunk: &'a [u8], prefixes: &[Prefix]) -> Result<(usize, &'a str), Foreign> {
+    let text = std::str::from_utf8(chunk).map_err(|_| Foreign::NotJournal("is not UTF-8 text".into()))?;
+    let value: Value =
+        serde_json::from_str(text).map_err(|e| Foreign::NotJournal(format!("is not a JSON object ({e})")))?;
+    let index = value
+        .get("index")
+        .and_then(Value::as_u64)
+        .and_then(|i| usize::try_from(i).ok())
+        .ok_or_else(|| Foreign::NotJournal("has no run index".into()))?;
+    let prefix = prefixes.get(index).ok_or_else(|| {
+        Foreign::OtherGrid(format!("is run {index}, beyond this grid's {} runs", prefixes.len()))
+    })?;
+    let outcome = value.get("metrics").is_some() || value.get("error").is_some();
+    if !outcome || !text.starts_with(&prefix.0) {
+        return Err(Foreign::OtherGrid(format!("is run {index} of a different scenario")));
+    }
+    Ok((index, text))
+}
+
+/// Checks the incomplete last line `tail`, line `line_number` of the file: a write cut short,
+/// or the file refused (see [`Existing::read`]).
+fn check_torn(tail: &[u8], line_number: usize, path: &Path) -> Result<(), CliError> {
+    let common = tail.len().min(LINE_START.len());
+    let torn = tail[..common] == LINE_START.as_bytes()[..common];
+    let after_a_line = line_number > 1;
+    if torn && after_a_line {
+        return Ok(());
+    }
+    let message = if after_a_line {
+        format!(
+            "line {line_number}, the last, has no newline and is not the start of a results line: \
+             {NOT_A_JOURNAL}"
+        )
+    } else if torn {
+        format!(
+            "has no complete line, only the start of one ({} bytes): {NOT_A_JOURNAL} (a sweep killed \
+             within its first line leaves such a file: remove it to start again)",
+            tail.len()
+        )
+    } else {
+        format!("has no complete line ({} bytes without a newline): {NOT_A_JOURNAL}", tail.len())
+    };
+    Err(CliError::usage("--out", path.display(), message))
 }
 
 /// The metrics of a line (none for a failed run).

@@ -14,6 +14,7 @@ use crate::error::CliError;
 use crate::output::OutFile;
 use mrdamp_scenario::shipped::{DEFAULT_INVERSE, NETWORKS, ShippedNetwork};
 
+mod inputs;
 mod results;
 mod summary;
 
@@ -26,10 +27,12 @@ pub struct Args {
     /// (`suspension`, `road.speed`, `sliding_mode.lambda`, `seeds` for the road's seed), the
     /// first varying slowest.
     pub grid: PathBuf,
-    /// The results: one JSON line per run (`index`, `scenario`, `metrics`, or `error` for a
-    /// run that failed), in grid order. An existing file of the same grid is resumed (its
-    /// runs are kept, a torn last line redone). A file of another grid, or not a sweep's
-    /// results, is refused untouched, and so is one another sweep is writing.
+    /// The results: one JSON line per run (`index`, `scenario`, `inputs` for a run that reads
+    /// files, `metrics`, or `error` for a run that failed), in grid order. An existing file
+    /// of the same grid is resumed: its runs are kept, except those whose input file (a
+    /// `csv:` road, a network file) has changed since, which are run again, and a torn last
+    /// line is redone. A file of another grid, or not a sweep's results, is refused
+    /// untouched, and so is one another sweep is writing.
     #[arg(long)]
     pub out: PathBuf,
     /// Worker threads, within [1, 256] (default: one per core). The output does not depend
@@ -93,10 +96,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
             crate::output::reads(&format!("{} ({setting})", a.grid.display()), path)?;
         }
     }
-    let lines: Vec<results::Prefix> = runs.iter().map(results::Prefix::of).collect::<Result<_, _>>()?;
+    let lines = results::Prefix::all(&runs, &a.grid)?;
     // Locked before it is read: no other sweep writes it until this one ends.
     let mut journal = out.journal()?;
     let existing = results::Existing::read(&journal.read()?, &a.out, &lines)?;
+    inputs::note_changed(&existing.stale, &runs);
     let pending: Vec<usize> = (0..runs.len()).filter(|i| !existing.kept.contains_key(i)).collect();
     let mut progress = Progress::new(runs.len(), existing.kept.len(), a.progress);
     // Each run streams into nothing but its metrics: a sweep's memory does not grow with the
@@ -105,13 +109,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
         results::line(&lines[i], mrdamp_scenario::run_streaming(&runs[i].scenario, &mut mrdamp_sim::Discard))
     };
 
-    // Runs missing before the last kept one (lines deleted): run them, then rewrite the file
-    // whole (staged and renamed, so an interruption leaves the old file).
+    // Runs missing before the last kept one (lines deleted, or dropped for a changed input):
+    // run them, then rewrite the file whole (staged and renamed, so an interruption leaves
+    // the old file).
     let last_kept = existing.kept.keys().next_back().copied();
     let (holes, tail): (Vec<usize>, Vec<usize>) =
         pending.iter().partition(|&&i| last_kept.is_some_and(|last| i < last));
     let mut texts = existing.kept.clone();
-    if !holes.is_empty() || !existing.in_order {
+    if !holes.is_empty() || !existing.appendable {
         run_in_order(
             holes.len(),
             threads,

@@ -1,5 +1,6 @@
 //! `mrdamp sweep --out FILE`, the results journal: only a journal of this grid is resumed
-//! (anything else is refused byte for byte untouched), and one sweep writes it at a time.
+//! (anything else is refused byte for byte untouched), one sweep writes it at a time, and a
+//! kept run's input files (a `csv:` road, a network file) are those it read.
 
 use std::io::BufRead;
 use std::path::Path;
@@ -101,4 +102,56 @@ fn a_second_sweep_on_a_results_file_being_written_exits_2_naming_the_first() {
     let mut notes = std::io::BufReader::new(first.stderr.take().unwrap()).lines();
     assert!(next_note(&mut notes).contains("2 of 3 runs already in the results file"));
     assert_refused_while(dir.path(), &mut first);
+}
+
+/// A road profile of 1 s (`t,x`), a 3 Hz sine of `amplitude` m.
+fn profile(amplitude: f64) -> String {
+    let rows: String = (0..=1000)
+        .map(|i| {
+            let t = f64::from(i) * 1e-3;
+            format!("{t},{}\n", amplitude * (2.0 * std::f64::consts::PI * 3.0 * t).sin())
+        })
+        .collect();
+    format!("t,x\n{rows}")
+}
+
+/// 64-bit FNV-1a of `bytes`, written out here to pin the journal's format.
+fn fnv1a_64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
+}
+
+#[test]
+fn a_sweep_reruns_the_kept_runs_whose_input_file_changed_and_keeps_the_others() {
+    let dir = tempdir();
+    // Runs 0 and 2 read profile.csv, runs 1 and 3 read no file.
+    let grid = "[base]\nplant = \"quarter-car\"\nsim.duration = 0.3\n\n[grid]\n\
+                suspension = [\"passive\", \"skyhook+cs\"]\nroad = [\"csv:profile.csv\", \"bump\"]\n";
+    write(dir.path(), "profile.csv", &profile(0.01));
+    stdout_ok(&sweep(dir.path(), grid, "r.jsonl", &[]));
+    let path = dir.path().join("r.jsonl");
+    let before = std::fs::read_to_string(&path).unwrap();
+    assert!(stdout_ok(&sweep(dir.path(), grid, "r.jsonl", &[])).contains("(0 run now, 4 kept"));
+
+    write(dir.path(), "profile.csv", &profile(0.02));
+    let out = sweep(dir.path(), grid, "r.jsonl", &[]);
+    assert!(stdout_ok(&out).contains("(2 run now, 2 kept"), "{}", String::from_utf8_lossy(&out.stdout));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("road") && err.contains("profile.csv") && err.contains("changed"), "{err}");
+    let after = std::fs::read_to_string(&path).unwrap();
+    stdout_ok(&sweep(dir.path(), grid, "fresh.jsonl", &[]));
+    assert_eq!(after, std::fs::read_to_string(dir.path().join("fresh.jsonl")).unwrap());
+
+    let old: Vec<&str> = before.lines().collect();
+    let new: Vec<&str> = after.lines().collect();
+    let hash = format!("fnv1a64:{:016x}", fnv1a_64(profile(0.02).as_bytes()));
+    for i in [0, 2] {
+        let line: serde_json::Value = serde_json::from_str(new[i]).unwrap();
+        assert_eq!(line["inputs"], serde_json::json!({ "road": hash }), "run {i}");
+        assert!(new[i].contains(r#"},"inputs":{"road":"fnv1a64:"#), "after the scenario: {}", new[i]);
+        assert_ne!(old[i], new[i]);
+    }
+    for i in [1, 3] {
+        assert_eq!(old[i], new[i], "run {i} reads no file");
+        assert!(!new[i].contains("inputs"));
+    }
 }

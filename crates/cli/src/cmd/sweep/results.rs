@@ -1,6 +1,18 @@
 //! The results file of `mrdamp sweep`, a journal of its runs: one JSON line per run, in grid
-//! order, `{"index":I,"scenario":{…},"metrics":{…}}` (or `"error"`, a string, for a run that
-//! failed), and the reading of an existing one for a resumed sweep ([`Existing::read`]).
+//! order,
+//!
+//! `{"index":I,"scenario":{…},"inputs":{…},"metrics":{…}}`
+//!
+//! - `index`: the run's place in the grid (0-based);
+//! - `scenario`: the run's scenario, as `mrdamp simulate --format json` shows it;
+//! - `inputs`: only in the line of a run that reads files (a `csv:` road profile, a network
+//!   file): each file's content hash by the setting that names it,
+//!   `{"road":"fnv1a64:…"}` ([`Inputs`]);
+//! - `metrics` by signal, or `error`, a string, for a run that failed.
+//!
+//! A resumed sweep reads it ([`Existing::read`]) and keeps the lines that are this grid's runs
+//! from unchanged files. A line without `inputs` keeps a run that reads no file; a run that
+//! reads files is run again when its line holds no hash of one of them.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -9,21 +21,37 @@ use mrdamp_core::Error;
 use mrdamp_scenario::{GridRun, RunSummary};
 use serde_json::Value;
 
+use super::inputs::{FileHashes, Inputs, Stale};
 use crate::error::CliError;
 
 /// What every line of the journal starts with.
 const LINE_START: &str = "{\"index\":";
 
-/// The start of run `index`'s line, `{"index":I,"scenario":{…},`: what a kept line must
-/// begin with to count as this grid's run.
+/// The start of run `index`'s line, up to its outcome: what a kept line must begin with to
+/// count as this grid's run, read from unchanged files.
 #[derive(Clone, Debug)]
-pub struct Prefix(String);
+pub struct Prefix {
+    /// `{"index":I,"scenario":{…},`: the run's part.
+    run: String,
+    /// The files it reads.
+    inputs: Inputs,
+    /// The run's part, then its inputs' (`"inputs":{…},`, or nothing).
+    start: String,
+}
 
 impl Prefix {
-    /// The prefix of `run`'s line.
-    pub fn of(run: &GridRun) -> Result<Self, CliError> {
+    /// The prefixes of every run of the grid file `grid`, each input file hashed once.
+    pub fn all(runs: &[GridRun], grid: &Path) -> Result<Vec<Self>, CliError> {
+        let mut hashes = FileHashes::default();
+        runs.iter().map(|run| Self::of(run, Inputs::of(run, grid, &mut hashes)?)).collect()
+    }
+
+    /// The prefix of `run`'s line, which read `inputs`.
+    fn of(run: &GridRun, inputs: Inputs) -> Result<Self, CliError> {
         let scenario = serde_json::to_string(&run.scenario).map_err(anyhow::Error::from)?;
-        Ok(Self(format!("{LINE_START}{},\"scenario\":{scenario},", run.index)))
+        let run = format!("{LINE_START}{},\"scenario\":{scenario},", run.index);
+        let start = format!("{run}{}", inputs.json_field());
+        Ok(Self { run, inputs, start })
     }
 }
 
@@ -34,7 +62,7 @@ pub fn line(prefix: &Prefix, outcome: Result<RunSummary, Error>) -> String {
         Err(e) => serde_json::to_string(&e.to_string()).map(|m| format!("\"error\":{m}")),
     };
     // Metrics are plain numbers by name and errors strings: neither can fail to serialise.
-    format!("{}{}}}\n", prefix.0, rest.unwrap_or_default())
+    format!("{}{}}}\n", prefix.start, rest.unwrap_or_default())
 }
 
 /// What an existing results file holds.
@@ -42,17 +70,23 @@ pub fn line(prefix: &Prefix, outcome: Result<RunSummary, Error>) -> String {
 pub struct Existing {
     /// The kept lines (each with its newline), by run index.
     pub kept: BTreeMap<usize, String>,
+    /// The runs whose line is dropped because a file they read has changed since, by run
+    /// index.
+    pub stale: BTreeMap<usize, Stale>,
     /// The length (bytes) of its complete lines: what stays when it is appended to.
     pub valid_len: u64,
-    /// Whether the kept lines are in increasing index order (else the file is rewritten).
-    pub in_order: bool,
+    /// Whether new lines can go after its complete lines: the kept lines are in increasing
+    /// index order and none was dropped (else the file is rewritten).
+    pub appendable: bool,
 }
 
 impl Existing {
     /// Reads a results file's bytes (`path` names it in messages; an empty file is an empty
-    /// journal). Every complete line must be a run of this grid, and is kept: a JSON object
-    /// whose index is in the grid and seen once, beginning with that run's scenario, with
-    /// its metrics or error. Anything else refuses the file (exit 2), before it is touched.
+    /// journal). Every complete line must be a run of this grid: a JSON object whose index
+    /// is in the grid and seen once, beginning with that run's scenario, with its metrics or
+    /// error. It is kept when the files the run read are unchanged (their hashes, `inputs`,
+    /// are those of the files now), and dropped to be run again when one changed. Anything
+    /// else refuses the file (exit 2), before it is touched.
     ///
     /// A last line without its newline is a write cut short (a crash, SIGKILL) and is
     /// dropped, when it can be one: it begins as every line does (`{"index":`, or as much of
@@ -63,14 +97,23 @@ impl Existing {
     pub fn read(bytes: &[u8], path: &Path, prefixes: &[Prefix]) -> Result<Self, CliError> {
         let complete = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
         let (lines, tail) = bytes.split_at(complete);
-        let mut out = Self { in_order: true, ..Self::default() };
+        let mut out = Self { appendable: true, ..Self::default() };
         let mut previous = None;
         for (n, chunk) in lines.split_inclusive(|&b| b == b'\n').enumerate() {
-            let (index, text) = classify(chunk, prefixes).map_err(|f| f.at(path, n + 1))?;
-            if out.kept.insert(index, text.to_string()).is_some() {
+            let (index, verdict) = classify(chunk, prefixes).map_err(|f| f.at(path, n + 1))?;
+            if out.kept.contains_key(&index) || out.stale.contains_key(&index) {
                 return Err(Foreign::OtherGrid(format!("repeats run {index}")).at(path, n + 1));
             }
-            out.in_order &= previous.is_none_or(|p| p < index);
+            match verdict {
+                Verdict::Kept(text) => {
+                    out.kept.insert(index, text.to_string());
+                }
+                Verdict::Stale(why) => {
+                    out.stale.insert(index, why);
+                    out.appendable = false;
+                }
+            }
+            out.appendable &= previous.is_none_or(|p| p < index);
             previous = Some(index);
         }
         if !tail.is_empty() {
@@ -80,6 +123,14 @@ impl Existing {
         out.valid_len = complete as u64;
         Ok(out)
     }
+}
+
+/// What a complete line of the journal is to this grid.
+enum Verdict<'a> {
+    /// A run of this grid whose input files are unchanged: its text.
+    Kept(&'a str),
+    /// A run of this grid that read a file since changed.
+    Stale(Stale),
 }
 
 /// Why a line refuses the file.
@@ -106,8 +157,8 @@ impl Foreign {
 /// The end of the message refusing a file that is not a sweep's results.
 const NOT_A_JOURNAL: &str = "it is not a results file of mrdamp sweep; name another --out";
 
-/// The run one complete line (with its newline) is, and its text.
-fn classify<'a>(chunk: &'a [u8], prefixes: &[Prefix]) -> Result<(usize, &'a str), Foreign> {
+/// The verdict on one complete line (with its newline), and the run it is.
+fn classify<'a>(chunk: &'a [u8], prefixes: &[Prefix]) -> Result<(usize, Verdict<'a>), Foreign> {
     let text = std::str::from_utf8(chunk).map_err(|_| Foreign::NotJournal("is not UTF-8 text".into()))?;
     let value: Value =
         serde_json::from_str(text).map_err(|e| Foreign::NotJournal(format!("is not a JSON object ({e})")))?;
@@ -119,11 +170,16 @@ fn classify<'a>(chunk: &'a [u8], prefixes: &[Prefix]) -> Result<(usize, &'a str)
     let prefix = prefixes.get(index).ok_or_else(|| {
         Foreign::OtherGrid(format!("is run {index}, beyond this grid's {} runs", prefixes.len()))
     })?;
+    let other = || Foreign::OtherGrid(format!("is run {index} of a different scenario"));
     let outcome = value.get("metrics").is_some() || value.get("error").is_some();
-    if !outcome || !text.starts_with(&prefix.0) {
-        return Err(Foreign::OtherGrid(format!("is run {index} of a different scenario")));
+    if !outcome || !text.starts_with(&prefix.run) {
+        return Err(other());
     }
-    Ok((index, text))
+    if text.starts_with(&prefix.start) {
+        return Ok((index, Verdict::Kept(text)));
+    }
+    let changed = prefix.inputs.changed(value.get("inputs")).ok_or_else(other)?;
+    Ok((index, Verdict::Stale(changed)))
 }
 
 /// Checks the incomplete last line `tail`, line `line_number` of the file: a write cut short,

@@ -11,6 +11,7 @@ use crate::bouc_wen::{high_velocity_limit, linearise};
 /// Parameters of the Bingham model, `F = c0·ẋ + f_c·sgn(ẋ) + f0`, with
 /// `c0 = c0a + c0b·u`, `f_c = fca + fcb·u` and `u̇ = −η(u − v)`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BinghamParams {
     /// Post-yield viscous damping at 0 V (N·s/m).
     pub c0a: f64,

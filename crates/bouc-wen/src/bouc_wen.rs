@@ -15,6 +15,7 @@ use crate::{ModifiedBoucWenParams, VOLTAGE_RANGE, hysteresis_powers, integer_exp
 /// α = αa + αb·u,  c0 = c0a + c0b·u,  u̇ = −η(u − v)
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BoucWenParams {
     /// Viscous damping at 0 V (N·s/m).
     pub c0a: f64,

@@ -15,6 +15,7 @@ use crate::{VOLTAGE_RANGE, hysteresis_powers, integer_exponent};
 /// u̇  = −η(u − v)                                            (4.7)
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ModifiedBoucWenParams {
     /// Viscous damping at large velocities, at 0 V (N·s/m).
     pub c0a: f64,

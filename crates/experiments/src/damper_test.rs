@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 
 use mrdamp_bouc_wen::{BinghamParams, BoucWenParams, MODEL_NAMES, ModifiedBoucWenParams, ParametricModel};
-use mrdamp_core::{Damper, Error, ensure_non_negative, ensure_positive};
+use mrdamp_core::{Damper, Error, PhysicalRange, ensure_non_negative, ensure_positive};
 use mrdamp_signal::{Metrics, RunningMetrics};
 pub use mrdamp_sim::Sine;
 use mrdamp_sim::integrate;
@@ -52,15 +52,25 @@ pub const COLUMNS: [&str; 4] = ["x", "xdot", "voltage", "force"];
 /// from rest at `x(0)` with the coil unpowered, the voltage applied from `t = 0`, sub-stepped
 /// by the stability rule at twice the peak speed (at least `test.sim.substeps`). Each sample
 /// goes to `rows` as it is computed (`t` and [`COLUMNS`]) and into the running metrics, so
-/// the memory does not grow with the duration. Amplitude ≥ 0 m, frequency > 0 Hz, voltage
-/// within [0, 10] V.
+/// the memory does not grow with the duration. Amplitude within [0, 1] m, frequency > 0 Hz,
+/// the peak stroke speed 2πAf within the physical range of velocities ([`PhysicalRange`]),
+/// voltage within [0, 10] V.
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] for a parameter out of range, [`Error::Diverged`] when the
 /// model diverges, and the first error of `rows`.
 pub fn run(test: &DamperTest, rows: &mut dyn Sink) -> Result<DamperTestResult, Error> {
     ensure_non_negative("amplitude", test.motion.amplitude, "m")?;
+    PhysicalRange::DISPLACEMENT.of("amplitude", test.motion.amplitude)?;
     ensure_positive("frequency", test.motion.frequency, "Hz")?;
+    let peak = test.motion.peak_velocity();
+    PhysicalRange::VELOCITY.check(peak).map_err(|why| {
+        Error::invalid(
+            "amplitude",
+            test.motion.amplitude,
+            format!("at {} Hz, the peak stroke speed 2πAf: {why}", test.motion.frequency),
+        )
+    })?;
     mrdamp_core::ensure_range("voltage", test.voltage, 0.0, 10.0, "V")?;
     test.sim.validate()?;
     let damper = test.damper.damper()?;

@@ -143,7 +143,7 @@ mod tests {
     #[test]
     fn validation_names_the_field() {
         let e = Bump::thesis(0.0).unwrap_err();
-        assert_eq!(e.to_string(), "speed = 0: must be within (0, 100] (m/s)");
+        assert_eq!(e.to_string(), "speed = 0: 0 m/s is outside the physical range [0.01, 100] m/s");
         let bad = BumpParams { width: f64::NAN, ..BumpParams::thesis(1.0) };
         assert!(Bump::new(bad).unwrap_err().to_string().starts_with("width = NaN"));
         let bad = BumpParams { amplitude: -0.01, ..BumpParams::thesis(1.0) };

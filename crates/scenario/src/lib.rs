@@ -210,8 +210,10 @@ impl Scenario {
 /// The MR damper of a [`Scenario`]: any of the parametric models. Serialised untagged, so
 /// that the modified Bouc-Wen model stays the bare parameter object `{"c0a": …, …}` it has
 /// always been in `mrdamp simulate --format json`, while the others appear in the parameter
-/// file form `{"model": "bouc-wen", "parameters": {…}}`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// file form `{"model": "bouc-wen", "parameters": {…}}`. Read back by its form: a table with
+/// `model` is a parameter file's, any other the modified Bouc-Wen parameters (so that a
+/// missing or unknown parameter is named).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum MrDamper {
     /// The modified Bouc-Wen model (Table 4.1 by default).
@@ -219,6 +221,18 @@ pub enum MrDamper {
     /// Any other model (a modified Bouc-Wen one is normalised to the variant above by
     /// [`MrDamper::from_model`]).
     Model(ParametricModel),
+}
+
+impl<'de> Deserialize<'de> for MrDamper {
+    fn deserialize<De: serde::Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        use serde::de::Error as _;
+        let value = serde_json::Value::deserialize(deserializer)?;
+        if value.get("model").is_some() {
+            ParametricModel::deserialize(value).map(Self::from_model).map_err(De::Error::custom)
+        } else {
+            ModifiedBoucWenParams::deserialize(value).map(Self::ModifiedBoucWen).map_err(De::Error::custom)
+        }
+    }
 }
 
 impl MrDamper {

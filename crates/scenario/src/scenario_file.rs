@@ -6,6 +6,7 @@
 use std::path::Path;
 
 use mrdamp_core::Error;
+use serde_json::Value;
 
 use crate::Scenario;
 
@@ -24,19 +25,14 @@ pub fn scenario_to_toml(scenario: &Scenario) -> Result<String, Error> {
 /// malformed or out-of-range value.
 pub fn scenario_from_toml(name: &str, text: &str) -> Result<Scenario, Error> {
     let text = mrdamp_core::strip_bom(text);
-    let scenario = if text.trim_start().starts_with('{') {
+    let (scenario, keys) = if text.trim_start().starts_with('{') {
         from_json(name, text)?
     } else {
-        toml::from_str::<Scenario>(text).map_err(|e| {
-            let (line, field) = e.span().map_or((0, String::new()), |s| locate(text, s.start));
-            let at = if field.is_empty() {
-                format!("line {line}")
-            } else {
-                format!("line {line}, field `{field}`")
-            };
-            Error::data(name, format!("{at}: {}", e.message().trim()))
-        })?
+        let scenario: Scenario = toml::from_str(text).map_err(|e| toml_error(name, text, &e))?;
+        let table: toml::Table = toml::from_str(text).map_err(|e| toml_error(name, text, &e))?;
+        (scenario, serde_json::to_value(table).unwrap_or_default())
     };
+    check_every_key(name, text, &keys, &scenario)?;
     scenario.check().map_err(|e| match e {
         Error::InvalidParameter { field, value, expected } => {
             Error::data(name, format!("{field} = {value}: {expected}"))
@@ -57,11 +53,78 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, Error> {
     scenario_from_toml(&name, &text)
 }
 
-fn from_json(name: &str, text: &str) -> Result<Scenario, Error> {
-    let value: serde_json::Value =
+/// The scenario of a JSON text and the file's own keys.
+fn from_json(name: &str, text: &str) -> Result<(Scenario, Value), Error> {
+    let value: Value =
         serde_json::from_str(text).map_err(|e| Error::data(name, format!("not valid JSON: {e}")))?;
     let object = value.get("scenario").cloned().unwrap_or(value);
-    serde_json::from_value(object).map_err(|e| Error::data(name, format!("scenario: {e}")))
+    let scenario =
+        serde_json::from_value(object.clone()).map_err(|e| Error::data(name, format!("scenario: {e}")))?;
+    Ok((scenario, object))
+}
+
+/// A TOML error of `name` at its line and field.
+fn toml_error(name: &str, text: &str, e: &toml::de::Error) -> Error {
+    let (line, field) = e.span().map_or((0, String::new()), |s| locate(text, s.start));
+    let at = if field.is_empty() { format!("line {line}") } else { format!("line {line}, field `{field}`") };
+    Error::data(name, format!("{at}: {}", e.message().trim()))
+}
+
+/// Checks that the file's keys (`keys`) are exactly those of the scenario it describes, as
+/// [`scenario_to_toml`] writes it: a key of no setting is refused (in every table), and so
+/// is a file without one of the scenario's settings (cut short, or written by hand in part),
+/// which would otherwise run with defaults it never stated.
+fn check_every_key(name: &str, text: &str, keys: &Value, scenario: &Scenario) -> Result<(), Error> {
+    let canonical = serde_json::to_value(scenario).unwrap_or_default();
+    let (mut unknown, mut missing) = (Vec::new(), Vec::new());
+    compare_keys(keys, &canonical, "", &mut unknown);
+    compare_keys(&canonical, keys, "", &mut missing);
+    if let Some(key) = unknown.first() {
+        let at = line_of(text, key).map_or(String::new(), |l| format!("line {l}, "));
+        return Err(Error::data(name, format!("{at}field `{key}`: unknown field: no setting has this name")));
+    }
+    if let Some(key) = missing.first() {
+        return Err(Error::data(
+            name,
+            format!(
+                "`{key}` is missing: a scenario file states every setting of its run, as \
+                 --save-scenario writes it (is the file cut short?)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Appends to `out` the dotted path of every key of `ours` that `theirs` lacks (tables
+/// compared key by key; `null`, an absent value, is no key).
+fn compare_keys(ours: &Value, theirs: &Value, path: &str, out: &mut Vec<String>) {
+    let Value::Object(map) = ours else { return };
+    for (key, value) in map {
+        if value.is_null() {
+            continue;
+        }
+        let at = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
+        match theirs.get(key).filter(|v| !v.is_null()) {
+            Some(other) => compare_keys(value, other, &at, out),
+            None => out.push(at),
+        }
+    }
+}
+
+/// The line (from 1) of the dotted `key` in a TOML `text`: its last part's line under its
+/// table's header (or at the top).
+fn line_of(text: &str, key: &str) -> Option<usize> {
+    let (table, leaf) = key.rsplit_once('.').unwrap_or(("", key));
+    let mut in_table = table.is_empty();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.starts_with('[') {
+            in_table = line.trim_matches(|c| c == '[' || c == ']').trim() == table;
+        } else if in_table && line.split('=').next().is_some_and(|k| k.trim().trim_matches('"') == leaf) {
+            return Some(i + 1);
+        }
+    }
+    None
 }
 
 /// The line (from 1) of byte `offset` of `text` and the dotted field it is in: the key on

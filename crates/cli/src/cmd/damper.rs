@@ -58,6 +58,10 @@ const FLAGS: &[&str] = &["amplitude", "frequency", "voltage", "duration", "dt", 
 
 /// Runs `mrdamp damper`.
 pub fn run(a: Args) -> Result<(), CliError> {
+    let (lo, hi) = mrdamp_sim::DT_RANGE;
+    if !(a.dt.is_finite() && (lo..=hi).contains(&a.dt)) {
+        return Err(CliError::usage("--dt", a.dt, format!("must be within [{lo:e}, {hi}] (s)")));
+    }
     if a.dt.is_finite() && a.dt > 0.0 && a.frequency.is_finite() && a.frequency * a.dt * 10.0 > 1.0 {
         return Err(CliError::usage(
             "--frequency",

@@ -97,5 +97,5 @@ fn bad_vehicle_files_and_misplaced_flags_exit_2() {
         "--speed",
         "0",
     ]);
-    assert_usage_line(&band, &["--speed = 0", "(0, 100] (m/s)"]);
+    assert_usage_line(&band, &["--speed = 0", "[0.01, 100] m/s"]);
 }

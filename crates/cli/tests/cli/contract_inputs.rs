@@ -32,19 +32,19 @@ const CASES: &[(&str, &[&str])] = &[
     // nonsense sizes: a vehicle speed and a sample interval name their flag and range
     (
         "simulate --plant quarter-car --road bump --suspension passive --speed 1e300",
-        &["--speed", "1e300", "(0, 100] (m/s)"],
+        &["--speed", "1e300", "[0.01, 100] m/s"],
     ),
     (
         "simulate --plant quarter-car --road random --suspension passive --speed 1e300",
-        &["--speed", "1e300", "(0, 100]"],
+        &["--speed", "1e300", "[0.01, 100] m/s"],
     ),
     (
         "simulate --plant quarter-car --road iso8608:C --suspension passive --speed 1e300",
-        &["--speed", "1e300", "(0, 100]"],
+        &["--speed", "1e300", "[0.01, 100] m/s"],
     ),
     (
         "simulate --plant half-car --road band-limited --suspension passive --speed 1e300",
-        &["--speed", "1e300", "(0, 100]"],
+        &["--speed", "1e300", "[0.01, 100] m/s"],
     ),
     (
         "simulate --plant quarter-car --road bump --suspension passive --dt 1e-300",
@@ -54,10 +54,10 @@ const CASES: &[(&str, &[&str])] = &[
         "damper --model bingham --amplitude 0.01 --frequency 1 --voltage 1 --dt 1e-300",
         &["--dt", "1e-300", "[1e-6, 0.1]"],
     ),
-    // a model that diverges on the user's input names that input and what would be stable
+    // a stroke beyond any damper's is refused with the physical range
     (
         "damper --model modified-bouc-wen --amplitude 1000 --frequency 2 --voltage 1",
-        &["--amplitude 1000 m", "diverged", "2πAf", "lower --amplitude or --frequency, or raise --substeps"],
+        &["--amplitude = 1000", "physical range [-1, 1] m"],
     ),
     (
         "simulate --plant quarter-car --road bump --suspension skyhook+cs --controller-params gains.json",

@@ -61,28 +61,28 @@ fn a_file_sets_the_gains_the_run_uses_and_the_scenario_keeps_them() {
 }
 
 #[test]
-fn an_older_scenario_file_without_controllers_runs_with_the_presets() {
+fn a_scenario_file_without_its_controllers_is_refused_not_run_with_presets() {
     let tmp = tempdir();
     let dir = tmp.path();
     let out = run_in(dir, &[QC, &["--suspension", "hybrid+sfm", "--save-scenario", "run.toml"]].concat());
-    let fresh = json(&out);
+    json(&out);
     let text = std::fs::read_to_string(dir.join("run.toml")).unwrap();
-    // Drop every `[controllers…]` table, as a file written before them.
-    let mut older = String::new();
+    // Drop every `[controllers…]` table: a file cut short, or written by hand in part.
+    let mut partial = String::new();
     let mut skipping = false;
     for line in text.lines() {
         if line.starts_with('[') {
             skipping = line.starts_with("[controllers");
         }
         if !skipping {
-            older.push_str(line);
-            older.push('\n');
+            partial.push_str(line);
+            partial.push('\n');
         }
     }
-    assert!(!older.contains("c_sky"), "{older}");
-    write(dir, "older.toml", &older);
-    let rerun = json(&run_in(dir, &[QC, &["--scenario", "older.toml"]].concat()));
-    assert_eq!(rerun, fresh);
+    assert!(!partial.contains("c_sky"), "{partial}");
+    write(dir, "partial.toml", &partial);
+    let out = run_in(dir, &[QC, &["--scenario", "partial.toml"]].concat());
+    assert_usage(&out, &["partial.toml", "`controllers` is missing"]);
 }
 
 #[test]

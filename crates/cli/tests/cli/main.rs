@@ -9,6 +9,7 @@ mod broken_pipe;
 mod car_cli;
 mod contract_hostile_settings;
 mod contract_inputs;
+mod contract_meaning;
 mod contract_no_input_lost;
 mod contract_outputs;
 mod controller_params_cli;

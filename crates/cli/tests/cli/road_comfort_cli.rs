@@ -118,7 +118,7 @@ fn bad_road_input_names_the_flag_and_range() {
     );
     assert_usage_line(
         &mrdamp(&["road", "--profile", "iso8608:C", "--speed", "0"]),
-        &["--speed = 0", "(0, 100] (m/s)"],
+        &["--speed = 0", "[0.01, 100] m/s"],
     );
     assert_usage_line(
         &mrdamp(&["road", "--profile", "iso8608:C,n_min=0.0001"]),
@@ -144,6 +144,6 @@ fn bad_road_input_names_the_flag_and_range() {
         ])
     };
     assert_usage_line(&sim("iso8608:Q", "20"), &["--road = iso8608:Q", "A, B, C"]);
-    assert_usage_line(&sim("iso8608:C", "-1"), &["--speed = -1", "(0, 100] (m/s)"]);
+    assert_usage_line(&sim("iso8608:C", "-1"), &["--speed = -1", "[0.01, 100] m/s"]);
     assert_usage_line(&sim("iso8608:gd=1e-4,w=7", "20"), &["w = 7", "[0.5, 4]"]);
 }

@@ -132,7 +132,7 @@ fn bad_keys_and_values_exit_2_naming_the_key_value_and_range_before_any_run() {
         ("suspension = [\"passive\", \"skyhok+cs\"]", &["suspension = \"skyhok+cs\"", "SYSTEM+DAMPER"]),
         ("sim.dt = [0.001, -0.001]", &["sim.dt = -0.001", "[1e-6, 0.1] (s)"]),
         ("sim.seed = [1, 2]", &["sim.seed", "not a field of `sim`", "substeps"]),
-        ("road.speed = [20, 0]", &["road.speed = 0", "(0, 100] (m/s)"]),
+        ("road.speed = [20, 0]", &["road.speed = 0", "[0.01, 100] m/s"]),
         ("plant = [\"quarter-car\", \"bus\"]", &["plant = \"bus\"", "quarter-car"]),
         ("seeds = { start = 1, step = 1 }", &["seeds", "stop", "through"]),
         ("seeds = []", &["seeds", "at least one value"]),

@@ -75,9 +75,37 @@ impl CliError {
 }
 
 /// A message made fit for one line of a terminal: numbers of more than 20 digits (more than any u64)
-/// (`1e300` printed with `{}`) shortened to `1e300`-style scientific notation, and control
-/// characters (from a binary file's header, say) escaped.
+/// (`1e300` printed with `{}`) shortened to `1e300`-style scientific notation, control
+/// characters (from a binary file's header, say) escaped, and any word (a value without
+/// spaces) of more than twice [`mrdamp_core::SHOWN_CHARS`] characters cut to that many with
+/// its length (its quotes and punctuation kept).
 pub fn human(message: &str) -> String {
+    let escaped = numbers_and_controls(message);
+    let mut out = String::with_capacity(escaped.len().min(8 * mrdamp_core::SHOWN_CHARS));
+    let mut rest = escaped.as_str();
+    while !rest.is_empty() {
+        let word_end = rest.find(char::is_whitespace).unwrap_or(rest.len());
+        let (word, tail) = rest.split_at(word_end);
+        let quoted = word.trim_start_matches(['`', '\'', '"', '(', '[']);
+        let body = quoted.trim_end_matches([':', ',', ';', '`', '\'', '"', ')', ']']);
+        let count = body.chars().count();
+        if count > 2 * mrdamp_core::SHOWN_CHARS {
+            out.push_str(&word[..word.len() - quoted.len()]);
+            out.extend(body.chars().take(mrdamp_core::SHOWN_CHARS));
+            out.push_str(&format!("… ({count} characters)"));
+            out.push_str(&quoted[body.len()..]);
+        } else {
+            out.push_str(word);
+        }
+        let space_end = tail.find(|c: char| !c.is_whitespace()).unwrap_or(tail.len());
+        out.push_str(&tail[..space_end]);
+        rest = &tail[space_end..];
+    }
+    out
+}
+
+/// [`human`]'s numbers and control characters.
+fn numbers_and_controls(message: &str) -> String {
     let chars: Vec<char> = message.chars().collect();
     let mut out = String::with_capacity(message.len());
     let mut i = 0;
@@ -120,11 +148,14 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
         ErrorKind::DisplayHelp
         | ErrorKind::DisplayVersion
         | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-            let _ = e.print();
-            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                ExitCode::from(2)
-            } else {
-                ExitCode::SUCCESS
+            let printed = e.print().and_then(|()| std::io::Write::flush(&mut std::io::stdout()));
+            match printed {
+                Err(io) if io.kind() != std::io::ErrorKind::BrokenPipe => {
+                    note!("error: writing standard output: {io}");
+                    ExitCode::from(1)
+                }
+                _ if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => ExitCode::from(2),
+                _ => ExitCode::SUCCESS,
             }
         }
         // A setting's own parser (`mrdamp_scenario::ScenarioPatch`) says `--flag = value: …`
@@ -133,8 +164,10 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
             if std::error::Error::source(&e).is_some_and(|s| s.to_string().starts_with("--")) =>
         {
             let source = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();
-            let _ =
-                std::io::Write::write_fmt(&mut std::io::stderr().lock(), format_args!("error: {source}\n"));
+            let _ = std::io::Write::write_fmt(
+                &mut std::io::stderr().lock(),
+                format_args!("error: {}\n", human(&source)),
+            );
             ExitCode::from(2)
         }
         _ => {
@@ -146,7 +179,7 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
                     !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
                 })
                 .collect();
-            let line = parts.join("; ");
+            let line = human(&parts.join("; "));
             let line = if line.starts_with("error:") { line } else { format!("error: {line}") };
             // Never a panic on an unwritable stderr (`2>/dev/full`).
             let _ = std::io::Write::write_fmt(&mut std::io::stderr().lock(), format_args!("{line}\n"));
@@ -166,5 +199,11 @@ mod tests {
         assert_eq!(human("x = 0.001 at row 12"), "x = 0.001 at row 12");
         assert_eq!(human("weights[3] = NaN"), "weights[3] = NaN");
         assert_eq!(human("header \u{1b}[2J\0"), "header \\u{1b}[2J\\u{0}");
+        let long = "a".repeat(100_000);
+        let shown = human(&format!("--plant = {long}: must be one of …"));
+        assert!(
+            shown.starts_with("--plant = aaa") && shown.ends_with("… (100000 characters): must be one of …")
+        );
+        assert!(shown.len() < 200, "{shown}");
     }
 }

@@ -71,8 +71,16 @@ pub fn run(a: Args) -> Result<(), CliError> {
             .unwrap_or_else(|_| ProgressStyle::default_spinner()),
     );
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
-    let mut artifacts = all(&sources, &mut |study| bar.set_message(study.to_string()))
-        .map_err(|e| CliError::Other(e.into()))?;
+    // The spinner shows only on a terminal; elsewhere (a log, CI) each study is a line.
+    let lines = !std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let started = std::time::Instant::now();
+    let mut artifacts = all(&sources, &mut |study| {
+        if lines {
+            note!("[{:6.1} s] {study}", started.elapsed().as_secs_f64());
+        }
+        bar.set_message(study.to_string());
+    })
+    .map_err(|e| CliError::Other(e.into()))?;
     stamp(&mut artifacts, Generator::Cli);
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
     let figs = mrdamp_report::figures::figures(&sources.vehicle(), &sources.seat())

@@ -111,3 +111,28 @@ fn the_message_blames_the_flag_at_fault() {
     ]);
     assert_usage(&out, &["--dt = 1", "[1e-6, 0.1]"]);
 }
+
+#[test]
+fn a_long_value_is_echoed_as_an_excerpt_with_its_length() {
+    let long = "a".repeat(100_000);
+    for args in [
+        vec!["simulate", "--plant", long.as_str(), "--road", "bump", "--suspension", "passive"],
+        vec!["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", long.as_str()],
+    ] {
+        let out = mrdamp(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        let start: String = err.chars().take(300).collect();
+        assert_eq!(out.status.code(), Some(2), "{start}");
+        assert!(err.len() < 600 && err.contains("(100000 characters)"), "{} bytes: {}", err.len(), start);
+    }
+}
+
+#[test]
+fn help_onto_a_full_stdout_is_a_failure_naming_the_stream() {
+    for args in [&["--help"][..], &["simulate", "--help"]] {
+        let full = std::fs::File::create("/dev/full").unwrap();
+        let out = std::process::Command::new(BIN).args(args).stdout(full).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert!(String::from_utf8_lossy(&out.stderr).contains("writing standard output"), "{args:?}");
+    }
+}

@@ -37,10 +37,16 @@ pub const NEEDED: [&str; 5] = [
     "fixtures/data/dyke-1996/ranran_50_converted.csv",
 ];
 
-/// The studies' sources in the checkout `root`, every needed file present.
+/// The studies' sources in the checkout `root`, every needed file present and each network
+/// readable (before any study runs).
 fn sources(root: &Path) -> Result<Sources, CliError> {
     for rel in NEEDED {
-        if !root.join(rel).is_file() {
+        let path = root.join(rel);
+        if path.is_file() && rel.ends_with(".json") {
+            mrdamp_nn::Narx::load(&path)
+                .map_err(|e| CliError::usage("--repository", root.display(), format!("{rel}: {e}")))?;
+        }
+        if !path.is_file() {
             return Err(CliError::usage(
                 "--repository",
                 root.display(),
@@ -80,7 +86,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
         bar.set_message(study.to_string());
     })
-    .map_err(|e| CliError::Other(e.into()))?;
+    // A malformed data file under --repository is the user's input (exit 2, naming it).
+    .map_err(|e| match e {
+        mrdamp_core::Error::Data { .. } => CliError::usage("--repository", a.repository.display(), e),
+        other => CliError::Other(other.into()),
+    })?;
     stamp(&mut artifacts, Generator::Cli);
     bar.set_message("figures 6.8-6.11, 7.9, 7.10");
     let figs = mrdamp_report::figures::figures(&sources.vehicle(), &sources.seat())

@@ -136,3 +136,26 @@ fn help_onto_a_full_stdout_is_a_failure_naming_the_stream() {
         assert!(String::from_utf8_lossy(&out.stderr).contains("writing standard output"), "{args:?}");
     }
 }
+
+#[test]
+fn bad_data_under_the_repository_exits_2_naming_the_file_before_any_study() {
+    let tmp = tempdir();
+    let dir = tmp.path();
+    for rel in ["fixtures/networks", "fixtures/data/dyke-1996"] {
+        std::fs::create_dir_all(dir.join(rel)).unwrap();
+    }
+    for rel in [
+        "fixtures/networks/inverse-rnn.json",
+        "fixtures/networks/direct-rnn.json",
+        "fixtures/networks/direct-fnn.json",
+        "fixtures/data/dyke-1996/ranran_50_converted.csv",
+    ] {
+        std::fs::copy(repo().join(rel), dir.join(rel)).unwrap();
+    }
+    write(dir, "fixtures/networks/inverse-fnn.json", "{\"not\": \"a network\"}");
+    let started = std::time::Instant::now();
+    let out = run_in(dir, &["reproduce", "--repository", ".", "--out", "r"]);
+    assert_usage(&out, &["--repository", "fixtures/networks/inverse-fnn.json"]);
+    assert!(!dir.join("r").exists());
+    assert!(started.elapsed().as_secs() < 5, "refused only after {:?}", started.elapsed());
+}

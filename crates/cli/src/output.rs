@@ -201,6 +201,7 @@ impl OutFile {
         check_writable_dir(flag, path, parent_of(path))?;
         check_replaceable_file(flag, path)?;
         named_paths::writes(flag, path)?;
+        remove_stale_temporaries(path);
         Ok(Self { flag, path: path.to_path_buf() })
     }
 
@@ -321,11 +322,10 @@ impl Staging {
             let file = fs::File::create(&target).map_err(|e| write_error(&out.path, e))?;
             return fill(file, &out.path, write);
         }
-        let name = out.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
         let temp = {
             let mut live = live();
             let file = tempfile::Builder::new()
-                .prefix(&format!(".{name}."))
+                .prefix(&temp_prefix(&out.path))
                 .suffix(".tmp")
                 .permissions(default_permissions())
                 .tempfile_in(temp_dir_of(&out.path))
@@ -400,6 +400,34 @@ impl Staging {
             }
         }
         Ok(())
+    }
+}
+
+/// The start of the name of `destination`'s temporary files: `.NAME.mrdamp-PID.`, so that a
+/// later run can tell a temporary left by a killed run (its process gone) from one in use.
+fn temp_prefix(destination: &Path) -> String {
+    let name = destination.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    format!(".{name}.mrdamp-{}.", std::process::id())
+}
+
+/// Removes, with a note naming each, the temporary files beside `destination` that a run
+/// killed before it could clean up (SIGKILL, a power cut) left: named as [`temp_prefix`]
+/// makes them, by a process that no longer runs (no `/proc/PID`). Others are left alone.
+fn remove_stale_temporaries(destination: &Path) {
+    let Some(name) = destination.file_name().map(|n| n.to_string_lossy().to_string()) else { return };
+    let ours = format!(".{name}.mrdamp-");
+    let Ok(entries) = fs::read_dir(temp_dir_of(destination)) else { return };
+    for entry in entries.flatten() {
+        let file = entry.file_name().to_string_lossy().to_string();
+        let Some(pid) = file.strip_prefix(&ours).and_then(|rest| rest.split('.').next()) else { continue };
+        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+        let gone = pid.parse::<u32>().is_ok_and(|p| !Path::new(&format!("/proc/{p}")).exists());
+        if is_file && gone && file.ends_with(".tmp") && fs::remove_file(entry.path()).is_ok() {
+            note!(
+                "note: removed {}, a temporary file a killed mrdamp run (pid {pid}) left",
+                entry.path().display()
+            );
+        }
     }
 }
 

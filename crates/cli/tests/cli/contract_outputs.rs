@@ -211,3 +211,20 @@ fn signals_remove_staged_outputs() {
         assert!(listing(dir).is_empty(), "SIG{signal} left {:?}", listing(dir));
     }
 }
+
+#[test]
+fn a_temporary_left_by_a_killed_run_is_named_and_removed_and_no_other() {
+    let tmp = tempdir();
+    let dir = tmp.path();
+    // pid 4000000000 is above any Linux pid_max: its run is gone.
+    let stale = write(dir, ".out.csv.mrdamp-4000000000.AbC123.tmp", "t,x\n0,");
+    let running = write(dir, &format!(".out.csv.mrdamp-{}.XyZ789.tmp", std::process::id()), "in use");
+    let foreign = write(dir, ".out.csv.AbC123.tmp", "another tool's");
+    let args = ["simulate", "--plant", "quarter-car", "--road", "bump", "--suspension", "passive"];
+    let out = run_in(dir, &[&args[..], &["--duration", "0.1", "--out", "out.csv"]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("removed") && err.contains(".out.csv.mrdamp-4000000000.AbC123.tmp"), "{err}");
+    assert!(!stale.exists());
+    assert!(running.exists() && foreign.exists());
+}

@@ -114,7 +114,8 @@ pub(crate) struct Layout {
 /// The [`Layout`] of `map` in `csv`'s header.
 ///
 /// # Errors
-/// [`Error::Data`] at the header for a required column it lacks.
+/// [`Error::Data`] at the header for a required column it lacks, or two columns of one
+/// channel.
 pub(crate) fn layout(csv: &CsvText<'_>, map: &ColumnMap) -> Result<Layout, Error> {
     let (it, ix, iv, iforce) = (
         csv.require(&map.time.names)?,
@@ -122,9 +123,9 @@ pub(crate) fn layout(csv: &CsvText<'_>, map: &ColumnMap) -> Result<Layout, Error
         csv.require(&map.voltage.names)?,
         csv.require(&map.force.names)?,
     );
-    let ixd = map.velocity.as_ref().and_then(|s| csv.column(&s.names));
-    let itemp = map.temperature.as_ref().and_then(|s| csv.column(&s.names));
-    let irate = map.rate.as_ref().and_then(|r| csv.column(&[r]));
+    let optional = |s: &Option<ColumnSpec>| s.as_ref().map(|s| csv.column(&s.names)).transpose();
+    let (ixd, itemp) = (optional(&map.velocity)?.flatten(), optional(&map.temperature)?.flatten());
+    let irate = map.rate.as_ref().map(|r| csv.column(&[r])).transpose()?.flatten();
     let scale = |s: &Option<ColumnSpec>| s.as_ref().map_or(1.0, |s| s.scale);
     let columns = [
         (Some(it), map.time.scale, None),

@@ -4,7 +4,10 @@
 //! - a UTF-8 byte-order mark is accepted (and dropped), CRLF and LF line ends alike;
 //! - blank lines and lines starting with `#` are skipped; the first other line is the header;
 //! - columns are found by header name; quotes around names and cells and spaces around them
-//!   are ignored; columns no reader asks for are ignored;
+//!   are ignored; columns no reader asks for are ignored; no two columns share a name (a
+//!   repeated name is refused at the header, naming both columns: which one is meant would
+//!   be a guess), and so are two columns under two names of one channel (`v` and `voltage`),
+//!   while columns without a name (a trailing comma) are left unread;
 //! - **every** row has exactly as many fields as the header (an extra or a missing column is
 //!   refused with its line), and every used cell is a finite number, within the channel's
 //!   physical range where it has one ([`PhysicalRange`]);
@@ -119,20 +122,52 @@ impl<'a> CsvText<'a> {
             ));
         };
         let lines = Box::new(std::iter::empty());
-        Ok(Self { source, header: fields(header_text), header_line, header_text, lines })
+        let csv = Self { source, header: fields(header_text), header_line, header_text, lines };
+        // Unnamed columns are left unread; numbers are no names (a file without a header row,
+        // which its reader reports as such).
+        let named = |name: &&str| !name.is_empty() && name.parse::<f64>().is_err();
+        let mut seen = std::collections::HashMap::with_capacity(csv.header.len());
+        for (j, name) in csv.header.iter().enumerate().filter(|(_, name)| named(name)) {
+            if let Some(i) = seen.insert(*name, j) {
+                return Err(csv.at_header(format!(
+                    "column {} (`{}`) repeats the name of column {}: every column needs a name of its own",
+                    j + 1,
+                    shown(name),
+                    i + 1
+                )));
+            }
+        }
+        Ok(csv)
     }
 
-    /// The index of the first of `names` in the header.
-    pub fn column(&self, names: &[impl AsRef<str>]) -> Option<usize> {
-        names.iter().find_map(|n| self.header.iter().position(|h| *h == n.as_ref()))
-    }
-
-    /// The index of the first of `names` in the header, or an error naming the header.
+    /// The index of the column named one of `names` (the names one channel may have), `None`
+    /// when the header has none of them.
     ///
     /// # Errors
-    /// [`Error::Data`] at the header's line: the header (escaped) and the names looked for.
+    /// [`Error::Data`] at the header's line when two columns bear names of `names` (`v` and
+    /// `voltage`): which one holds the channel would be a guess.
+    pub fn column(&self, names: &[impl AsRef<str>]) -> Result<Option<usize>, Error> {
+        let mut found =
+            (0..self.header.len()).filter(|&j| names.iter().any(|n| self.header[j] == n.as_ref()));
+        match (found.next(), found.next()) {
+            (Some(i), Some(j)) => Err(self.at_header(format!(
+                "columns {} (`{}`) and {} (`{}`) both name one channel: keep one of them",
+                i + 1,
+                shown(self.header[i]),
+                j + 1,
+                shown(self.header[j])
+            ))),
+            (first, _) => Ok(first),
+        }
+    }
+
+    /// The index of the column named one of `names`, or an error naming the header.
+    ///
+    /// # Errors
+    /// [`Error::Data`] at the header's line: the header (escaped) and the names looked for;
+    /// as [`CsvText::column`] for two columns of the channel.
     pub fn require(&self, names: &[impl AsRef<str>]) -> Result<usize, Error> {
-        self.column(names).ok_or_else(|| {
+        self.column(names)?.ok_or_else(|| {
             let wanted: Vec<String> = names.iter().map(|n| format!("`{}`", n.as_ref())).collect();
             self.at_header(format!("missing column {}", wanted.join(" or ")))
         })
@@ -144,6 +179,11 @@ impl<'a> CsvText<'a> {
             self.source,
             format!("line {}: header is `{}`: {message}", self.header_line, shown(self.header_text)),
         )
+    }
+
+    /// An error of the whole text (no one line: too few rows, a column that never varies).
+    pub fn error(&self, message: impl std::fmt::Display) -> Error {
+        Error::data(self.source, message.to_string())
     }
 
     /// An error at `line`.
@@ -250,5 +290,16 @@ mod tests {
         assert!(err("t,x\n0,a\u{1b}b\n").contains("`a\\u{1b}b` is not a number"));
         let e = CsvText::new("t,\u{7}x\n", "a.csv", "t,x").unwrap().require(&["x"]).unwrap_err().to_string();
         assert!(e.contains("header is `t,\\u{7}x`: missing column `x`"), "{e}");
+        // A repeated name is refused wherever it is; unnamed columns may repeat.
+        let e = CsvText::new("t,x,\"x\"\n0,1,2\n", "a.csv", "t,x").err().unwrap().to_string();
+        assert!(
+            e.contains("a.csv: line 1: header is `t,x,\"x\"`: column 3 (`x`) repeats the name of column 2"),
+            "{e}"
+        );
+        assert!(CsvText::new("t,x,,\n0,1,,\n", "a.csv", "t,x").is_ok());
+        let csv = CsvText::new("t,v,x,voltage\n0,1,2,3\n", "a.csv", "t,x").unwrap();
+        let e = csv.require(&["v", "voltage"]).unwrap_err().to_string();
+        assert!(e.contains("columns 2 (`v`) and 4 (`voltage`) both name one channel"), "{e}");
+        assert_eq!(csv.column(&["x", "position"]).unwrap(), Some(2));
     }
 }

@@ -11,8 +11,8 @@ use std::path::Path;
 /// Header names accepted for the displacement column (compared ignoring case).
 const DISPLACEMENT_NAMES: [&str; 3] = ["x", "x_r", "displacement"];
 
-/// The displacement column of the header: the first named as one of
-/// [`DISPLACEMENT_NAMES`], else the second.
+/// The displacement column of the header: the one named as one of [`DISPLACEMENT_NAMES`]
+/// (two such columns are refused: which one is meant would be a guess), else the second.
 fn displacement_column(csv: &CsvText<'_>) -> Result<usize> {
     let first = csv.header[0];
     if first.parse::<f64>().is_ok() {
@@ -31,9 +31,18 @@ fn displacement_column(csv: &CsvText<'_>) -> Result<usize> {
             csv.at_header(format!("needs at least 2 columns (t, displacement), found {}", csv.header.len()))
         );
     }
-    Ok((1..csv.header.len())
-        .find(|&i| DISPLACEMENT_NAMES.iter().any(|n| csv.header[i].eq_ignore_ascii_case(n)))
-        .unwrap_or(1))
+    let mut named = (1..csv.header.len())
+        .filter(|&i| DISPLACEMENT_NAMES.iter().any(|n| csv.header[i].eq_ignore_ascii_case(n)));
+    match (named.next(), named.next()) {
+        (Some(i), Some(j)) => Err(csv.at_header(format!(
+            "columns {} (`{}`) and {} (`{}`) both name the displacement: keep one of them",
+            i + 1,
+            mrdamp_core::shown(csv.header[i]),
+            j + 1,
+            mrdamp_core::shown(csv.header[j])
+        ))),
+        (first, _) => Ok(first.unwrap_or(1)),
+    }
 }
 
 /// Parses the text into times (s) and displacements (m, within

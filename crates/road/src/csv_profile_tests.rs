@@ -49,7 +49,7 @@ fn missing_file() {
 
 #[test]
 fn every_malformed_input_names_its_line() {
-    let cases: [(&str, &[u8], &str); 12] = [
+    let cases: [(&str, &[u8], &str); 14] = [
         ("empty", b"", "empty file: expected a header row such as `t,x`"),
         ("no-header", b"0,0\n1,1\n", "line 1: header is `0,0`: no header row"),
         ("wrong-first", b"time_ms,x\n0,0\n", "line 1: header is `time_ms,x`: the first column must be `t`"),
@@ -65,6 +65,16 @@ fn every_malformed_input_names_its_line() {
         ),
         ("not-increasing", b"t,x\n0,0\n1,0.1\n1,0.2\n", "line 4: t = 1 s is not greater than the previous"),
         ("one-row", b"t,x\n0,0\n", "needs at least 2 data rows, found 1"),
+        (
+            "repeated",
+            b"t,x,x\n0,0,0\n",
+            "line 1: header is `t,x,x`: column 3 (`x`) repeats the name of column 2",
+        ),
+        (
+            "two-displacements",
+            b"t,X,x_r\n0,0,0\n",
+            "line 1: header is `t,X,x_r`: columns 2 (`X`) and 3 (`x_r`) both name",
+        ),
         ("bad-utf8", b"t,x\n0,0\n1,\xff\n", "cannot read"),
     ];
     for (name, content, expected) in cases {

@@ -29,6 +29,11 @@ impl PhysicalRange {
     pub const FORCE: Self = Self { lo: -1e6, hi: 1e6, unit: "N" };
     /// Damper surface temperature (°C): [−60, 250] °C.
     pub const TEMPERATURE: Self = Self { lo: -60.0, hi: 250.0, unit: "degC" };
+    /// Sample interval (s) of a uniformly sampled record or signal file: [10⁻⁷, 10⁴] s, from
+    /// 10 MHz (ten times finer than the finest `--dt` of `mrdamp simulate` and `damper`,
+    /// 1 µs) to ≈ 3 h between samples. What reads a record sizes its work by `1/dt` (a
+    /// spectrum's frequencies, a 1 s window): a finer interval is a corrupt time column.
+    pub const SAMPLE_INTERVAL: Self = Self { lo: 1e-7, hi: 1e4, unit: "s" };
 
     /// Mass (kg) of a body, wheel, seat or occupant: [0.1 kg, 100 t], from a wheel's hub to
     /// a loaded truck's body (the thesis's quarter car: 240 kg and 36 kg).

@@ -37,8 +37,8 @@ pub fn parse_column(text: &str, source: &str, column: &str) -> Result<SampledCol
 /// [`crate::table`]'s, as for [`crate::parse_csv`]: columns found by header name (quotes ignored), a UTF-8 BOM,
 /// CRLF line ends, blank and `#` comment lines accepted, every row as many fields as the
 /// header, every used cell a finite number, `t` increasing and uniform within 0.1 % of its
-/// first interval, at least 2 rows. `dt` is the mean spacing (the first spacing when the two
-/// agree to 10⁻⁹).
+/// first interval, that interval within [`mrdamp_core::PhysicalRange::SAMPLE_INTERVAL`], at
+/// least 2 rows. `dt` is the mean spacing (the first spacing when the two agree to 10⁻⁹).
 ///
 /// # Errors
 /// [`Error::Data`] naming the source and the line (and the column).

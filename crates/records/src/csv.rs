@@ -3,11 +3,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use mrdamp_core::Error;
+use mrdamp_core::{Error, short_number, shown};
 
+use crate::bounds::{self, MIN_RECORD_SAMPLES, Varying};
 use crate::quality::{TimeGap, find_gaps};
 use crate::record::{DamperRecord, differentiate};
-use crate::table::CsvText;
+use crate::table::{CsvText, Row};
 use crate::units::{ColumnMap, ColumnSpec};
 use mrdamp_core::PhysicalRange;
 
@@ -109,6 +110,9 @@ pub(crate) struct Layout {
     /// The columns read on every row — index, factor to SI, physical range — in the order
     /// t, x, (xdot), voltage, force, (temperature).
     pub columns: Vec<(usize, f64, Option<PhysicalRange>)>,
+    /// The positions in `columns` of the channels that must vary (x, the velocity column,
+    /// force; [`crate::bounds`]), with their names.
+    pub varying: Vec<(usize, Varying)>,
 }
 
 /// The [`Layout`] of `map` in `csv`'s header.
@@ -127,44 +131,130 @@ pub(crate) fn layout(csv: &CsvText<'_>, map: &ColumnMap) -> Result<Layout, Error
     let (ixd, itemp) = (optional(&map.velocity)?.flatten(), optional(&map.temperature)?.flatten());
     let irate = map.rate.as_ref().map(|r| csv.column(&[r])).transpose()?.flatten();
     let scale = |s: &Option<ColumnSpec>| s.as_ref().map_or(1.0, |s| s.scale);
-    let columns = [
-        (Some(it), map.time.scale, None),
-        (Some(ix), map.displacement.scale, Some(PhysicalRange::DISPLACEMENT)),
-        (ixd, scale(&map.velocity), Some(PhysicalRange::VELOCITY)),
-        (Some(iv), map.voltage.scale, Some(PhysicalRange::VOLTAGE)),
-        (Some(iforce), map.force.scale, Some(PhysicalRange::FORCE)),
-        (itemp, scale(&map.temperature), Some(PhysicalRange::TEMPERATURE)),
+    let vary = |channel, unit| Some(Varying { channel, unit });
+    let present: Vec<_> = [
+        (Some(it), map.time.scale, None, None),
+        (Some(ix), map.displacement.scale, Some(PhysicalRange::DISPLACEMENT), vary("displacement", "m")),
+        (ixd, scale(&map.velocity), Some(PhysicalRange::VELOCITY), vary("velocity", "m/s")),
+        (Some(iv), map.voltage.scale, Some(PhysicalRange::VOLTAGE), None),
+        (Some(iforce), map.force.scale, Some(PhysicalRange::FORCE), vary("force", "N")),
+        (itemp, scale(&map.temperature), Some(PhysicalRange::TEMPERATURE), None),
     ]
     .into_iter()
-    .filter_map(|(i, s, r)| i.map(|i| (i, s, r)))
+    .filter_map(|(i, s, r, v)| i.map(|i| (i, s, r, v)))
     .collect();
-    Ok(Layout { it, ixd, itemp, irate, columns })
+    let varying = present.iter().enumerate().filter_map(|(k, c)| c.3.map(|v| (k, v))).collect();
+    let columns = present.into_iter().map(|(i, s, r, _)| (i, s, r)).collect();
+    Ok(Layout { it, ixd, itemp, irate, columns, varying })
 }
 
-/// Parses the header and rows; `uniform` asks that `t` be uniformly spaced (unless the map
-/// names a rate column present in the file). The policy is [`crate::table`]'s; each channel's
-/// values (in SI) must lie within its [`PhysicalRange`].
-fn parse_table(text: &str, source: &str, map: &ColumnMap, uniform: bool) -> Result<Table, Error> {
+/// The sample rate (Hz) of a file that gives it on its first data row, in column `j`: `None`
+/// for a cell that is not a positive finite number (then the time column sets the interval).
+///
+/// # Errors
+/// [`Error::Data`] naming the line and the column when `1/rate` is outside
+/// [`PhysicalRange::SAMPLE_INTERVAL`].
+pub(crate) fn file_rate(csv: &CsvText<'_>, row: &Row<'_>, j: usize) -> Result<Option<f64>, Error> {
+    let rate = csv.text(row, j).parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
+    if let Some(r) = rate {
+        bounds::check_sample_interval(1.0 / r).map_err(|m| {
+            csv.at(
+                row.line,
+                format!(
+                    "column {} (`{}`): a rate of {} Hz: {m}",
+                    j + 1,
+                    shown(csv.header[j]),
+                    short_number(r)
+                ),
+            )
+        })?;
+    }
+    Ok(rate)
+}
+
+/// The first channel of `varying` (positions in the layout's columns) that holds one value on
+/// every one of `rows` rows: `first` and `varies` give, per position, the first row's value
+/// and whether a later row differed.
+pub(crate) fn constant_channel(
+    csv: &CsvText<'_>,
+    columns: &[(usize, f64, Option<PhysicalRange>)],
+    varying: &[(usize, Varying)],
+    first: impl Fn(usize) -> f64,
+    varies: impl Fn(usize) -> bool,
+    rows: usize,
+) -> Result<(), Error> {
+    match varying.iter().find(|(k, _)| !varies(*k)) {
+        Some(&(k, v)) => {
+            let j = columns[k].0;
+            Err(csv.error(v.constant(j, csv.header[j], first(k), rows)))
+        }
+        None => Ok(()),
+    }
+}
+
+/// How [`parse_table`] takes the time column.
+#[derive(Clone, Copy)]
+enum TimeBase {
+    /// Uniformly spaced (unless the file gives its rate), the record's own.
+    Uniform,
+    /// Only increasing, to be resampled at this interval (s, positive).
+    Resampled(f64),
+}
+
+/// Parses the header and rows, with the time column as `base` asks: uniformly spaced (unless
+/// the map names a rate column present in the file), or increasing and resampled. The policy
+/// is [`crate::table`]'s; each channel's values (in SI) must lie within its [`PhysicalRange`];
+/// the bounds are [`crate::bounds`]' (for a resampled record, its grid's size is checked here,
+/// before it is allocated).
+fn parse_table(text: &str, source: &str, map: &ColumnMap, base: TimeBase) -> Result<Table, Error> {
     let mut csv = CsvText::new(text, source, &map.required_names().join(","))?;
-    let Layout { it, ixd, itemp, irate, columns } = layout(&csv, map)?;
+    let Layout { it, ixd, itemp, irate, columns, varying } = layout(&csv, map)?;
+    let uniform = matches!(base, TimeBase::Uniform);
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); columns.len()];
     let mut rate = None;
-    let mut first_row = true;
+    let (mut last_line, mut longest) = (0, (0.0, 0));
+    let time_column = format!("column {} (`{}`)", it + 1, shown(csv.header[it]));
     while let Some(row) = csv.next_row() {
         let row = row?;
         for (c, (j, s, range)) in cols.iter_mut().zip(&columns) {
             c.push(csv.scaled(&row, *j, *s, range.as_ref())?);
         }
-        if let (Some(j), true) = (irate, first_row) {
-            rate = csv.text(&row, j).parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
+        // The rate, on the first data row (no line read before it).
+        if let (Some(j), 0) = (irate, last_line) {
+            rate = file_rate(&csv, &row, j)?;
         }
-        first_row = false;
         check_time(&cols[0], uniform && rate.is_none())
-            .map_err(|m| csv.at(row.line, format!("column {} (`{}`): {m}", it + 1, csv.header[it])))?;
+            .map_err(|m| csv.at(row.line, format!("{time_column}: {m}")))?;
+        if let [.., a, b] = cols[0][..]
+            && b - a > longest.0
+        {
+            longest = (b - a, row.line);
+        }
+        last_line = row.line;
     }
     let n = cols[0].len();
-    if n < 2 {
-        return Err(Error::data(source, format!("{n} data rows, expected at least 2")));
+    if n < MIN_RECORD_SAMPLES {
+        return Err(csv.error(bounds::too_short(n)));
+    }
+    let varies = |k: usize| cols[k].iter().any(|v| *v != cols[k][0]);
+    constant_channel(&csv, &columns, &varying, |k| cols[k][0], varies, n)?;
+    if let TimeBase::Resampled(dt) = base {
+        let t = &cols[0];
+        let m = bounds::resampled_len(t[0], t[n - 1], dt, n).map_err(|m| {
+            let (gap, line) = longest;
+            let gap = short_number(gap);
+            csv.at(
+                last_line,
+                format!("{time_column}: {m}; the longest spacing, {gap} s, ends at line {line}"),
+            )
+        })?;
+        if m < MIN_RECORD_SAMPLES {
+            return Err(csv.error(format!(
+                "resampled at {} s the record holds {m} samples, expected at least {MIN_RECORD_SAMPLES}: a \
+                 shorter record is too short to fit or score",
+                short_number(dt)
+            )));
+        }
     }
     let mut it = cols.into_iter();
     let mut next = || it.next().unwrap_or_default();
@@ -202,6 +292,10 @@ pub(crate) fn check_time_at(
     }
     let dt = first[1] - first[0];
     let expected = first[0] + k as f64 * dt;
+    if uniform && k == 1 {
+        bounds::check_sample_interval(dt)
+            .map_err(|m| format!("{} s after {} s: {m}", short_number(t), short_number(previous)))?;
+    }
     if uniform && (t - expected).abs() > 1e-3 * dt {
         return Err(format!("{t} breaks the uniform spacing {dt} s (expected {expected})"));
     }
@@ -232,12 +326,14 @@ pub(crate) fn interval(rate: Option<f64>, first: f64, first_step: f64, last: f64
 /// need only increase), otherwise `t` must be uniformly spaced (within 0.1 % of the first
 /// interval) and the interval is its mean spacing (the first spacing when the two agree to
 /// 10⁻⁹, so that `t_k = k·dt` written by [`to_csv`] reads back exactly). Without a velocity
-/// column the velocity is [`differentiate`]d from `x`. At least 2 data rows.
+/// column the velocity is [`differentiate`]d from `x`. The bounds are [`crate::bounds`]': the
+/// interval within [`PhysicalRange::SAMPLE_INTERVAL`], at least [`MIN_RECORD_SAMPLES`] data
+/// rows, and a displacement, velocity column and force that vary.
 ///
 /// # Errors
 /// [`Error::Data`] naming the source and the line (and the column, by number and name).
 pub fn parse_csv(text: &str, source: &str, map: &ColumnMap) -> Result<DamperRecord, Error> {
-    let Table { t, channels, has_velocity, rate } = parse_table(text, source, map, true)?;
+    let Table { t, channels, has_velocity, rate } = parse_table(text, source, map, TimeBase::Uniform)?;
     let n = t.len();
     let dt = interval(rate, t[0], t[1] - t[0], t[n - 1], n);
     let xdot = has_velocity.then_some(channels.xdot);
@@ -249,12 +345,17 @@ pub fn parse_csv(text: &str, source: &str, map: &ColumnMap) -> Result<DamperReco
     }
 }
 
-/// [`parse_csv`] for a file whose time stamps need not be uniform: the channels are
-/// resampled by linear interpolation onto `t[0] + k·dt` (`dt` in s) first. Without a
-/// velocity column the velocity is differentiated from the resampled `x`.
+/// [`parse_csv`] for a file whose time stamps need not be uniform (only increasing): the
+/// channels are resampled by linear interpolation onto `t[0] + k·dt` (`dt` in s) first.
+/// Without a velocity column the velocity is differentiated from the resampled `x`. The
+/// resampled record holds at least [`MIN_RECORD_SAMPLES`] samples, and at most
+/// [`crate::MAX_RESAMPLED_PER_ROW`] per data row and [`crate::MAX_RESAMPLED_SAMPLES`] in all
+/// ([`crate::resampled_len`], checked before the grid is allocated).
 ///
 /// # Errors
-/// As [`parse_csv`], and [`Error::Data`] for a `dt` that is not positive.
+/// As [`parse_csv`]; [`Error::Data`] naming the last line (and the line ending the longest
+/// spacing) for a grid beyond the bounds; [`Error::InvalidParameter`] for a `dt` that is not
+/// positive.
 pub fn parse_csv_resampled(
     text: &str,
     source: &str,
@@ -275,7 +376,8 @@ pub fn parse_csv_resampled_with_gaps(
     map: &ColumnMap,
     dt: f64,
 ) -> Result<(DamperRecord, Vec<TimeGap>), Error> {
-    let Table { t, channels, has_velocity, .. } = parse_table(text, source, map, false)?;
+    mrdamp_core::ensure_positive("dt", dt, "s")?;
+    let Table { t, channels, has_velocity, .. } = parse_table(text, source, map, TimeBase::Resampled(dt))?;
     let mut rec =
         DamperRecord::resample(&t, &channels, dt).map_err(|e| Error::data(source, e.to_string()))?;
     if !has_velocity {

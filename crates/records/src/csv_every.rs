@@ -6,7 +6,8 @@ use std::path::Path;
 
 use mrdamp_core::Error;
 
-use crate::csv::{Layout, check_time_at, interval, layout};
+use crate::bounds::{self, MIN_RECORD_SAMPLES};
+use crate::csv::{Layout, check_time_at, constant_channel, file_rate, interval, layout};
 use crate::record::DamperRecord;
 use crate::table::{CsvLines, CsvText};
 use crate::units::ColumnMap;
@@ -39,7 +40,7 @@ pub fn parse_csv_every(
         source,
         &map.required_names().join(","),
     )?;
-    let Layout { it, ixd, itemp, irate, columns } = layout(&csv, map)?;
+    let Layout { it, ixd, itemp, irate, columns, varying } = layout(&csv, map)?;
     // The kept rows' channels but time (`t0 + k·dt` on the record).
     let mut kept: Vec<Vec<f64>> = vec![Vec::new(); columns.len() - 1];
     // Full-rate state: the row count, the first two times and the last, the rate, and the
@@ -49,21 +50,29 @@ pub fn parse_csv_every(
     let mut x_window = [0.0f64; 2];
     let mut dx: Vec<f64> = Vec::new();
     let mut value = vec![0.0; columns.len()];
+    // Per column, the first row's value and whether a later row differed (the channels that
+    // must vary are checked on every row, as the whole-text reader checks them).
+    let (mut first_value, mut varies) = (vec![0.0; columns.len()], vec![false; columns.len()]);
     while let Some((line, text)) = lines.next_line()? {
         let row = csv.row(line, text)?;
         for (v, (j, s, range)) in value.iter_mut().zip(&columns) {
             *v = csv.scaled(&row, *j, *s, range.as_ref())?;
         }
         if let (Some(j), 0) = (irate, n) {
-            rate = csv.text(&row, j).parse::<f64>().ok().filter(|r| r.is_finite() && *r > 0.0);
+            rate = file_rate(&csv, &row, j)?;
         }
+        if n == 0 {
+            first_value.copy_from_slice(&value);
+        }
+        varies.iter_mut().zip(value.iter().zip(&first_value)).for_each(|(d, (v, f))| *d |= v != f);
         let (t, x) = (value[0], value[1]);
         if n > 0 {
             if n == 1 {
                 first[1] = t;
             }
-            check_time_at(first, last, t, n, rate.is_none())
-                .map_err(|m| csv.at(row.line, format!("column {} (`{}`): {m}", it + 1, csv.header[it])))?;
+            check_time_at(first, last, t, n, rate.is_none()).map_err(|m| {
+                csv.at(row.line, format!("column {} (`{}`): {m}", it + 1, mrdamp_core::shown(csv.header[it])))
+            })?;
         } else {
             first = [t, t];
         }
@@ -78,9 +87,10 @@ pub fn parse_csv_every(
         last = t;
         n += 1;
     }
-    if n < 2 {
-        return Err(Error::data(source, format!("{n} data rows, expected at least 2")));
+    if n < MIN_RECORD_SAMPLES {
+        return Err(csv.error(bounds::too_short(n)));
     }
+    constant_channel(&csv, &columns, &varying, |k| first_value[k], |k| varies[k], n)?;
     let dt = interval(rate, first[0], first[1] - first[0], last, n);
     if ixd.is_none() && (n - 1) % step == 0 {
         dx.push(x_window[1] - x_window[0]); // backward at the last row
@@ -180,16 +190,36 @@ mod tests {
             }
             s
         };
-        for n in [2, 3, 4, 5, 6, 7, 10, 11] {
+        // Around the fewest rows a record may have (`MIN_RECORD_SAMPLES`).
+        for n in [2, 99, 100, 101, 102, 103, 104, 105, 106, 109, 110] {
             for step in [1, 2, 3, 4, 5, 9] {
                 agree(&rows(n, ""), &si, step);
                 agree(&rows(n, ",temperature"), &si, step);
             }
         }
         // A BOM, CRLF, comments and blank lines; a mean spacing unlike the first.
-        let text = "\u{feff}# note\r\nt,x,voltage,force\r\n\r\n0,0.001,1,1\r\n0.0010001,0.002,1,2\r\n# mid\r\n0.002,0.004,1,3\r\n0.003,0.003,1,4";
+        let mut text = String::from("\u{feff}# note\r\nt,x,voltage,force\r\n\r\n");
+        for k in 0..100 {
+            let t = if k == 1 { 0.0010000005 } else { k as f64 * 1e-3 };
+            let mid = if k == 50 { "# mid\r\n" } else { "" };
+            text.push_str(&format!("{mid}{t},{},1,{}\r\n", 0.001 * (k % 4) as f64, k % 5));
+        }
         for step in [1, 2, 3] {
-            agree(text, &si, step);
+            agree(&text, &si, step);
+        }
+        assert!(parse_csv(&rows(100, ""), "a.csv", &si).is_ok() && parse_csv(&text, "a.csv", &si).is_ok());
+        // A constant channel is refused, and one that varies only on rows decimation drops
+        // is not: every row is checked.
+        let force = |f: &dyn Fn(usize) -> String| {
+            let mut s = String::from("t,x,voltage,force\n");
+            (0..100).for_each(|k| {
+                s.push_str(&format!("{},{},1,{}\n", k as f64 * 1e-3, 0.001 * (k % 4) as f64, f(k)))
+            });
+            s
+        };
+        for step in [1, 2, 3] {
+            agree(&force(&|_| "7".into()), &si, step);
+            agree(&force(&|k| if k == 1 { "8".into() } else { "7".into() }), &si, step);
         }
         // Errors, also in rows that decimation drops.
         for bad in [
@@ -203,15 +233,32 @@ mod tests {
             "t,x,voltage,force\n0,0,1,1\n0.001,0,1,1\n0.0005,0,1,1\n",
             "t,x,voltage,force\n0,0,-50,1\n0.001,0,1,1\n",
             "t,x,voltage,force\n0,0,1,1\n0.001,1e300,1,1\n0.002,0,1,1\n",
+            "t,x,voltage,force,x\n0,0,1,1,1\n0.001,0,1,1,1\n",
+            "t,x,voltage,force\n0,0,1,1\n1e-320,0,1,1\n",
+            "t,x,voltage,force\n0,0,1,1\n1e5,0,1,1\n",
         ] {
             for step in [1, 2, 3] {
                 agree(bad, &si, step);
             }
         }
         let dyke = ColumnMap::of(Units::Dyke);
-        let rated = "\"t\",\"D\",\"Y\",\"fs\",\"V\",\"F\",\n0,1,2,1000,1,5,\n0.001,2,2,,1,5,\n0.0025,1,2,,1,5,\n0.0026,3,2,,1,5,\n0.0024,1,2,,1,5,\n";
-        agree(rated, &dyke, 2);
-        agree(&rated.replace("0.0024", "0.004"), &dyke, 2);
+        // With its rate, `t` need only increase; the rate's interval is within its range.
+        let rated = |fs: &str, last: &str| {
+            let mut s = String::from("\"t\",\"D\",\"Y\",\"fs\",\"V\",\"F\",\n");
+            for k in 0..100 {
+                let t = k as f64 * 1e-3 + if k % 3 == 1 { 5e-4 } else { 0.0 };
+                let fs = if k == 0 { fs } else { "" };
+                s.push_str(&format!("{t},{},2,{fs},{},{},\n", k % 3, k % 2, 5 + k % 7));
+            }
+            s + last
+        };
+        for step in [1, 2] {
+            agree(&rated("1000", "0.2,1,2,,1,5,\n"), &dyke, step);
+            agree(&rated("1000", "0.0024,1,2,,1,5,\n"), &dyke, step);
+            agree(&rated("1e300", ""), &dyke, step);
+        }
+        assert!(parse_csv(&rated("1000", "0.2,1,2,,1,5,\n"), "a.csv", &dyke).is_ok());
+        assert!(parse_csv(&force(&|k| if k == 1 { "8".into() } else { "7".into() }), "a.csv", &si).is_ok());
     }
 
     #[test]

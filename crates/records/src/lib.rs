@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+pub mod bounds;
 mod columns;
 mod csv;
 mod csv_every;
@@ -10,6 +11,9 @@ mod record;
 pub mod table;
 mod units;
 
+pub use bounds::{
+    MAX_RESAMPLED_PER_ROW, MAX_RESAMPLED_SAMPLES, MIN_RECORD_SAMPLES, check_sample_interval, resampled_len,
+};
 pub use columns::{SampledColumn, parse_column, parse_columns, read_column, read_columns};
 pub use csv::{
     Channel, parse_csv, parse_csv_resampled, parse_csv_resampled_with_gaps, read_csv, read_csv_resampled,

@@ -103,8 +103,9 @@ impl DamperRecord {
     /// `x`, `xdot`, `voltage`, `force` and the optional temperature, as in the record.
     ///
     /// # Errors
-    /// When `dt` is not positive, `t` is not strictly increasing or a length differs from
-    /// `t`'s (at least 2 samples).
+    /// When `dt` is not positive, `t` is not strictly increasing, a length differs from
+    /// `t`'s (at least 2 samples), or the grid would be beyond the bounds of
+    /// [`crate::resampled_len`] (checked before it is allocated).
     pub fn resample(t: &[f64], channels: &Self, dt: f64) -> Result<Self, Error> {
         mrdamp_core::ensure_positive("dt", dt, "s")?;
         let n = t.len();
@@ -120,8 +121,8 @@ impl DamperRecord {
         {
             return Err(Error::invalid(format!("t[{}]", i + 1), t[i + 1], "must be strictly increasing (s)"));
         }
-        // 1e-9 of a step absorbs round-off in t (e.g. t_k = k·dt read back from text).
-        let m = ((t[n - 1] - t[0]) / dt + 1e-9).floor() as usize + 1;
+        let m = crate::bounds::resampled_len(t[0], t[n - 1], dt, n)
+            .map_err(|m| Error::invalid("dt", dt, format!("must not resample the record so finely: {m}")))?;
         // For every grid point, the interval `j` of `t` it falls in and the fraction `a`.
         let mut at = Vec::with_capacity(m);
         let mut j = 0;
@@ -181,5 +182,8 @@ mod tests {
         assert_eq!(r.x, [1.0, 1.25, 1.5, 1.75, 2.0]);
         assert!(DamperRecord::resample(&[0.0, 0.0, 1.0], &ch, 1e-3).is_err());
         assert!(DamperRecord::resample(&t[..2], &ch, 1e-3).is_err());
+        // A grid sized by a far time stamp is refused before it is allocated.
+        let e = DamperRecord::resample(&[0.0, 0.0005, 1e7], &ch, 1e-3).unwrap_err().to_string();
+        assert!(e.contains("1e10 samples, beyond the 300 allowed"), "{e}");
     }
 }

@@ -84,7 +84,9 @@ pub fn to_csv(record: &RigRecord) -> Result<String> {
 /// The columns `t,x,voltage,force,temperature` (SI, found by name; the voltage may be called
 /// `v`, as in older files) are read by [`mrdamp_records::parse_csv`] with
 /// [`Units::Si`]: every row needs as many fields as the header and finite numbers, `t` must
-/// be uniformly spaced (within 0.1 % of the interval) and increasing, at least two rows.
+/// be uniformly spaced (within 0.1 % of the interval) and increasing, with the bounds of
+/// [`mrdamp_records::bounds`] (at least [`mrdamp_records::MIN_RECORD_SAMPLES`] rows, `x` and
+/// the force varying).
 /// Blank lines are skipped and `\r\n` line ends accepted.
 ///
 /// # Errors

@@ -78,15 +78,31 @@ fn malformed_csv_errors_name_file_line_and_column() {
     let e = err(&format!("{header}0,0,0,1,20\n0.001,0,0,1,20\n0.0025,0,0,1,20\n"));
     assert!(e.starts_with("rec.csv: line 4: column 1 (`t`): 0.0025 breaks the uniform spacing"), "{e}");
     let e = err(&format!("{header}0,0,0,1,20\n"));
-    assert_eq!(e, "rec.csv: 1 data rows, expected at least 2");
+    assert_eq!(
+        e,
+        "rec.csv: 1 data rows, expected at least 100: a shorter record is too short to fit or score"
+    );
     assert!(err("").contains("empty file"));
+    // 100 rows (the fewest a record may have) whose x, voltage and force vary.
+    let rows = |end: &str| -> String {
+        (0..100)
+            .map(|k| {
+                format!(
+                    "{},{},{},{},20{end}",
+                    k as f64 * 1e-3,
+                    0.5 * (k % 2) as f64,
+                    1.5 + (k % 2) as f64,
+                    1 + k
+                )
+            })
+            .collect()
+    };
     // CRLF line ends and blank lines are fine.
-    let ok = parse_csv(&format!("{header}0,0,0,1,20\r\n\r\n0.001,0.5,1,2,20\r\n"), "crlf.csv").unwrap();
-    assert_eq!(ok.x, [0.0, 0.5]);
+    let ok = parse_csv(&format!("{header}\r\n{}", rows("\r\n")), "crlf.csv").unwrap();
+    assert_eq!(ok.x[..2], [0.0, 0.5]);
     // Files written with the old header name `v` for the voltage, and the new `voltage`.
-    let new =
-        parse_csv("t,x,voltage,force,temperature\n0,0,1.5,1,20\n0.001,0.5,2.5,2,20\n", "new.csv").unwrap();
-    assert_eq!(new.voltage, [1.5, 2.5]);
+    let new = parse_csv(&format!("t,x,voltage,force,temperature\n{}", rows("\n")), "new.csv").unwrap();
+    assert_eq!(new.voltage[..2], [1.5, 2.5]);
     let e = read_record(std::path::Path::new("/no/such/file.csv")).unwrap_err().to_string();
     assert!(e.starts_with("/no/such/file.csv: cannot read"), "{e}");
 }

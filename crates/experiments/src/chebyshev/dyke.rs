@@ -182,11 +182,11 @@ mod tests {
         let text = "\"t\",\"A\",\"D\",\"Y\",\"fs\",\"V\",\"F\",\n\
                     0,1,2.0,2.25,3004.8,10,900,\n0.1,1,3.0,2.25,,20,910,\n"
             .to_string()
-            + &(0..20).map(|k| format!("{},1,1.0,0.0,,-5,-100,\n", 0.2 + 0.1 * k as f64)).collect::<String>();
+            + &(0..98).map(|k| format!("{},1,1.0,0.0,,-5,-100,\n", 0.2 + 0.1 * k as f64)).collect::<String>();
         let r = parse_dyke(&text, "test", &dyke(), 1).unwrap();
-        assert_eq!(r.len(), 22);
+        assert_eq!(r.len(), 100);
         assert!((r.x[0] - 0.02).abs() < 1e-15 && (r.xdot[1] - 0.2).abs() < 1e-15 && r.force[1] == 910.0);
-        assert_eq!(parse_dyke(&text, "test", &dyke(), 2).unwrap().len(), 11);
+        assert_eq!(parse_dyke(&text, "test", &dyke(), 2).unwrap().len(), 50);
         let bad = text.replace("910", "x");
         let e = parse_dyke(&bad, "test", &dyke(), 1).unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

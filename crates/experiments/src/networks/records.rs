@@ -59,14 +59,25 @@ mod tests {
 
     #[test]
     fn reads_si_and_dyke_columns() {
-        let si = "t,x,v,force,temperature\n0,0.001,1,10,20\n0.001,0.002,1,20,20\n0.002,0.003,2,30,20\n";
-        let r = parse_csv(si, "a.csv", SI, Units::Si, 1e-3).unwrap().record;
-        assert_eq!(r.len(), 3);
-        assert_eq!(r.force, vec![10.0, 20.0, 30.0]);
+        let si: String = std::iter::once("t,x,v,force,temperature".to_string())
+            .chain((0..100).map(|k| {
+                format!("{},{},{},{},20", k as f64 * 1e-3, 0.001 * (k % 9) as f64, 1 + k % 2, 10 * (k + 1))
+            }))
+            .map(|l| l + "\n")
+            .collect();
+        let r = parse_csv(&si, "a.csv", SI, Units::Si, 1e-3).unwrap().record;
+        assert_eq!(r.len(), 100);
+        assert_eq!(r.force[..3], [10.0, 20.0, 30.0]);
         // Dyke: D in cm, sampled at 2 kHz here, resampled to 1 ms (every other row).
-        let dy = "\"t\",\"D\",\"Y\",\"F\",\n0,1.0,2.25,5,\n0.0005,1.5,2.25,6,\n0.001,2.0,2.25,7,\n";
-        let r = parse_csv(dy, "d.csv", DYKE, Units::Dyke, 1e-3).unwrap().record;
-        assert_eq!(r.len(), 2);
+        let dy: String = std::iter::once("\"t\",\"D\",\"Y\",\"F\",".to_string())
+            .chain(
+                (0..200)
+                    .map(|k| format!("{},{},2.25,{},", k as f64 * 5e-4, 1.0 + 0.5 * (k % 20) as f64, 5 + k)),
+            )
+            .map(|l| l + "\n")
+            .collect();
+        let r = parse_csv(&dy, "d.csv", DYKE, Units::Dyke, 1e-3).unwrap().record;
+        assert_eq!(r.len(), 100);
         assert!((r.x[1] - 0.02).abs() < 1e-15 && (r.force[1] - 7.0).abs() < 1e-12);
         let e = parse_csv("t,x\n0,1\n", "b.csv", SI, Units::Si, 1e-3).unwrap_err();
         assert!(e.to_string().contains("missing column `v`"), "{e}");

@@ -63,8 +63,11 @@ pub struct FitArgs {
     /// Seed of the rig's noise (and of validation set 5's voltage, stored in the fit).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// The Dyke 1996 CSV (for `--set dyke`); default: the record shipped inside mrdamp
-    /// (`fixtures/data/dyke-1996/ranran_50_converted.csv`), named `dyke-1996 (shipped)` in the fit.
+    /// The Dyke 1996 CSV (for `--set dyke`; a file, a named pipe or /dev/stdin); default: the
+    /// record shipped inside mrdamp (`fixtures/data/dyke-1996/ranran_50_converted.csv`), named
+    /// `dyke-1996 (shipped)` in the fit. Read as every record is: its interval (1/`fs`, or the
+    /// spacing of `t`) within [1e-7, 1e4] s, at least 100 rows, its displacement, velocity
+    /// column and force varying, no two columns of one name.
     #[arg(long)]
     pub data: Option<PathBuf>,
     /// Column layout and units of `--data` (`--set dyke`; default: the Dyke record's own,
@@ -232,12 +235,14 @@ fn read_data(
     if data == Path::new(DYKE_1996) {
         return chebyshev::dyke::parse_dyke(DYKE_1996_CSV, DYKE_1996, &map, decimate).map_err(core(&[]));
     }
+    // Whatever can be read as a file is read (a regular file, a named pipe, /dev/stdin),
+    // as by every record command.
     let beside_fit = fit_file.and_then(Path::parent).map(|dir| dir.join(data));
     let path = match beside_fit {
-        Some(p) if !data.is_file() && data.is_relative() && p.is_file() => p,
+        Some(p) if !data.exists() && data.is_relative() && p.exists() => p,
         _ => data.to_path_buf(),
     };
-    if !path.is_file() {
+    if !path.exists() {
         let flag = if fit_file.is_some() { "--fit (its `data`)" } else { "--data" };
         return Err(CliError::usage(
             flag,

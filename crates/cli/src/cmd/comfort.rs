@@ -12,8 +12,9 @@ use crate::output::{OutputFormat, print_json};
 /// Arguments of `mrdamp comfort`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// A CSV file with a header row, a time column `t` (s, uniformly spaced) and the
-    /// acceleration column (m/s²), e.g. the `--out` of `mrdamp simulate`.
+    /// A CSV file (a file, a named pipe or /dev/stdin) with a header row, a time column `t`
+    /// (s, uniformly spaced at an interval within [1e-7, 1e4] s) and the acceleration column
+    /// (m/s²; no two columns of one name), e.g. the `--out` of `mrdamp simulate`.
     #[arg(long)]
     pub data: PathBuf,
     /// The header name of the acceleration column (e.g. body_acceleration, seat_acceleration).

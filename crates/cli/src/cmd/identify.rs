@@ -6,7 +6,7 @@ use comfy_table::Table;
 use mrdamp_bouc_wen::{MODEL_NAMES, ParametricModel};
 use mrdamp_experiments::identification::{PublishedReplay, replay_on_split};
 use mrdamp_identify::{FitConfig, FitProgress, ModelKind, identify_with_observer};
-use mrdamp_records::{DamperRecord, Motion, parse_csv};
+use mrdamp_records::{DamperRecord, MIN_RECORD_SAMPLES, Motion, parse_csv};
 
 use super::record_args::RecordArgs;
 use crate::error::CliError;
@@ -85,9 +85,6 @@ const PLOT_NAMES: [&str; 3] = ["force_time.svg", "force_displacement.svg", "forc
 /// dynamics at any sampling rate a damper test uses (100 at 3 kHz leaves 30 Hz sampling).
 const MAX_DECIMATE: usize = 100;
 
-/// Fewest samples a decimated record may keep (a 0.1 s record at 1 kHz).
-const MIN_DECIMATED_SAMPLES: usize = 100;
-
 /// Reads `--data` in the layout of `--units` and `--columns`, at its own uniform time base
 /// (shared with `evaluate`).
 pub fn load_record(record: &RecordArgs, decimate: usize, motion: Motion) -> Result<DamperRecord, CliError> {
@@ -96,17 +93,17 @@ pub fn load_record(record: &RecordArgs, decimate: usize, motion: Motion) -> Resu
     }
     let map = record.column_map()?;
     let path = &record.data;
-    crate::output::reads("--data", path)?;
-    let text = std::fs::read_to_string(path).map_err(|e| CliError::unreadable("--data", path, &e))?;
+    let text = record.read_text()?;
     let rec = parse_csv(&text, &path.display().to_string(), &map)
         .map_err(|e| CliError::from_core(e, FLAGS))?
         .decimate(decimate);
-    if decimate > 1 && rec.len() < MIN_DECIMATED_SAMPLES {
+    // A decimated record needs as many samples as a record read.
+    if decimate > 1 && rec.len() < MIN_RECORD_SAMPLES {
         return Err(CliError::usage(
             "--decimate",
             decimate,
             format!(
-                "leaves {} samples of {} (at least {MIN_DECIMATED_SAMPLES} must remain): use a smaller factor",
+                "leaves {} samples of {} (at least {MIN_RECORD_SAMPLES} must remain): use a smaller factor",
                 rec.len(),
                 path.display()
             ),

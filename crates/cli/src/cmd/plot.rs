@@ -13,7 +13,9 @@ use crate::output::OutFile;
 /// Arguments of `mrdamp plot`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The CSV file: a `t` column (s) and named columns, as mrdamp's commands write.
+    /// The CSV file (a file, a named pipe or /dev/stdin): a `t` column (s), uniformly spaced at
+    /// an interval within [1e-7, 1e4] s, and named columns (no two of one name), as mrdamp's
+    /// commands write; at least 2 rows.
     #[arg(long)]
     pub data: PathBuf,
     /// What to draw: `time` (each column against t), `psd` (each column's Welch PSD, log–log)

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use mrdamp_experiments::networks::records::{Measured, read_csv};
+use mrdamp_experiments::networks::records::{Measured, parse_csv};
 use mrdamp_records::{ColumnMap, DataQuality, Units};
 
 use crate::error::CliError;
@@ -11,9 +11,12 @@ use crate::error::CliError;
 /// `--data`, `--units`, `--columns` and `--keep-saturated`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct RecordArgs {
-    /// The record (CSV with a header row). `identify` and `evaluate` need uniform time
-    /// stamps; `train` and `validate` resample onto the network's Δ = 1 ms by linear
-    /// interpolation.
+    /// The record (CSV with a header row; a file, a named pipe or /dev/stdin). `identify` and
+    /// `evaluate` need uniform time stamps, their interval within [1e-7, 1e4] s; `train` and
+    /// `validate` resample onto the network's Δ = 1 ms by linear interpolation, into at most
+    /// 100 samples per row of the file and 10000000 in all. Every record has at least 100
+    /// samples (as read and as resampled), its displacement, velocity column and force vary,
+    /// and no two columns share a name.
     #[arg(long)]
     pub data: PathBuf,
     /// Column layout and units of `--data` (converted to SI).
@@ -54,6 +57,18 @@ impl RecordArgs {
         column_names(self.units, self.columns.as_deref())
     }
 
+    /// The text of `--data`, whatever can be read as a file (a regular file, a named pipe,
+    /// `/dev/stdin`), the path recorded as one of the command's inputs.
+    ///
+    /// # Errors
+    /// A usage error naming `--data` for a path that names nothing readable; an I/O failure
+    /// (exit 1) for a read that fails ([`CliError::unreadable`]).
+    pub fn read_text(&self) -> Result<String, CliError> {
+        let path = &self.data;
+        crate::output::reads("--data", path)?;
+        std::fs::read_to_string(path).map_err(|e| CliError::unreadable("--data", path, &e))
+    }
+
     /// Reads `--data` resampled to `dt` (s) and assesses it (`train`, `validate`): the
     /// record, its `data_quality` (with the choice of `--keep-saturated` recorded) and the
     /// mask of the samples that fitting and error figures score. Warns on stderr of every
@@ -68,12 +83,10 @@ impl RecordArgs {
         flags: &[&str],
     ) -> Result<(mrdamp_records::DamperRecord, DataQuality, Vec<bool>), CliError> {
         let cols = self.column_names()?;
-        crate::output::reads("--data", &self.data)?;
-        if !self.data.is_file() {
-            return Err(CliError::usage("--data", self.data.display(), "must be a readable CSV file"));
-        }
+        let text = self.read_text()?;
+        let name = self.data.display().to_string();
         let Measured { record, mut data_quality } =
-            read_csv(&self.data, [&cols[0], &cols[1], &cols[2], &cols[3]], self.units, dt)
+            parse_csv(&text, &name, [&cols[0], &cols[1], &cols[2], &cols[3]], self.units, dt)
                 .map_err(|e| CliError::from_core(e, flags))?;
         let scored = data_quality.scored(!self.keep_saturated);
         for warning in data_quality.warnings() {

@@ -42,8 +42,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let cols = a.record.column_names()?;
     let kind = a.model;
     let spec = NarxSpec::thesis(kind);
-    let (rec, quality, scored) = a.record.read_resampled(spec.dt, FLAGS)?;
-    refuse_constant_columns(&a.record.data, &rec)?;
+    let dt = spec.dt;
+    let (rec, quality, scored) = a.record.read_resampled(dt, FLAGS)?;
+    refuse_constant_voltage(&a.record.data, &rec)?;
     let base = NetworksConfig::standard(a.seed);
     let mut cfg = if kind.feedback() == mrdamp_nn::Feedback::Parallel { base.rnn } else { base.fnn };
     if let Some(n) = a.iterations {
@@ -58,8 +59,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let mut bar = StageBar::default();
     // A clean record passes no mask, so it trains to the same bytes as without one.
     let mask = scored.iter().any(|s| !s).then_some(&scored[..]);
-    let mut net =
-        mrdamp_nn::train_scored(spec, &rec, mask, &data, &cfg, &mut |p| bar.update(p)).map_err(core)?;
+    let mut net = mrdamp_nn::train_scored(spec, &rec, mask, &data, &cfg, &mut |p| bar.update(p))
+        .map_err(|e| too_short(&a.record.data, dt, e))?;
     bar.finish();
     net.provenance.generated_by = format!("mrdamp train --model {}", kind.name());
     let scored_samples = scored.iter().skip(1).filter(|s| **s).count();
@@ -85,28 +86,42 @@ pub fn run(a: Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Refuses a record with a constant displacement, voltage or force column (every network
-/// takes all three; a constant one has no standard deviation to normalise by), naming the
-/// column and its value.
-fn refuse_constant_columns(
+/// Refuses a record with a constant voltage column (every network takes it; a constant one
+/// has no standard deviation to normalise by), naming its value. A constant displacement or
+/// force is refused by the reader, for every command.
+fn refuse_constant_voltage(
     data: &std::path::Path,
     rec: &mrdamp_records::DamperRecord,
 ) -> Result<(), CliError> {
-    for (column, unit, values) in
-        [("displacement", "m", &rec.x), ("voltage", "V", &rec.voltage), ("force", "N", &rec.force)]
+    let values = &rec.voltage;
+    if let Some(&first) = values.first()
+        && values.iter().all(|&v| v == first)
     {
-        if let Some(&first) = values.first()
-            && values.iter().all(|&v| v == first)
-        {
-            return Err(CliError::Usage(format!(
-                "--data {}: the {column} column is constant ({first} {unit} in all {} samples): a network \
-                 cannot learn from it; train on a record whose {column} varies (e.g. `mrdamp rig --record training`)",
-                data.display(),
-                values.len()
-            )));
-        }
+        return Err(CliError::Usage(format!(
+            "--data {}: the voltage column is constant ({first} V in all {} samples): a network cannot learn \
+             from it; train on a record whose voltage varies (e.g. `mrdamp rig --record training`)",
+            data.display(),
+            values.len()
+        )));
     }
     Ok(())
+}
+
+/// A training error, with the trainer's own minimum record length (beyond the reader's,
+/// [`mrdamp_records::MIN_RECORD_SAMPLES`]) said of `--data`.
+fn too_short(data: &std::path::Path, dt: f64, e: mrdamp_core::Error) -> CliError {
+    match e {
+        mrdamp_core::Error::InvalidParameter { field, value, expected }
+            if field == "record.len" || field == "scored samples" =>
+        {
+            CliError::Usage(format!(
+                "--data {}: {field} = {value} (resampled at the network's dt = {dt} s): {expected} to train a \
+                 network",
+                data.display()
+            ))
+        }
+        other => CliError::from_core(other, FLAGS),
+    }
 }
 
 /// One progress bar per training stage on stderr, with a log line per iteration (plain

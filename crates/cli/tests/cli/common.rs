@@ -164,3 +164,76 @@ pub fn spawn_sweep(dir: &Path, stderr: Stdio) -> std::process::Child {
         .spawn()
         .unwrap()
 }
+
+/// The address space (KiB) a command gets in [`run_limited`]: 1 GiB, ten times what a record
+/// command on a 2 s record needs, far below what a number in a hostile file would have it ask.
+pub const MEMORY_LIMIT_KIB: u64 = 1 << 20;
+
+/// Runs `mrdamp args` in `dir` (no standard input) with its address space limited to
+/// [`MEMORY_LIMIT_KIB`] (`ulimit -v`): an allocation beyond it fails, and a command that
+/// attempts one dies of SIGABRT instead of exiting with an error.
+pub fn run_limited(dir: &Path, args: &[&str]) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -v {MEMORY_LIMIT_KIB} && exec \"$0\" \"$@\""))
+        .arg(BIN)
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap()
+}
+
+/// Runs `mrdamp args` in `dir` with `input` written to its standard input through a pipe
+/// (`cat file | mrdamp … --data /dev/stdin`).
+pub fn run_piped(dir: &Path, args: &[&str], input: &[u8]) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    // A command that stops reading closes the pipe: the writer's error is not the test's.
+    let writer = std::thread::spawn(move || drop(stdin.write_all(&input)));
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
+/// Runs `mrdamp args` in `dir` with `input` written into the named pipe `dir/name` (made by
+/// `mkfifo`, as a shell's `<(cat file)` is a pipe), which `args` name.
+pub fn run_fifo(dir: &Path, name: &str, args: &[&str], input: &[u8]) -> Output {
+    use std::io::Write;
+    let fifo = dir.join(name);
+    let _ = std::fs::remove_file(&fifo);
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success(), "mkfifo");
+    let (path, input) = (fifo.clone(), input.to_vec());
+    // Opening a pipe to write waits for a reader.
+    let writer = std::thread::spawn(move || {
+        if let Ok(mut w) = std::fs::OpenOptions::new().write(true).open(&path) {
+            let _ = w.write_all(&input);
+        }
+    });
+    let out = run_in(dir, args);
+    // A command that never opened the pipe, or stopped reading it, leaves the writer
+    // waiting: a reader of our own (opened without waiting) lets it go, and drains the pipe.
+    if !writer.is_finished() {
+        use std::io::Read;
+        use std::os::unix::fs::OpenOptionsExt;
+        let mut reader =
+            std::fs::OpenOptions::new().read(true).custom_flags(libc::O_NONBLOCK).open(&fifo).unwrap();
+        let mut sink = [0u8; 1 << 16];
+        while !writer.is_finished() {
+            let _ = reader.read(&mut sink);
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+    }
+    writer.join().unwrap();
+    std::fs::remove_file(&fifo).unwrap();
+    out
+}

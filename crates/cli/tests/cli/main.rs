@@ -12,6 +12,7 @@ mod contract_inputs;
 mod contract_meaning;
 mod contract_no_input_lost;
 mod contract_outputs;
+mod contract_readers_bounded;
 mod controller_params_cli;
 mod data_quality_chebyshev;
 mod data_quality_networks;

@@ -87,10 +87,12 @@ fn errors_name_file_line_and_column() {
     let e = err("t,x,v,voltage,force\n0,0,1,1,2\n");
     assert!(e.contains("columns 3 (`v`) and 4 (`voltage`) both name one channel"), "{e}");
     let e = err("t,x,v,force\n0,0,1,1\n1e-320,0,1,1\n");
-    assert!(e.starts_with("b.csv: line 3: column 1 (`t`): 1e-320 s after 0 s: the sample interval: 1e-320 s is outside the physical range"), "{e}");
+    let interval = "the sample interval: 1e-320 s is outside the physical range";
+    assert!(e.starts_with(&format!("b.csv: line 3: column 1 (`t`): 1e-320 s after 0 s: {interval}")), "{e}");
     // A record whose displacement, velocity column or force never varies.
     let varying = |k: usize| 0.001 * (k % 5) as f64;
-    let cases: [(&str, &dyn Fn(usize) -> String, &str); 3] = [
+    type Rows<'a> = &'a dyn Fn(usize) -> String;
+    let cases: [(&str, Rows<'_>, &str); 3] = [
         (
             "t,x,v,force",
             &|k| format!("{},0.01,1,{}", k as f64 * 1e-3, varying(k)),

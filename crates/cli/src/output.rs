@@ -132,7 +132,7 @@ fn refuse(flag: &str, path: &Path, why: impl std::fmt::Display) -> CliError {
 }
 
 /// The directory a destination's temporaries go to (its parent, or `.`).
-fn parent_of(path: &Path) -> &Path {
+pub(super) fn parent_of(path: &Path) -> &Path {
     path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."))
 }
 

@@ -27,8 +27,7 @@ impl FileId {
         match fs::metadata(path) {
             Ok(m) => Some(Self::Existing { dev: m.dev(), ino: m.ino() }),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-                let m = fs::metadata(dir).ok()?;
+                let m = fs::metadata(super::parent_of(path)).ok()?;
                 Some(Self::New { dev: m.dev(), ino: m.ino(), name: path.file_name()?.to_os_string() })
             }
             Err(_) => None,
@@ -76,15 +75,17 @@ pub(super) fn writes(flag: &str, path: &Path) -> Result<(), CliError> {
 fn name(flag: &str, path: &Path, role: Role) -> Result<(), CliError> {
     let Some(id) = FileId::of(path) else { return Ok(()) };
     NAMED.with_borrow_mut(|named| {
-        let clash = named.iter().find(|n| {
-            n.id == id
-                && (n.role == Role::Output || role == Role::Output)
-                && !(n.flag == flag && n.role == role)
-        });
+        let same_name = |n: &Named| n.flag == flag && n.role == role;
+        let clash = named
+            .iter()
+            .find(|n| n.id == id && (n.role == Role::Output || role == Role::Output) && !same_name(n));
         if let Some(other) = clash {
             return Err(clash_error(flag, path, role, other));
         }
-        named.push(Named { flag: flag.to_string(), path: path.to_path_buf(), id, role });
+        // A file named again by the same flag (each run of a sweep reading one road) is kept once.
+        if !named.iter().any(|n| n.id == id && same_name(n)) {
+            named.push(Named { flag: flag.to_string(), path: path.to_path_buf(), id, role });
+        }
         Ok(())
     })
 }
